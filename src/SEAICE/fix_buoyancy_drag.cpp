@@ -1,0 +1,618 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   fix buoyancy/drag: buoyancy of the submerged volume at sea level and water
+   drag (side view, 2d disks and 3d spheres); ocean and atmosphere form and
+   skin drag (plan view, one 2d disk per floe).
+------------------------------------------------------------------------- */
+
+#include "fix_buoyancy_drag.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "input.h"
+#include "math_const.h"
+#include "memory.h"
+#include "seaice_cite.h"
+#include "modify.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+
+// Implicit (backward-Euler) velocity update of one component for
+//   m dv/dt = f + c (u - v),   c = sum of the drag coefficients (N s/m), cu = sum c_k u_k,
+// with the drag coefficients (which contain |u_k - v|) taken at the start of the step and f the
+// forces already on the particle.  Returns the drag force that gives this update over one step:
+// it can never reverse the relative velocity, whatever c dt / m is.  For one quadratic drag it
+// reproduces the exact solution v/(1 + k|v| dt/m) of the drag law over the step.
+static inline double implicit_drag(double m, double dt, double v, double f, double cu, double c)
+{
+  const double vnew = (v + dt / m * (f + cu)) / (1.0 + dt * c / m);
+  return m * (vnew - v) / dt - f;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), vec_step(-1)
+{
+  Seaice::cite(lmp);
+  if (narg < 4)
+    error->all(FLERR, "Illegal fix buoyancy/drag command: expected 'side' or 'plan' after the style name");
+
+  if (strcmp(arg[3], "side") == 0)
+    mode = SIDE;
+  else if (strcmp(arg[3], "plan") == 0)
+    mode = PLAN;
+  else
+    error->all(FLERR, std::string("Illegal fix buoyancy/drag mode '") + arg[3] +
+                   "': must be 'side' or 'plan'");
+
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix buoyancy/drag requires an atom style with radius, rmass, omega and "
+                      "torque (e.g. atom_style sphere)");
+
+  dim = domain->dimension;
+  vert = (dim == 2) ? 1 : 2;
+  if (mode == PLAN && dim != 2)
+    error->all(FLERR, "Fix buoyancy/drag plan requires a 2d simulation (dimension 2)");
+
+  sea_level = 0.0;
+  rho_w = 1000.0;
+  rho_a = 1.2754;
+  gravity = 9.81;
+  cd = 1.0;
+  clin = 0.0;
+  crot = 0.0;
+  co_form = 0.85;
+  co_skin = 5.0e-4;
+  ca_form = 0.4;
+  ca_skin = 2.5e-4;
+  draft_fraction = 0.9;
+  thickness_name = "thickness";
+
+  auto need = [&](int iarg, int n) {
+    if (iarg + n >= narg)
+      error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
+                     "' needs " + std::to_string(n) + " value(s)");
+  };
+  auto positive = [&](const char *key, double value, bool zero_ok) {
+    if (value < 0.0 || (!zero_ok && value == 0.0))
+      error->all(FLERR, std::string("Illegal fix buoyancy/drag ") + key + " value " +
+                     std::to_string(value) + ": must be " + (zero_ok ? ">= 0" : "> 0"));
+  };
+  auto only = [&](const char *key, int which) {
+    if (mode != which)
+      error->all(FLERR, std::string("Fix buoyancy/drag keyword '") + key + "' is only valid with " +
+                     (which == SIDE ? "'side'" : "'plan'"));
+  };
+
+  int iarg = 4;
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "sea_level") == 0) {
+      only(key, SIDE);
+      need(iarg, 1);
+      sea_level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(key, "rho_water") == 0) {
+      need(iarg, 1);
+      rho_w = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, rho_w, false);
+      iarg += 2;
+    } else if (strcmp(key, "rho_air") == 0) {
+      only(key, PLAN);
+      need(iarg, 1);
+      rho_a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, rho_a, true);
+      iarg += 2;
+    } else if (strcmp(key, "g") == 0) {
+      only(key, SIDE);
+      need(iarg, 1);
+      gravity = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, gravity, true);
+      iarg += 2;
+    } else if (strcmp(key, "drag") == 0) {
+      only(key, SIDE);
+      need(iarg, 1);
+      cd = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, cd, true);
+      iarg += 2;
+    } else if (strcmp(key, "lin_drag") == 0) {
+      only(key, SIDE);
+      need(iarg, 1);
+      clin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, clin, true);
+      iarg += 2;
+    } else if (strcmp(key, "rot_drag") == 0) {
+      only(key, SIDE);
+      need(iarg, 1);
+      crot = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      positive(key, crot, true);
+      iarg += 2;
+    } else if (strcmp(key, "ocean_drag") == 0) {
+      only(key, PLAN);
+      need(iarg, 2);
+      co_form = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      co_skin = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      positive(key, co_form, true);
+      positive(key, co_skin, true);
+      iarg += 3;
+    } else if (strcmp(key, "air_drag") == 0) {
+      only(key, PLAN);
+      need(iarg, 2);
+      ca_form = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      ca_skin = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      positive(key, ca_form, true);
+      positive(key, ca_skin, true);
+      iarg += 3;
+    } else if (strcmp(key, "draft") == 0) {
+      only(key, PLAN);
+      need(iarg, 1);
+      draft_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (draft_fraction <= 0.0 || draft_fraction > 1.0)
+        error->all(FLERR, "Illegal fix buoyancy/drag draft value " + std::string(arg[iarg + 1]) +
+                              ": must be in (0,1]");
+      iarg += 2;
+    } else if (strcmp(key, "thickness") == 0) {
+      only(key, PLAN);
+      need(iarg, 1);
+      thickness_name = arg[iarg + 1];
+      if (utils::strmatch(thickness_name, "^d_")) thickness_name = thickness_name.substr(2);
+      iarg += 2;
+    } else if (strcmp(key, "current") == 0) {
+      iarg = parse_flow(current, iarg, narg, arg);
+    } else if (strcmp(key, "wind") == 0) {
+      only(key, PLAN);
+      iarg = parse_flow(wind, iarg, narg, arg);
+    } else {
+      error->all(FLERR, std::string("Illegal fix buoyancy/drag keyword '") + key + "'");
+    }
+  }
+
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 1;
+  ecouple_flag = 1;
+  vector_flag = 1;
+  size_vector = 5;
+  extvector = 1;
+  restart_global = 1;
+  dynamic_group_allow = 1;
+  for (double &v : fsum) v = 0.0;
+  for (double &v : vec_all) v = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixBuoyancyDrag::~FixBuoyancyDrag()
+{
+  for (int k = 0; k < 3; k++) {
+    memory->destroy(current.peratom[k]);
+    memory->destroy(wind.peratom[k]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixBuoyancyDrag::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   keyword ux uy [uz]: one value per dimension, each a number or v_name
+------------------------------------------------------------------------- */
+
+int FixBuoyancyDrag::parse_flow(Flow &flow, int iarg, int narg, char **arg)
+{
+  if (iarg + dim >= narg)
+    error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
+                   "' needs " + std::to_string(dim) + " values (one per dimension)");
+  flow.varying = false;
+  flow.zero = true;
+  for (int k = 0; k < dim; k++) {
+    const char *s = arg[iarg + 1 + k];
+    if (utils::strmatch(s, "^v_")) {
+      flow.style[k] = EQUAL;    // equal or atom: decided in init()
+      flow.name[k] = s + 2;
+      flow.varying = true;
+      flow.zero = false;
+    } else {
+      flow.style[k] = CONSTANT;
+      flow.value[k] = utils::numeric(FLERR, s, false, lmp);
+      if (flow.value[k] != 0.0) flow.zero = false;
+    }
+  }
+  return iarg + 1 + dim;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::init_flow(Flow &flow, const char *key)
+{
+  for (int k = 0; k < dim; k++) {
+    if (flow.name[k].empty()) continue;
+    flow.ivar[k] = input->variable->find(flow.name[k].c_str());
+    if (flow.ivar[k] < 0)
+      error->all(FLERR, "Variable " + flow.name[k] + " for fix buoyancy/drag " + key +
+                            " does not exist");
+    if (input->variable->equalstyle(flow.ivar[k]))
+      flow.style[k] = EQUAL;
+    else if (input->variable->atomstyle(flow.ivar[k]))
+      flow.style[k] = ATOM;
+    else
+      error->all(FLERR, "Variable " + flow.name[k] + " for fix buoyancy/drag " + key +
+                            " must be an equal-style or atom-style variable");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::eval_flow(Flow &flow)
+{
+  if (!flow.varying) return;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    for (int k = 0; k < 3; k++) {
+      memory->destroy(current.peratom[k]);
+      memory->destroy(wind.peratom[k]);
+    }
+  }
+  modify->clearstep_compute();
+  for (int k = 0; k < dim; k++) {
+    if (flow.style[k] == EQUAL) {
+      flow.value[k] = input->variable->compute_equal(flow.ivar[k]);
+    } else if (flow.style[k] == ATOM) {
+      if (!flow.peratom[k]) memory->create(flow.peratom[k], nmax, "buoyancy/drag:flow");
+      input->variable->compute_atom(flow.ivar[k], igroup, flow.peratom[k], 1, 0);
+    }
+  }
+  modify->addstep_compute(update->ntimestep + 1);
+}
+
+inline double FixBuoyancyDrag::flow_at(const Flow &flow, int k, int i) const
+{
+  return (flow.style[k] == ATOM) ? flow.peratom[k][i] : flow.value[k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::init()
+{
+  init_flow(current, "current");
+  init_flow(wind, "wind");
+
+  if (mode == PLAN) {
+    int flag, cols;
+    thickness_index = atom->find_custom(thickness_name.c_str(), flag, cols);
+    if (thickness_index < 0 || flag != 1 || cols != 0)
+      error->all(FLERR, "Fix buoyancy/drag plan requires a per-atom floe thickness: define it "
+                        "with 'fix ID all property/atom d_" + thickness_name + "' and set it");
+  }
+
+  // gravity: this fix never applies the weight, LAMMPS's fix gravity does.  Check that there
+  // is exactly one and that it agrees with this fix's g and vertical axis.
+
+  int ngrav = 0, igrav = -1;
+  for (int i = 0; i < modify->nfix; i++)
+    if (utils::strmatch(modify->fix[i]->style, "^gravity")) {
+      ngrav++;
+      if (igrav < 0) igrav = i;
+    }
+  if (comm->me == 0) {
+    if (mode == PLAN && ngrav > 0)
+      error->warning(FLERR, "Fix buoyancy/drag plan: a fix gravity acts in the plane of a "
+                            "plan-view run");
+    if (mode == SIDE && ngrav == 0 && gravity > 0.0)
+      error->warning(FLERR, "Fix buoyancy/drag side: no fix gravity is defined, so the "
+                            "particles feel buoyancy but no weight");
+    if (ngrav > 1)
+      error->warning(FLERR, "Fix buoyancy/drag: " + std::to_string(ngrav) +
+                                " fix gravity commands are defined: the weight is counted " +
+                                std::to_string(ngrav) + " times");
+    int mine = modify->find_fix(id);
+    if (mode == SIDE && igrav > mine)
+      error->warning(FLERR, "Fix buoyancy/drag should be defined after fix gravity, so that its "
+                            "implicit drag update includes the weight");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::setup(int vflag)
+{
+  // fix gravity sets its vector in its own init(): compare here, when all are initialized
+  if (mode == SIDE && comm->me == 0) {
+    for (int i = 0; i < modify->nfix; i++) {
+      if (!utils::strmatch(modify->fix[i]->style, "^gravity")) continue;
+      int tmp;
+      auto gvec = (double *) modify->fix[i]->extract("gvec", tmp);
+      if (!gvec) continue;
+      double expect[3] = {0.0, 0.0, 0.0};
+      expect[vert] = -gravity;
+      double diff = 0.0;
+      for (int k = 0; k < dim; k++) diff += (gvec[k] - expect[k]) * (gvec[k] - expect[k]);
+      if (sqrt(diff) > 1.0e-6 * (gravity > 0.0 ? gravity : 1.0))
+        error->warning(FLERR, "Fix buoyancy/drag: fix " + std::string(modify->fix[i]->id) +
+                                  " accelerates by (" + std::to_string(gvec[0]) + "," +
+                                  std::to_string(gvec[1]) + "," + std::to_string(gvec[2]) +
+                                  "), not by g = " + std::to_string(gravity) +
+                                  " downward along the vertical axis of this fix");
+    }
+  }
+
+  // finite-size particles only; plan view needs a positive thickness for each
+
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  int bad = 0, badh = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    if (radius[i] <= 0.0 || atom->rmass[i] <= 0.0) bad++;
+    if (mode == PLAN && !(atom->dvector[thickness_index][i] > 0.0)) badh++;
+  }
+  int counts[2] = {bad, badh}, all[2];
+  MPI_Allreduce(counts, all, 2, MPI_INT, MPI_SUM, world);
+  if (all[0])
+    error->all(FLERR, "Fix buoyancy/drag requires finite-size particles (radius > 0, mass > 0): " +
+                          std::to_string(all[0]) + " point particles in the group");
+  if (all[1])
+    error->all(FLERR, "Fix buoyancy/drag plan: " + std::to_string(all[1]) +
+                          " particles have a thickness d_" + thickness_name + " <= 0");
+
+  // the forces of setup act before the first step: their work is not the run's dissipation
+  const double keep = ediss;
+  post_force(vflag);
+  ediss = keep;
+}
+
+/* ----------------------------------------------------------------------
+   submerged volume of a disk (per unit out-of-plane length, dim 2) or a sphere (dim 3) of
+   radius r whose lowest point is a depth d below the water line
+------------------------------------------------------------------------- */
+
+double FixBuoyancyDrag::submerged_volume(int dim, double r, double d)
+{
+  if (d <= 0.0) return 0.0;
+  if (dim == 2) {
+    if (d >= 2.0 * r) return MY_PI * r * r;
+    const double u = r - d;    // height of the water line above the centre
+    return r * r * acos(u / r) - u * sqrt(d * (2.0 * r - d));
+  }
+  if (d >= 2.0 * r) return 4.0 / 3.0 * MY_PI * r * r * r;
+  return MY_PI * d * d * (3.0 * r - d) / 3.0;
+}
+
+/* ----------------------------------------------------------------------
+   U(d) = integral_0^d V_sub(s) ds, the hydrostatic potential energy / (rho_w g), so that
+   the buoyancy force rho_w g V_sub(d) = rho_w g dU/dd
+------------------------------------------------------------------------- */
+
+double FixBuoyancyDrag::submerged_potential(int dim, double r, double d)
+{
+  if (d <= 0.0) return 0.0;
+  const double vfull = submerged_volume(dim, r, 2.0 * r);
+  if (d >= 2.0 * r) return vfull * (r + (d - 2.0 * r));
+  if (dim == 2) {
+    // antiderivative in u = r - s of the segment area: F(u) with U(d) = F(r) - F(r - d), F(r) = 0
+    const double u = r - d;
+    const double w = d * (2.0 * r - d);    // r^2 - u^2
+    return -(r * r * u * acos(u / r) - r * r * sqrt(w) + w * sqrt(w) / 3.0);
+  }
+  return MY_PI * (r * d * d * d - 0.25 * d * d * d * d) / 3.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::post_force(int /*vflag*/)
+{
+  eval_flow(current);
+  eval_flow(wind);
+  for (double &v : fsum) v = 0.0;
+  if (mode == SIDE)
+    side_view();
+  else
+    plan_view();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::side_view()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const double wg = rho_w * gravity;
+  const bool translational = (cd > 0.0 || clin > 0.0);
+  const double icoef = (dim == 2) ? 0.5 : 0.4;    // disk / sphere moment of inertia factor
+  const double vref_area = (dim == 2) ? 2.0 : MY_PI;
+  double ed = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    const double depth = r - (x[i][vert] - sea_level);
+    if (depth <= 0.0) continue;    // dry: neither buoyancy nor water drag
+
+    const double vsub = submerged_volume(dim, r, depth);
+    const double fb = wg * vsub;
+    f[i][vert] += fb;
+    fsum[0] += fb;
+
+    const double frac = vsub / submerged_volume(dim, r, 2.0 * r);
+    const double m = rmass[i];
+    if (translational) {
+      // submerged projected area: the fraction of the full cross-section 2r (2d) or pi r^2 (3d)
+      const double area = frac * vref_area * r * (dim == 2 ? 1.0 : r);
+      double vrel[3], speed2 = 0.0;
+      for (int k = 0; k < dim; k++) {
+        vrel[k] = v[i][k] - flow_at(current, k, i);
+        speed2 += vrel[k] * vrel[k];
+      }
+      const double c = 0.5 * rho_w * cd * area * sqrt(speed2) + clin * area;
+      for (int k = 0; k < dim; k++) {
+        const double u = flow_at(current, k, i);
+        const double fd = implicit_drag(m, dt, v[i][k], f[i][k], c * u, c);
+        ed -= fd * (v[i][k] + 0.5 * dt * (f[i][k] + fd) / m);
+        f[i][k] += fd;
+        fsum[1 + k] += fd;
+      }
+    }
+    if (crot > 0.0) {
+      const double inertia = icoef * m * r * r;
+      const double r4 = r * r * r * r * (dim == 2 ? 1.0 : r);
+      const int k0 = (dim == 2) ? 2 : 0;
+      double w2 = 0.0;
+      for (int k = k0; k < 3; k++) w2 += omega[i][k] * omega[i][k];
+      const double c = crot * rho_w * frac * r4 * sqrt(w2);
+      for (int k = k0; k < 3; k++) {
+        const double td = implicit_drag(inertia, dt, omega[i][k], torque[i][k], 0.0, c);
+        ed -= td * (omega[i][k] + 0.5 * dt * (torque[i][k] + td) / inertia);
+        torque[i][k] += td;
+      }
+    }
+  }
+  ediss += ed * dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::plan_view()
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  double *thickness = atom->dvector[thickness_index];
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  double ed = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double r = radius[i];
+    const double m = rmass[i];
+    const double draft = draft_fraction * thickness[i];
+    const double freeboard = thickness[i] - draft;
+
+    // quadratic form (side) and skin (bottom) drag of ocean and atmosphere, no 1/2 factor
+    const double ko = rho_w * (co_form * 2.0 * MY_PI * r * draft + co_skin * MY_PI * r * r);
+    const double ka = rho_a * (ca_form * 2.0 * MY_PI * r * freeboard + ca_skin * MY_PI * r * r);
+    double so = 0.0, sa = 0.0;
+    for (int k = 0; k < 2; k++) {
+      const double dvo = flow_at(current, k, i) - v[i][k];
+      const double dva = flow_at(wind, k, i) - v[i][k];
+      so += dvo * dvo;
+      sa += dva * dva;
+    }
+    const double co = ko * sqrt(so), ca = ka * sqrt(sa);
+    for (int k = 0; k < 2; k++) {
+      const double cu = co * flow_at(current, k, i) + ca * flow_at(wind, k, i);
+      const double fd = implicit_drag(m, dt, v[i][k], f[i][k], cu, co + ca);
+      ed -= fd * (v[i][k] + 0.5 * dt * (f[i][k] + fd) / m);
+      f[i][k] += fd;
+      fsum[1 + k] += fd;
+    }
+
+    // rotational drag of a floe turning in still water and air
+    const double r4 = MY_PI * r * r * r * r;
+    const double aw = fabs(omega[i][2]);
+    const double cr = r4 * aw *
+        (rho_w * (co_skin * r / 5.0 + co_form * draft) +
+         rho_a * (ca_skin * r / 5.0 + ca_form * freeboard));
+    if (cr > 0.0) {
+      const double inertia = 0.5 * m * r * r;
+      const double td = implicit_drag(inertia, dt, omega[i][2], torque[i][2], 0.0, cr);
+      ed -= td * (omega[i][2] + 0.5 * dt * (torque[i][2] + td) / inertia);
+      torque[i][2] += td;
+    }
+  }
+  ediss += ed * dt;
+}
+
+/* ----------------------------------------------------------------------
+   cumulative energy taken out of the particles by drag (J, or J/m in a 2d side view)
+------------------------------------------------------------------------- */
+
+double FixBuoyancyDrag::compute_scalar()
+{
+  double all;
+  MPI_Allreduce(&ediss, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   1 = total buoyancy force (vertical), 2-4 = total drag force (x,y,z),
+   5 = hydrostatic potential energy of buoyancy, rho_w g sum U(d)
+------------------------------------------------------------------------- */
+
+double FixBuoyancyDrag::compute_vector(int n)
+{
+  if (vec_step != update->ntimestep) {
+    double local[5] = {fsum[0], fsum[1], fsum[2], fsum[3], 0.0};
+    if (mode == SIDE) {
+      double **x = atom->x;
+      int *mask = atom->mask;
+      for (int i = 0; i < atom->nlocal; i++)
+        if (mask[i] & groupbit) {
+          const double r = atom->radius[i];
+          local[4] += submerged_potential(dim, r, r - (x[i][vert] - sea_level));
+        }
+      local[4] *= rho_w * gravity;
+    }
+    MPI_Allreduce(local, vec_all, 5, MPI_DOUBLE, MPI_SUM, world);
+    vec_step = update->ntimestep;
+  }
+  return vec_all[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::write_restart(FILE *fp)
+{
+  double all = compute_scalar();
+  if (comm->me == 0) {
+    int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&all, sizeof(double), 1, fp);
+  }
+}
+
+void FixBuoyancyDrag::restart(char *buf)
+{
+  double all;
+  memcpy(&all, buf, sizeof(double));
+  ediss = (comm->me == 0) ? all : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixBuoyancyDrag::memory_usage()
+{
+  double bytes = 0.0;
+  for (int k = 0; k < 3; k++) {
+    if (current.peratom[k]) bytes += nmax * sizeof(double);
+    if (wind.peratom[k]) bytes += nmax * sizeof(double);
+  }
+  return bytes;
+}

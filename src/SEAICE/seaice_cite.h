@@ -1,0 +1,32 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_SEAICE_CITE_H
+#define LMP_SEAICE_CITE_H
+
+#include "citeme.h"
+#include "lammps.h"
+
+namespace LAMMPS_NS {
+namespace Seaice {
+
+  // every SEAICE style reminds the user of the model's paper (LAMMPS prints it once)
+  inline void cite(LAMMPS *lmp)
+  {
+    static const char text[] =
+        "SEAICE package (floe-floe interactions and pressure ridging):\n\n"
+        "@Article{Damsgaard_SeaIce_Ridging,\n"
+        " author = {A. Damsgaard and O. Sergienko and A. Adcroft},\n"
+        " title = {The effects of ice floe-floe interactions on pressure ridging in sea ice},\n"
+        " journal = {Journal of Advances in Modeling Earth Systems},\n"
+        " note = {model code: doi:10.5281/zenodo.3471354}\n"
+        "}\n\n";
+    if (lmp->citeme) lmp->citeme->add(text);
+  }
+
+}    // namespace Seaice
+}    // namespace LAMMPS_NS
+
+#endif

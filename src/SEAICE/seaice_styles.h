@@ -1,0 +1,36 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+// The one table of the package's styles.  Both ways of loading them use it: the launcher
+// lmp_seaice registers them into a LAMMPS instance's style maps (register_styles), and
+// seaiceplugin.so hands them to 'plugin load'.  A traditional in-tree build finds the styles
+// through their FixStyle/PairStyle/BondStyle macros instead.
+//
+// SEAICE_STYLES(X) calls X(kind, name, class, description) once per style, kind one of
+// pair, bond, fix.
+
+#ifndef LMP_SEAICE_STYLES_H
+#define LMP_SEAICE_STYLES_H
+
+#include "fix_buoyancy_drag.h"
+
+#define SEAICE_STYLES(X)                                                                     \
+  X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                  \
+    "buoyancy of the submerged volume and water/air drag on ice floes")
+
+namespace LAMMPS_NS {
+class LAMMPS;
+namespace Seaice {
+
+  // put every SEAICE style into lmp's pair, bond and fix maps (as 'plugin load' does)
+  void register_styles(LAMMPS *lmp);
+
+  // the package version, for the launcher's banner and the plugin's records
+  extern const char version[];
+
+}    // namespace Seaice
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,58 @@
+# GoogleTest unit tests, one file per style.  Each test binary runs twice under ctest:
+# serially (all tests but the *MPI* ones) and on 2 ranks through mpirun (the *MPI* ones, which
+# compare a 2-rank run with a 1-rank run of the same deck).
+find_package(GTest REQUIRED)
+
+add_library(seaice_test_main STATIC seaice_test_main.cpp)
+target_link_libraries(seaice_test_main PUBLIC GTest::gtest GTest::gmock LAMMPS::lammps MPI::MPI_CXX)
+target_include_directories(seaice_test_main SYSTEM PUBLIC ${SEAICE_LAMMPS_HEADERS})
+target_include_directories(seaice_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                   ${CMAKE_SOURCE_DIR}/src/SEAICE)
+if(SEAICE_LAMMPS STREQUAL "current")
+  # styles come from the plugin, as in a user's own LAMMPS
+  add_dependencies(seaice_test_main seaiceplugin)
+  target_compile_definitions(seaice_test_main PUBLIC
+    SEAICE_PLUGIN_PATH="$<TARGET_FILE:seaiceplugin>")
+else()
+  target_link_libraries(seaice_test_main PUBLIC seaice_styles)
+endif()
+
+set(SEAICE_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root)
+set(SEAICE_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+
+function(seaice_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE seaice_test_main)
+  target_compile_options(${name} PRIVATE ${SEAICE_WARNINGS})
+  target_compile_definitions(${name} PRIVATE SEAICE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name} --gtest_filter=-*MPI*)
+  add_test(NAME ${name}_mpi2 COMMAND ${SEAICE_MPIRUN} -np 2 $<TARGET_FILE:${name}>
+                                     --gtest_filter=*MPI*)
+  set_tests_properties(${name} ${name}_mpi2 PROPERTIES
+    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
+seaice_test(test_fix_buoyancy_drag)
+
+# the launcher lists the package's styles among LAMMPS's own
+add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
+set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyancy/drag")
+
+# every example deck runs (its own checks end the run with an error when physics is off)
+file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
+foreach(deck ${SEAICE_EXAMPLES})
+  get_filename_component(dir ${deck} DIRECTORY)
+  get_filename_component(scene ${dir} NAME)
+  get_filename_component(deckname ${deck} NAME)
+  set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
+  file(MAKE_DIRECTORY ${work})
+  if(SEAICE_LAMMPS STREQUAL "current")
+    add_test(NAME example_${scene}_${deckname}
+             COMMAND ${SEAICE_LAMMPS_BIN} -in ${deck} -log none -var plugin $<TARGET_FILE:seaiceplugin>
+             WORKING_DIRECTORY ${work})
+  else()
+    add_test(NAME example_${scene}_${deckname} COMMAND lmp_seaice -in ${deck} -log none
+             WORKING_DIRECTORY ${work})
+  endif()
+  set_tests_properties(example_${scene}_${deckname} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+endforeach()

@@ -1,0 +1,116 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: test harness.
+
+   A fixture that makes a LAMMPS instance in-process (-log none -screen none),
+   loads the package's styles (registered directly for Debian's 29Sep2021,
+   through 'plugin load seaiceplugin.so' for current LAMMPS), runs deck lines
+   and reads back per-atom arrays and fix or compute values.
+------------------------------------------------------------------------- */
+
+#ifndef SEAICE_TEST_H
+#define SEAICE_TEST_H
+
+#include "atom.h"
+#include "input.h"
+#include "lammps.h"
+#include "library.h"
+#include "seaice_compat.h"
+#include "variable.h"
+
+#if SEAICE_HAVE_EXCEPTIONS
+#include "exceptions.h"
+#endif
+#ifndef SEAICE_PLUGIN_PATH
+#include "seaice_styles.h"
+#endif
+
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+
+#include <cstdio>
+#include <mpi.h>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace SeaiceTest {
+
+inline LAMMPS_NS::LAMMPS *make_lammps(MPI_Comm comm)
+{
+  const char *args[] = {"seaice_test", "-log", "none", "-screen", "none", "-nocite", nullptr};
+  auto lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), comm);
+#ifdef SEAICE_PLUGIN_PATH
+  lmp->input->one(std::string("plugin load ") + SEAICE_PLUGIN_PATH);
+#else
+  LAMMPS_NS::Seaice::register_styles(lmp);
+#endif
+  return lmp;
+}
+
+// runs a deck given as one string, line by line
+inline void run_deck(LAMMPS_NS::LAMMPS *lmp, const std::string &deck)
+{
+  std::istringstream in(deck);
+  std::string line;
+  while (std::getline(in, line)) lmp->input->one(line);
+}
+
+// a per-atom array gathered on every rank, ordered by atom ID (count values per atom)
+inline std::vector<double> gather(LAMMPS_NS::LAMMPS *lmp, const char *name, int count)
+{
+  std::vector<double> out(count * lmp->atom->natoms);
+  std::string n(name);
+  lammps_gather_atoms(lmp, &n[0], 1, count, out.data());
+  return out;
+}
+
+// an equal-style expression evaluated now, e.g. "f_bd[2]" or "vy[1]"
+inline double eval(LAMMPS_NS::LAMMPS *lmp, const std::string &expr)
+{
+  return lmp->input->variable->compute_equal(expr);
+}
+
+class Fixture : public ::testing::Test {
+ protected:
+  LAMMPS_NS::LAMMPS *lmp = nullptr;
+  void SetUp() override { lmp = make_lammps(MPI_COMM_WORLD); }
+  void TearDown() override
+  {
+    delete lmp;
+    lmp = nullptr;
+  }
+  void deck(const std::string &text) { run_deck(lmp, text); }
+  double eval(const std::string &expr) { return SeaiceTest::eval(lmp, expr); }
+  std::vector<double> gather(const char *name, int count)
+  {
+    return SeaiceTest::gather(lmp, name, count);
+  }
+};
+
+}    // namespace SeaiceTest
+
+// EXPECT_LMP_ERROR(regex, statement): the statement ends in error->all() with a message that
+// matches regex.  With exceptions (current LAMMPS) the error is caught; without (Debian's
+// 29Sep2021, where error->all() finalizes MPI and exits) it runs as a death test in a fresh
+// process, with the instance's screen sent to stderr for the match.
+#if SEAICE_HAVE_EXCEPTIONS
+#define EXPECT_LMP_ERROR(regex, statement)                                     \
+  do {                                                                         \
+    try {                                                                      \
+      statement;                                                               \
+      ADD_FAILURE() << "no LAMMPS error, expected one matching: " << regex;    \
+    } catch (LAMMPS_NS::LAMMPSException & e) {                                 \
+      EXPECT_THAT(e.what(), ::testing::ContainsRegex(regex));                  \
+    }                                                                          \
+  } while (0)
+#else
+#define EXPECT_LMP_ERROR(regex, statement) \
+  EXPECT_EXIT(                             \
+      {                                    \
+        lmp->screen = stderr;              \
+        statement;                         \
+      },                                   \
+      ::testing::ExitedWithCode(1), regex)
+#endif
+
+#endif
