@@ -19,6 +19,10 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 include(cmake/SeaiceLammps.cmake)
 
 set(SEAICE_WARNINGS -Wall -Wextra)
+option(SEAICE_WERROR "treat warnings in the package's own files as errors" OFF)
+if(SEAICE_WERROR)
+  list(APPEND SEAICE_WARNINGS -Werror)
+endif()
 
 file(GLOB SEAICE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/SEAICE/*.cpp)
 add_library(seaice_styles OBJECT ${SEAICE_SOURCES})

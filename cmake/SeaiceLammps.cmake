@@ -48,6 +48,8 @@ elseif(SEAICE_LAMMPS STREQUAL "current")
   find_package(LAMMPS REQUIRED CONFIG PATHS "${_root}/install" NO_DEFAULT_PATH)
   set(SEAICE_LAMMPS_HEADERS "${_root}/src/src" "${_root}/build/styles")
   set(SEAICE_LAMMPS_BIN "${_root}/install/bin/lmp")
+  # so that its lmp finds its own liblammps.so, not Debian's
+  set(SEAICE_LAMMPS_ENV "LD_LIBRARY_PATH=${_root}/install/lib")
 else()
   message(FATAL_ERROR "SEAICE_LAMMPS must be 'debian' or 'current', not '${SEAICE_LAMMPS}'")
 endif()

@@ -53,14 +53,14 @@ int run(int argc, char **argv)
   }
   args.push_back(nullptr);
 
-  auto lmp = new LAMMPS((int) args.size() - 1, args.data(), MPI_COMM_WORLD);
+  auto lmp = new LAMMPS((int)args.size() - 1, args.data(), MPI_COMM_WORLD);
   Seaice::register_styles(lmp);
   if (help) {
     if (lmp->screen) {
       (lmp->*help_of(HelpTag()))();
       fprintf(lmp->screen, "\n* SEAICE %s styles (registered by lmp_seaice at start-up):\n\n",
               Seaice::version);
-#define SEAICE_HELP(kind, name, cls, info) \
+#define SEAICE_HELP(kind, name, cls, info)                                                         \
   fprintf(lmp->screen, "%-6s %-20s %s\n", #kind, name, info);
       SEAICE_STYLES(SEAICE_HELP)
 #undef SEAICE_HELP

@@ -89,7 +89,7 @@ build_current() {
   fi
   log "building LAMMPS $CURRENT_VERSION (PLUGIN MOLECULE GRANULAR BPM MC EXTRA-FIX); takes minutes"
   cmake -S "$dest/src/cmake" -B "$dest/build" -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_INSTALL_PREFIX="$prefix" -DBUILD_MPI=yes -DBUILD_OMP=no -DBUILD_SHARED_LIBS=yes \
+    -DCMAKE_INSTALL_PREFIX="$prefix" -DCMAKE_INSTALL_RPATH="$prefix/lib" -DBUILD_MPI=yes -DBUILD_OMP=no -DBUILD_SHARED_LIBS=yes \
     -DLAMMPS_EXCEPTIONS=yes -DPKG_PLUGIN=yes -DPKG_MOLECULE=yes -DPKG_GRANULAR=yes -DPKG_BPM=yes \
     -DPKG_MC=yes -DPKG_EXTRA-FIX=yes -DWITH_JPEG=no -DWITH_PNG=no -DWITH_FFMPEG=no \
     -DWITH_GZIP=no -DDOWNLOAD_POTENTIALS=no -DBUILD_TOOLS=no > "$dest/cmake.log" 2>&1 \

@@ -38,21 +38,30 @@ seaice_test(test_fix_buoyancy_drag)
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
 set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyancy/drag")
 
-# every example deck runs (its own checks end the run with an error when physics is off)
+# every example deck runs; where the scene has a plot.py, its --check compares the run with
+# the closed form
+find_program(SEAICE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
 foreach(deck ${SEAICE_EXAMPLES})
   get_filename_component(dir ${deck} DIRECTORY)
   get_filename_component(scene ${dir} NAME)
   get_filename_component(deckname ${deck} NAME)
+  set(name example_${scene}_${deckname})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
   file(MAKE_DIRECTORY ${work})
   if(SEAICE_LAMMPS STREQUAL "current")
-    add_test(NAME example_${scene}_${deckname}
-             COMMAND ${SEAICE_LAMMPS_BIN} -in ${deck} -log none -var plugin $<TARGET_FILE:seaiceplugin>
-             WORKING_DIRECTORY ${work})
+    add_test(NAME ${name} COMMAND ${SEAICE_LAMMPS_BIN} -in ${deck} -log none
+                                  -var plugin yes -var so $<TARGET_FILE:seaiceplugin> WORKING_DIRECTORY ${work})
   else()
-    add_test(NAME example_${scene}_${deckname} COMMAND lmp_seaice -in ${deck} -log none
-             WORKING_DIRECTORY ${work})
+    add_test(NAME ${name} COMMAND lmp_seaice -in ${deck} -log none WORKING_DIRECTORY ${work})
   endif()
-  set_tests_properties(example_${scene}_${deckname} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
+  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name})
+  if(SEAICE_LAMMPS_ENV)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SEAICE_LAMMPS_ENV}")
+  endif()
+  if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
+    add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check
+             WORKING_DIRECTORY ${work})
+    set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name})
+  endif()
 endforeach()

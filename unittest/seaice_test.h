@@ -94,22 +94,22 @@ class Fixture : public ::testing::Test {
 // 29Sep2021, where error->all() finalizes MPI and exits) it runs as a death test in a fresh
 // process, with the instance's screen sent to stderr for the match.
 #if SEAICE_HAVE_EXCEPTIONS
-#define EXPECT_LMP_ERROR(regex, statement)                                     \
-  do {                                                                         \
-    try {                                                                      \
-      statement;                                                               \
-      ADD_FAILURE() << "no LAMMPS error, expected one matching: " << regex;    \
-    } catch (LAMMPS_NS::LAMMPSException & e) {                                 \
-      EXPECT_THAT(e.what(), ::testing::ContainsRegex(regex));                  \
-    }                                                                          \
+#define EXPECT_LMP_ERROR(regex, statement)                                                         \
+  do {                                                                                             \
+    try {                                                                                          \
+      statement;                                                                                   \
+      ADD_FAILURE() << "no LAMMPS error, expected one matching: " << regex;                        \
+    } catch (LAMMPS_NS::LAMMPSException & e) {                                                     \
+      EXPECT_THAT(e.what(), ::testing::ContainsRegex(regex));                                      \
+    }                                                                                              \
   } while (0)
 #else
-#define EXPECT_LMP_ERROR(regex, statement) \
-  EXPECT_EXIT(                             \
-      {                                    \
-        lmp->screen = stderr;              \
-        statement;                         \
-      },                                   \
+#define EXPECT_LMP_ERROR(regex, statement)                                                         \
+  EXPECT_EXIT(                                                                                     \
+      {                                                                                            \
+        lmp->screen = stderr;                                                                      \
+        statement;                                                                                 \
+      },                                                                                           \
       ::testing::ExitedWithCode(1), regex)
 #endif
 

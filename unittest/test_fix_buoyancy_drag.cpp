@@ -56,9 +56,15 @@ std::string side2d(double y, double r, double mass)
          "atom_modify map array\n"
          "region box block -50 50 -50 50 -0.5 0.5\n"
          "create_box 1 box\n"
-         "create_atoms 1 single 0 " + num(y) + " 0\n"
-         "set atom 1 diameter " + num(2 * r) + "\n"
-         "set atom 1 mass " + num(mass) + "\n"
+         "create_atoms 1 single 0 " +
+         num(y) +
+         " 0\n"
+         "set atom 1 diameter " +
+         num(2 * r) +
+         "\n"
+         "set atom 1 mass " +
+         num(mass) +
+         "\n"
          "fix nve all nve/sphere disc\n"
          "timestep 0.001\n";
 }
@@ -70,9 +76,15 @@ std::string side3d(double z, double r, double mass)
          "atom_modify map array\n"
          "region box block -100 100 -100 100 -100 100\n"
          "create_box 1 box\n"
-         "create_atoms 1 single 0 0 " + num(z) + "\n"
-         "set atom 1 diameter " + num(2 * r) + "\n"
-         "set atom 1 mass " + num(mass) + "\n"
+         "create_atoms 1 single 0 0 " +
+         num(z) +
+         "\n"
+         "set atom 1 diameter " +
+         num(2 * r) +
+         "\n"
+         "set atom 1 mass " +
+         num(mass) +
+         "\n"
          "fix nve all nve/sphere\n"
          "timestep 0.001\n";
 }
@@ -87,9 +99,15 @@ std::string plan2d(double r, double h, double mass)
          "create_box 1 box\n"
          "create_atoms 1 single 0 0 0\n"
          "fix th all property/atom d_thickness\n"
-         "set atom 1 diameter " + num(2 * r) + "\n"
-         "set atom 1 mass " + num(mass) + "\n"
-         "set atom 1 d_thickness " + num(h) + "\n"
+         "set atom 1 diameter " +
+         num(2 * r) +
+         "\n"
+         "set atom 1 mass " +
+         num(mass) +
+         "\n"
+         "set atom 1 d_thickness " +
+         num(h) +
+         "\n"
          "fix nve all nve/sphere disc\n"
          "timestep 1.0\n";
 }
@@ -106,8 +124,8 @@ TEST_F(BuoyancyDrag, FloatingDisk2DMatchesArchimedes)
        "fix bd all buoyancy/drag side lin_drag 4600 drag 1\n"
        "fix 2d all enforce2d\n"
        "run 12000\n");
-  const double expect = draft_for([](double rr, double d) { return segment_area(rr, d) / (PI * rr * rr); },
-                                  r, rho_i / RHO_W);
+  const double expect = draft_for(
+      [](double rr, double d) { return segment_area(rr, d) / (PI * rr * rr); }, r, rho_i / RHO_W);
   const double draft = r - eval("y[1]");
   EXPECT_NEAR(draft / expect, 1.0, 1.0e-6) << "draft " << draft << " expected " << expect;
   EXPECT_NEAR(eval("f_bd[1]"), mass * G, 1.0e-6 * mass * G);
@@ -338,8 +356,8 @@ TEST_F(BuoyancyDrag, StiffDragSettlesAtTheDraft)
        "fix 2d all enforce2d\n"
        "timestep 0.1\n"
        "run 3000\n");
-  const double expect = draft_for(
-      [](double rr, double d) { return segment_area(rr, d) / (PI * rr * rr); }, r, 0.5);
+  const double expect =
+      draft_for([](double rr, double d) { return segment_area(rr, d) / (PI * rr * rr); }, r, 0.5);
   EXPECT_NEAR((r - eval("y[1]")) / expect, 1.0, 1e-6);
 }
 
@@ -366,7 +384,8 @@ TEST_F(BuoyancyDrag, PlanViewDragMatchesFormula)
     EXPECT_NEAR(eval(k == 0 ? "f_bd[2]" : "f_bd[3]") / expect, 1.0, 1e-6);
   }
   const double w = 0.01;
-  const double kt = PI * pow(r, 4) *
+  const double kt =
+      PI * pow(r, 4) *
       (RHO_W * (5e-4 * r / 5 + 0.85 * 0.9 * h) + 1.2754 * (2.5e-4 * r / 5 + 0.4 * 0.1 * h));
   EXPECT_NEAR(gather("torque", 3)[2] / (-kt * w * w), 1.0, 1e-6);
 }
@@ -408,7 +427,8 @@ TEST_F(BuoyancyDrag, RestartKeepsDissipatedEnergy)
   deck("write_restart " + file + "\n");
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
-  deck("read_restart " + file + "\n"
+  deck("read_restart " + file +
+       "\n"
        "compute_modify thermo_temp extra/dof 0\n"    // read_restart keeps 3d's default of 3
        "fix bd all buoyancy/drag side g 0 drag 1\n"
        "fix nve all nve/sphere disc\n"
@@ -426,7 +446,8 @@ TEST_F(BuoyancyDrag, Errors)
   EXPECT_LMP_ERROR("mode 'up': must be 'side' or 'plan'", deck("fix bd all buoyancy/drag up"));
   EXPECT_LMP_ERROR("rho_water value -1.0+: must be > 0",
                    deck("fix bd all buoyancy/drag side rho_water -1"));
-  EXPECT_LMP_ERROR("drag value -0.50+: must be >= 0", deck("fix bd all buoyancy/drag side drag -0.5"));
+  EXPECT_LMP_ERROR("drag value -0.50+: must be >= 0",
+                   deck("fix bd all buoyancy/drag side drag -0.5"));
   EXPECT_LMP_ERROR("keyword 'colour'", deck("fix bd all buoyancy/drag side colour 1"));
   EXPECT_LMP_ERROR("keyword 'drag' needs 1 value", deck("fix bd all buoyancy/drag side drag"));
   EXPECT_LMP_ERROR("'wind' is only valid with 'plan'",
@@ -437,12 +458,14 @@ TEST_F(BuoyancyDrag, Errors)
   EXPECT_LMP_ERROR("draft value 1.5: must be in", deck("fix bd all buoyancy/drag plan draft 1.5"));
   EXPECT_LMP_ERROR("Variable nope for fix buoyancy/drag current does not exist",
                    deck("fix bd all buoyancy/drag side current v_nope 0\nrun 0"));
-  EXPECT_LMP_ERROR("must be an equal-style or atom-style",
-                   deck("variable s string abc\nfix bd all buoyancy/drag side current v_s 0\nrun 0"));
+  EXPECT_LMP_ERROR(
+      "must be an equal-style or atom-style",
+      deck("variable s string abc\nfix bd all buoyancy/drag side current v_s 0\nrun 0"));
   EXPECT_LMP_ERROR("requires a per-atom floe thickness.*d_thickness",
                    deck("fix bd all buoyancy/drag plan\nrun 0"));
-  EXPECT_LMP_ERROR("thickness d_h <= 0", deck("fix h all property/atom d_h\n"
-                                              "fix bd all buoyancy/drag plan thickness d_h\nrun 0"));
+  EXPECT_LMP_ERROR("thickness d_h <= 0",
+                   deck("fix h all property/atom d_h\n"
+                        "fix bd all buoyancy/drag plan thickness d_h\nrun 0"));
   EXPECT_LMP_ERROR("1 point particles", deck("unfix nve\nset atom 1 diameter 0.0\n"
                                              "fix bd all buoyancy/drag side\nrun 0"));
 }
@@ -472,7 +495,7 @@ std::string mpi_deck()
                   "create_box 1 box\n";
   for (int i = 0; i < 60; i++)
     d += "create_atoms 1 single " + num(-19.5 + 0.65 * i) + " " + num(-3.0 + 0.1 * (i % 13)) +
-        " 0\n";
+         " 0\n";
   d += "set group all diameter 0.6\n"
        "variable m atom 60+40*(id%5)\n"
        "set group all mass v_m\n"

@@ -16,8 +16,8 @@
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
-#include "seaice_cite.h"
 #include "modify.h"
+#include "seaice_cite.h"
 #include "update.h"
 #include "variable.h"
 
@@ -42,12 +42,13 @@ static inline double implicit_drag(double m, double dt, double v, double f, doub
 
 /* ---------------------------------------------------------------------- */
 
-FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), vec_step(-1)
+FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), vec_step(-1)
 {
   Seaice::cite(lmp);
   if (narg < 4)
-    error->all(FLERR, "Illegal fix buoyancy/drag command: expected 'side' or 'plan' after the style name");
+    error->all(FLERR,
+               "Illegal fix buoyancy/drag command: expected 'side' or 'plan' after the style name");
 
   if (strcmp(arg[3], "side") == 0)
     mode = SIDE;
@@ -55,7 +56,7 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg) :
     mode = PLAN;
   else
     error->all(FLERR, std::string("Illegal fix buoyancy/drag mode '") + arg[3] +
-                   "': must be 'side' or 'plan'");
+                          "': must be 'side' or 'plan'");
 
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Fix buoyancy/drag requires an atom style with radius, rmass, omega and "
@@ -83,17 +84,17 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg) :
   auto need = [&](int iarg, int n) {
     if (iarg + n >= narg)
       error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
-                     "' needs " + std::to_string(n) + " value(s)");
+                            "' needs " + std::to_string(n) + " value(s)");
   };
   auto positive = [&](const char *key, double value, bool zero_ok) {
     if (value < 0.0 || (!zero_ok && value == 0.0))
       error->all(FLERR, std::string("Illegal fix buoyancy/drag ") + key + " value " +
-                     std::to_string(value) + ": must be " + (zero_ok ? ">= 0" : "> 0"));
+                            std::to_string(value) + ": must be " + (zero_ok ? ">= 0" : "> 0"));
   };
   auto only = [&](const char *key, int which) {
     if (mode != which)
       error->all(FLERR, std::string("Fix buoyancy/drag keyword '") + key + "' is only valid with " +
-                     (which == SIDE ? "'side'" : "'plan'"));
+                            (which == SIDE ? "'side'" : "'plan'"));
   };
 
   int iarg = 4;
@@ -217,7 +218,7 @@ int FixBuoyancyDrag::parse_flow(Flow &flow, int iarg, int narg, char **arg)
 {
   if (iarg + dim >= narg)
     error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
-                   "' needs " + std::to_string(dim) + " values (one per dimension)");
+                          "' needs " + std::to_string(dim) + " values (one per dimension)");
   flow.varying = false;
   flow.zero = true;
   for (int k = 0; k < dim; k++) {
@@ -244,8 +245,8 @@ void FixBuoyancyDrag::init_flow(Flow &flow, const char *key)
     if (flow.name[k].empty()) continue;
     flow.ivar[k] = input->variable->find(flow.name[k].c_str());
     if (flow.ivar[k] < 0)
-      error->all(FLERR, "Variable " + flow.name[k] + " for fix buoyancy/drag " + key +
-                            " does not exist");
+      error->all(FLERR,
+                 "Variable " + flow.name[k] + " for fix buoyancy/drag " + key + " does not exist");
     if (input->variable->equalstyle(flow.ivar[k]))
       flow.style[k] = EQUAL;
     else if (input->variable->atomstyle(flow.ivar[k]))
@@ -297,7 +298,8 @@ void FixBuoyancyDrag::init()
     thickness_index = atom->find_custom(thickness_name.c_str(), flag, cols);
     if (thickness_index < 0 || flag != 1 || cols != 0)
       error->all(FLERR, "Fix buoyancy/drag plan requires a per-atom floe thickness: define it "
-                        "with 'fix ID all property/atom d_" + thickness_name + "' and set it");
+                        "with 'fix ID all property/atom d_" +
+                            thickness_name + "' and set it");
   }
 
   // gravity: this fix never applies the weight, LAMMPS's fix gravity does.  Check that there
@@ -336,7 +338,7 @@ void FixBuoyancyDrag::setup(int vflag)
     for (int i = 0; i < modify->nfix; i++) {
       if (!utils::strmatch(modify->fix[i]->style, "^gravity")) continue;
       int tmp;
-      auto gvec = (double *) modify->fix[i]->extract("gvec", tmp);
+      auto gvec = (double *)modify->fix[i]->extract("gvec", tmp);
       if (!gvec) continue;
       double expect[3] = {0.0, 0.0, 0.0};
       expect[vert] = -gravity;
@@ -538,8 +540,8 @@ void FixBuoyancyDrag::plan_view()
     const double r4 = MY_PI * r * r * r * r;
     const double aw = fabs(omega[i][2]);
     const double cr = r4 * aw *
-        (rho_w * (co_skin * r / 5.0 + co_form * draft) +
-         rho_a * (ca_skin * r / 5.0 + ca_form * freeboard));
+                      (rho_w * (co_skin * r / 5.0 + co_form * draft) +
+                       rho_a * (ca_skin * r / 5.0 + ca_form * freeboard));
     if (cr > 0.0) {
       const double inertia = 0.5 * m * r * r;
       const double td = implicit_drag(inertia, dt, omega[i][2], torque[i][2], 0.0, cr);

@@ -54,7 +54,7 @@ class FixBuoyancyDrag : public Fix {
 
   int mode, dim, vert;
   double sea_level, rho_w, rho_a, gravity;
-  double cd, clin, crot;                  // side view
+  double cd, clin, crot;                                        // side view
   double co_form, co_skin, ca_form, ca_skin, draft_fraction;    // plan view
   std::string thickness_name;
   int thickness_index;

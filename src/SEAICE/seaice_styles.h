@@ -16,8 +16,8 @@
 
 #include "fix_buoyancy_drag.h"
 
-#define SEAICE_STYLES(X)                                                                     \
-  X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                  \
+#define SEAICE_STYLES(X)                                                                           \
+  X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                         \
     "buoyancy of the submerged volume and water/air drag on ice floes")
 
 namespace LAMMPS_NS {
