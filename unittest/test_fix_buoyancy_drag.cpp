@@ -282,9 +282,10 @@ TEST_F(BuoyancyDrag, QuadraticDragDecay)
        "run 20000\n");
   const double b = 0.5 * RHO_W * cd * PI * r * r / mass, t = 2.0;
   EXPECT_NEAR(eval("vx[1]") / (v0 / (1.0 + b * v0 * t)), 1.0, 1e-6);
-  // the drag took the kinetic energy that was lost (to O(dt))
+  // the drag took exactly the kinetic energy that was lost (velocity Verlet's half kicks)
   const double lost = 0.5 * mass * (v0 * v0 - eval("vx[1]") * eval("vx[1]"));
-  EXPECT_NEAR(eval("f_bd") / lost, 1.0, 1e-3);
+  EXPECT_NEAR(eval("f_bd") / lost, 1.0, 1e-12);
+  EXPECT_NEAR(eval("ecouple") / lost, 1.0, 1e-12);
 }
 
 TEST_F(BuoyancyDrag, LinearDragDecay)

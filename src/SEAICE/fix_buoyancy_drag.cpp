@@ -43,7 +43,7 @@ static inline double implicit_drag(double m, double dt, double v, double f, doub
 /* ---------------------------------------------------------------------- */
 
 FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), vec_step(-1)
+    : Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), epending(0.0), vec_step(-1)
 {
   Seaice::cite(lmp);
   if (narg < 4)
@@ -372,9 +372,12 @@ void FixBuoyancyDrag::setup(int vflag)
     error->all(FLERR, "Fix buoyancy/drag plan: " + std::to_string(all[1]) +
                           " particles have a thickness d_" + thickness_name + " <= 0");
 
-  // the forces of setup act before the first step: their work is not the run's dissipation
+  // the forces of setup act on the first initial half kick only (v_0 -> v_1/2, the work
+  // that post_force counts as its final half kick); nothing is owed from an earlier run
   const double keep = ediss;
+  epending = 0.0;
   post_force(vflag);
+  epending = ediss - keep;
   ediss = keep;
 }
 
@@ -414,6 +417,21 @@ double FixBuoyancyDrag::submerged_potential(int dim, double r, double d)
   return MY_PI * (r * d * d * d - 0.25 * d * d * d * d) / 3.0;
 }
 
+/* ----------------------------------------------------------------------
+   work of the drag, exact for velocity Verlet: a force computed now acts on the final half
+   kick of this step (v_n-1/2 -> v_n, work e1 dt/2, counted now) and on the initial half kick
+   of the next (v_n -> v_n+1/2, work e2 dt/2, counted at the next force evaluation), so that
+   the scalar holds the work done up to the velocities LAMMPS reports.  e1 and e2 sum
+   -F_drag . (v_a + v_b)/2 over the two kicks, with h = dt/2 (f + F_drag)/m.
+------------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::finish_tally(double e1, double e2)
+{
+  const double half = 0.5 * update->dt;
+  ediss += epending + e1 * half;
+  epending = e2 * half;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixBuoyancyDrag::post_force(int /*vflag*/)
@@ -445,7 +463,11 @@ void FixBuoyancyDrag::side_view()
   const bool translational = (cd > 0.0 || clin > 0.0);
   const double icoef = (dim == 2) ? 0.5 : 0.4;    // disk / sphere moment of inertia factor
   const double vref_area = (dim == 2) ? 2.0 : MY_PI;
-  double ed = 0.0;
+  double e1 = 0.0, e2 = 0.0;
+  auto tally = [&](double fd, double va, double h) {
+    e1 -= fd * (va + 0.5 * h);
+    e2 -= fd * (va + 1.5 * h);
+  };
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -472,7 +494,7 @@ void FixBuoyancyDrag::side_view()
       for (int k = 0; k < dim; k++) {
         const double u = flow_at(current, k, i);
         const double fd = implicit_drag(m, dt, v[i][k], f[i][k], c * u, c);
-        ed -= fd * (v[i][k] + 0.5 * dt * (f[i][k] + fd) / m);
+        tally(fd, v[i][k], 0.5 * dt * (f[i][k] + fd) / m);
         f[i][k] += fd;
         fsum[1 + k] += fd;
       }
@@ -486,12 +508,12 @@ void FixBuoyancyDrag::side_view()
       const double c = crot * rho_w * frac * r4 * sqrt(w2);
       for (int k = k0; k < 3; k++) {
         const double td = implicit_drag(inertia, dt, omega[i][k], torque[i][k], 0.0, c);
-        ed -= td * (omega[i][k] + 0.5 * dt * (torque[i][k] + td) / inertia);
+        tally(td, omega[i][k], 0.5 * dt * (torque[i][k] + td) / inertia);
         torque[i][k] += td;
       }
     }
   }
-  ediss += ed * dt;
+  finish_tally(e1, e2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -508,7 +530,11 @@ void FixBuoyancyDrag::plan_view()
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  double ed = 0.0;
+  double e1 = 0.0, e2 = 0.0;
+  auto tally = [&](double fd, double va, double h) {
+    e1 -= fd * (va + 0.5 * h);
+    e2 -= fd * (va + 1.5 * h);
+  };
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -531,7 +557,7 @@ void FixBuoyancyDrag::plan_view()
     for (int k = 0; k < 2; k++) {
       const double cu = co * flow_at(current, k, i) + ca * flow_at(wind, k, i);
       const double fd = implicit_drag(m, dt, v[i][k], f[i][k], cu, co + ca);
-      ed -= fd * (v[i][k] + 0.5 * dt * (f[i][k] + fd) / m);
+      tally(fd, v[i][k], 0.5 * dt * (f[i][k] + fd) / m);
       f[i][k] += fd;
       fsum[1 + k] += fd;
     }
@@ -545,11 +571,11 @@ void FixBuoyancyDrag::plan_view()
     if (cr > 0.0) {
       const double inertia = 0.5 * m * r * r;
       const double td = implicit_drag(inertia, dt, omega[i][2], torque[i][2], 0.0, cr);
-      ed -= td * (omega[i][2] + 0.5 * dt * (torque[i][2] + td) / inertia);
+      tally(td, omega[i][2], 0.5 * dt * (torque[i][2] + td) / inertia);
       torque[i][2] += td;
     }
   }
-  ediss += ed * dt;
+  finish_tally(e1, e2);
 }
 
 /* ----------------------------------------------------------------------

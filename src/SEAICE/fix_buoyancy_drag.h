@@ -62,6 +62,7 @@ class FixBuoyancyDrag : public Fix {
   int nmax;
 
   double ediss;         // energy taken out of the particles by drag on this rank (J)
+  double epending;      // work of the last drag force on the coming initial half kick
   double fsum[4];       // buoyancy (vertical) and drag (x,y,z) forces on this rank, this step
   double vec_all[5];    // reduced global vector
   bigint vec_step;
@@ -70,6 +71,7 @@ class FixBuoyancyDrag : public Fix {
   void init_flow(Flow &, const char *);
   void eval_flow(Flow &);
   double flow_at(const Flow &, int, int) const;
+  void finish_tally(double, double);
   void side_view();
   void plan_view();
 };
