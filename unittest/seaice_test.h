@@ -28,6 +28,7 @@
 #include "gtest/gtest.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <mpi.h>
 #include <sstream>
 #include <string>
@@ -35,10 +36,12 @@
 
 namespace SeaiceTest {
 
+// SEAICE_TEST_SCREEN=1 in the environment shows LAMMPS's screen output (to debug a test)
 inline LAMMPS_NS::LAMMPS *make_lammps(MPI_Comm comm)
 {
-  const char *args[] = {"seaice_test", "-log", "none", "-screen", "none", "-nocite", nullptr};
-  auto lmp = new LAMMPS_NS::LAMMPS(6, const_cast<char **>(args), comm);
+  const bool screen = getenv("SEAICE_TEST_SCREEN") != nullptr;
+  const char *args[] = {"seaice_test", "-log", "none", "-nocite", "-screen", "none", nullptr};
+  auto lmp = new LAMMPS_NS::LAMMPS(screen ? 4 : 6, const_cast<char **>(args), comm);
 #ifdef SEAICE_PLUGIN_PATH
   lmp->input->one(std::string("plugin load ") + SEAICE_PLUGIN_PATH);
 #else

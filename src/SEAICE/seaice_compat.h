@@ -10,8 +10,10 @@
 #ifndef LMP_SEAICE_COMPAT_H
 #define LMP_SEAICE_COMPAT_H
 
+#include "comm.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "pair.h"
 
 #if __has_include("platform.h")
 #define SEAICE_LAMMPS_MODERN 1
@@ -32,16 +34,27 @@ namespace SeaiceCompat {
 
   // a half neighbor list with the sizes of finite-size particles, optionally with history
   template <class Requester>
-  inline void request_size_list(Neighbor *neighbor, Requester *req, bool history)
+  inline void request_size_list(Neighbor *neighbor, Requester *req, int instance, bool history)
   {
 #if SEAICE_LAMMPS_MODERN
+    (void)instance;
     int flags = NeighConst::REQ_SIZE;
     if (history) flags |= NeighConst::REQ_HISTORY;
     neighbor->add_request(req, flags);
 #else
-    int irequest = neighbor->request(req, req->instance_me);
+    int irequest = neighbor->request(req, instance);
     neighbor->requests[irequest]->size = 1;
     if (history) neighbor->requests[irequest]->history = 1;
+#endif
+  }
+
+  // reverse communication of a pair style's per-atom buffers (pack/unpack_reverse_comm)
+  inline void reverse_comm(Comm *comm, Pair *pair)
+  {
+#if SEAICE_LAMMPS_MODERN
+    comm->reverse_comm(pair);
+#else
+    comm->reverse_comm_pair(pair);
 #endif
   }
 

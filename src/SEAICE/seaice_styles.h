@@ -15,10 +15,13 @@
 #define LMP_SEAICE_STYLES_H
 
 #include "fix_buoyancy_drag.h"
+#include "pair_floe_coulomb.h"
 
 #define SEAICE_STYLES(X)                                                                           \
   X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                         \
-    "buoyancy of the submerged volume and water/air drag on ice floes")
+    "buoyancy of the submerged volume and water/air drag on ice floes")                            \
+  X(pair, "floe_coulomb", PairFloeCoulomb,                                                         \
+    "elastic contacts with Coulomb friction between unbonded ice particles")
 
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,632 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   pair_style floe_coulomb: elastic, frictional contacts between unbonded
+   ice particles (2d disks or 3d spheres), stiffness from Young's modulus,
+   tangential spring with history and a Coulomb limit, damping as a fraction
+   of critical, and the energy dissipated by friction and damping.
+------------------------------------------------------------------------- */
+
+#include "pair_floe_coulomb.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "math_const.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "seaice_cite.h"
+#include "seaice_compat.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+
+static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
+static const char HEAT_ID[] = "SEAICE_FLOE_HEAT";
+
+/* ---------------------------------------------------------------------- */
+
+PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
+    : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
+      zeta_n(nullptr), zeta_t(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
+      fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr)
+{
+  Seaice::cite(lmp);
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;
+  restartinfo = 1;
+  writedata = 1;
+  beyond_contact = 0;
+  nondefault_history_transfer = 0;    // the tangential spring of j-i is minus that of i-j
+  comm_reverse = 2;
+  single_extra = 7;
+  svector = new double[single_extra];
+  nextra = 2;
+  pvector = new double[nextra];
+  pvector[0] = pvector[1] = 0.0;
+
+  // placeholder that keeps the history fix at this position in the list of fixes
+  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairFloeCoulomb::~PairFloeCoulomb()
+{
+  if (copymode) return;
+  delete[] svector;
+  delete[] pvector;
+  if (modify->nfix) {
+    if (fix_history)
+      modify->delete_fix(HISTORY_ID);
+    else
+      modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
+  }
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(youngs);
+    memory->destroy(poisson);
+    memory->destroy(friction);
+    memory->destroy(zeta_n);
+    memory->destroy(zeta_t);
+    delete[] maxrad;
+  }
+  memory->destroy(qlocal);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFloeCoulomb::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(youngs, n, n, "pair:youngs");
+  memory->create(poisson, n, n, "pair:poisson");
+  memory->create(friction, n, n, "pair:friction");
+  memory->create(zeta_n, n, n, "pair:zeta_n");
+  memory->create(zeta_t, n, n, "pair:zeta_t");
+  maxrad = new double[n];
+  for (int i = 0; i < n; i++) maxrad[i] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style floe_coulomb [width w] [heat yes|no]
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "width") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal pair_style floe_coulomb: width needs a value");
+      width = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (width <= 0.0)
+        error->all(FLERR, "Illegal pair_style floe_coulomb width " + std::string(arg[iarg + 1]) +
+                              ": must be > 0");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "heat") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal pair_style floe_coulomb: heat needs yes or no");
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        heat = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        heat = 0;
+      else
+        error->all(FLERR, "Illegal pair_style floe_coulomb heat value '" +
+                              std::string(arg[iarg + 1]) + "': must be yes or no");
+      iarg += 2;
+    } else
+      error->all(FLERR, "Illegal pair_style floe_coulomb keyword '" + std::string(arg[iarg]) + "'");
+  }
+  if (heat && domain->box_exist) heat_storage();
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J E nu mu zeta_n [zeta_t]
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::coeff(int narg, char **arg)
+{
+  if (narg != 6 && narg != 7)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J E nu mu zeta_n "
+                      "[zeta_t] for pair_style floe_coulomb");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  const double e = utils::numeric(FLERR, arg[2], false, lmp);
+  const double nu = utils::numeric(FLERR, arg[3], false, lmp);
+  const double mu = utils::numeric(FLERR, arg[4], false, lmp);
+  const double zn = utils::numeric(FLERR, arg[5], false, lmp);
+  const double zt = (narg == 7) ? utils::numeric(FLERR, arg[6], false, lmp) : zn;
+  if (e <= 0.0)
+    error->all(FLERR, "Pair floe_coulomb: Young's modulus E = " + std::string(arg[2]) +
+                          " must be > 0 (Pa)");
+  if (nu <= -1.0 || nu >= 0.5)
+    error->all(FLERR, "Pair floe_coulomb: Poisson's ratio nu = " + std::string(arg[3]) +
+                          " must lie in (-1, 0.5)");
+  if (mu < 0.0)
+    error->all(FLERR, "Pair floe_coulomb: friction coefficient mu = " + std::string(arg[4]) +
+                          " must be >= 0");
+  if (zn < 0.0 || zt < 0.0)
+    error->all(FLERR, "Pair floe_coulomb: damping ratios zeta_n, zeta_t must be >= 0 "
+                      "(fractions of critical damping)");
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      youngs[i][j] = e;
+      poisson[i][j] = nu;
+      friction[i][j] = mu;
+      zeta_n[i][j] = zn;
+      zeta_t[i][j] = zt;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0)
+    error->all(FLERR, "Incorrect args for pair coefficients of pair_style floe_coulomb");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFloeCoulomb::init_style()
+{
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair floe_coulomb requires an atom style with radius, rmass, omega and "
+                      "torque (e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair floe_coulomb requires ghost atoms to store velocities: use "
+                      "'comm_modify vel yes'");
+
+  SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
+  dt = update->dt;
+
+  if (!fix_history) {
+    fix_history = (FixNeighHistory *)modify->replace_fix(
+        std::string(HISTORY_ID) + "_DUMMY", std::string(HISTORY_ID) + " all NEIGH_HISTORY 3", 1);
+    fix_history->pair = this;
+  }
+
+  if (heat) heat_storage();
+
+  int ifreeze = -1;
+  for (int i = 0; i < modify->nfix; i++)
+    if (utils::strmatch(modify->fix[i]->style, "^freeze")) ifreeze = i;
+  freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
+
+  // cutoff: the largest radius of each type
+  const int ntypes = atom->ntypes;
+  double *local = new double[ntypes + 1];
+  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  delete[] local;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom heat: custom vectors d_floe_heat_fric, d_floe_heat_damp of a fix property/atom,
+   which migrates them with the atoms and keeps them in restart files.  Made here unless the
+   deck made them (as it must, with the same fix ID, to read them back from a restart file
+   before the first run).
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::heat_storage()
+{
+  int flag, cols;
+  iheat_fric = atom->find_custom("floe_heat_fric", flag, cols);
+  if (iheat_fric < 0) {
+    modify->add_fix(std::string(HEAT_ID) +
+                    " all property/atom d_floe_heat_fric d_floe_heat_damp ghost no");
+    iheat_fric = atom->find_custom("floe_heat_fric", flag, cols);
+  }
+  iheat_damp = atom->find_custom("floe_heat_damp", flag, cols);
+  if (iheat_fric < 0 || iheat_damp < 0)
+    error->all(FLERR, "Pair floe_coulomb heat yes: per-atom vectors d_floe_heat_fric and "
+                      "d_floe_heat_damp are missing or incomplete");
+}
+
+/* ----------------------------------------------------------------------
+   unlike types: E and nu harmonic means, mu the smaller, zeta arithmetic means
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::mix(int i, int j)
+{
+  auto harmonic = [](double a, double b) { return 2.0 * a * b / (a + b); };
+  youngs[i][j] = harmonic(youngs[i][i], youngs[j][j]);
+  poisson[i][j] = harmonic(poisson[i][i], poisson[j][j]);
+  friction[i][j] = std::min(friction[i][i], friction[j][j]);
+  zeta_n[i][j] = 0.5 * (zeta_n[i][i] + zeta_n[j][j]);
+  zeta_t[i][j] = 0.5 * (zeta_t[i][i] + zeta_t[j][j]);
+}
+
+double PairFloeCoulomb::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
+  for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
+  return maxrad[i] + maxrad[j];
+}
+
+/* ----------------------------------------------------------------------
+   the contact law of one pair: k_n = E w (2d) or pi E R_ij / 2 (3d),
+   k_t = k_n 2(1-nu)/(2-nu), dashpots 2 zeta sqrt(m_eff k)
+------------------------------------------------------------------------- */
+
+inline void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
+                                 Seaice::ContactLaw &c) const
+{
+  const double e = youngs[itype][jtype], nu = poisson[itype][jtype];
+  c.kn =
+      (domain->dimension == 2) ? e * width : 0.5 * MY_PI * e * (2.0 * radi * radj / (radi + radj));
+  c.kt = c.kn * 2.0 * (1.0 - nu) / (2.0 - nu);
+  const double zn = zeta_n[itype][jtype], zt = zeta_t[itype][jtype];
+  c.gn = (zn > 0.0) ? 2.0 * zn * sqrt(meff * c.kn) : 0.0;
+  c.gt = (zt > 0.0) ? 2.0 * zt * sqrt(meff * c.kt) : 0.0;
+  c.mu = friction[itype][jtype];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFloeCoulomb::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const bool update_history = !update->setupflag;
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double **omega = atom->omega;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const bool tally_heat = heat && update_history;
+
+  if (tally_heat) {
+    const int nall = nlocal + atom->nghost;
+    if (atom->nmax > nmax) {
+      nmax = atom->nmax;
+      memory->destroy(qlocal);
+      memory->create(qlocal, nmax, 2, "pair:qlocal");
+    }
+    for (int i = 0; i < nall; i++) qlocal[i][0] = qlocal[i][1] = 0.0;
+  }
+
+  const bool bonds = (atom->molecular == 1);
+  if (bonds && neighbor->ago == 0) mark_bonded();
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+  double efric = 0.0, edamp = 0.0;
+  Seaice::ContactLaw c;
+  Seaice::ContactForce out;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double radi = radius[i];
+    int *touch = firsttouch[i];
+    double *allshear = firstshear[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
+        touch[jj] = 0;
+        allshear[3 * jj] = allshear[3 * jj + 1] = allshear[3 * jj + 2] = 0.0;
+        continue;
+      }
+      double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const double radj = radius[j];
+      const double radsum = radi + radj;
+      double *shear = &allshear[3 * jj];
+
+      if (rsq >= radsum * radsum) {
+        // a contact that just ended: the energy left in its tangential spring is dissipated
+        if (touch[jj] && update_history) {
+          const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+          if (s2 > 0.0) {
+            law(itype, type[j], radi, radj, 1.0, c);
+            const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+            efric += share * q;
+            if (tally_heat) {
+              qlocal[i][0] += 0.5 * q;
+              qlocal[j][0] += 0.5 * q;
+            }
+          }
+        }
+        touch[jj] = 0;
+        shear[0] = shear[1] = shear[2] = 0.0;
+        continue;
+      }
+      const double r = sqrt(rsq), rinv = 1.0 / r, rsqinv = 1.0 / rsq;
+
+      // relative velocity; its tangential part at the contact, with rotation
+      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+      const double vnnr = vr[0] * del[0] + vr[1] * del[1] + vr[2] * del[2];
+      const double vt1 = vr[0] - del[0] * vnnr * rsqinv;
+      const double vt2 = vr[1] - del[1] * vnnr * rsqinv;
+      const double vt3 = vr[2] - del[2] * vnnr * rsqinv;
+      const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * rinv;
+      const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * rinv;
+      const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * rinv;
+      const double vtr[3] = {vt1 - (del[2] * wr2 - del[1] * wr3),
+                             vt2 - (del[0] * wr3 - del[2] * wr1),
+                             vt3 - (del[1] * wr1 - del[0] * wr2)};
+
+      const double mi = rmass[i], mj = rmass[j];
+      double meff = mi * mj / (mi + mj);
+      if (mask[i] & freeze_group_bit) meff = mj;
+      if (mask[j] & freeze_group_bit) meff = mi;
+
+      touch[jj] = 1;
+      law(itype, type[j], radi, radj, meff, c);
+      Seaice::contact_force(c, del, rsq, r, radsum - r, vr, vtr, shear, update_history, dt,
+                            update_history, out);
+
+      const double fx = del[0] * out.ccel + out.fs[0];
+      const double fy = del[1] * out.ccel + out.fs[1];
+      const double fz = del[2] * out.ccel + out.fs[2];
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+      const double tor1 = rinv * (del[1] * out.fs[2] - del[2] * out.fs[1]);
+      const double tor2 = rinv * (del[2] * out.fs[0] - del[0] * out.fs[2]);
+      const double tor3 = rinv * (del[0] * out.fs[1] - del[1] * out.fs[0]);
+      torque[i][0] -= radi * tor1;
+      torque[i][1] -= radi * tor2;
+      torque[i][2] -= radi * tor3;
+      const bool jown = newton_pair || j < nlocal;
+      if (jown) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        torque[j][0] -= radj * tor1;
+        torque[j][1] -= radj * tor2;
+        torque[j][2] -= radj * tor3;
+      }
+
+      // a pair with a ghost j and newton off is computed on both ranks: count half here
+      const double share = jown ? 1.0 : 0.5;
+      efric += share * out.pfric;
+      edamp += share * out.pdamp;
+      if (tally_heat) {
+        qlocal[i][0] += 0.5 * out.pfric;
+        qlocal[i][1] += 0.5 * out.pdamp;
+        qlocal[j][0] += 0.5 * out.pfric;
+        qlocal[j][1] += 0.5 * out.pdamp;
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fx, fy, fz, del[0], del[1],
+                     del[2]);
+    }
+  }
+
+  pvector[0] += efric;
+  pvector[1] += edamp;
+  if (tally_heat) {
+    if (newton_pair) SeaiceCompat::reverse_comm(comm, this);
+    double *qf = atom->dvector[iheat_fric], *qd = atom->dvector[iheat_damp];
+    for (int i = 0; i < nlocal; i++) {
+      qf[i] += qlocal[i][0];
+      qd[i] += qlocal[i][1];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   flag the neighbor pairs that are bonded (1-2 special neighbors), once per neighbor
+   list build: they interact through their bond only.  LAMMPS 29Sep2021 keeps bonded pairs
+   in size (granular) lists whatever special_bonds says; later versions drop them when
+   the 1-2 weight is 0, and keep them (to be flagged here) when it is not.
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::mark_bonded()
+{
+  tagint *tag = atom->tag;
+  tagint **special = atom->special;
+  int **nspecial = atom->nspecial;
+  bonded_first.assign(atom->nlocal + 1, 0);
+  int total = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    bonded_first[i] = total;
+    total += list->numneigh[i];
+  }
+  bonded.assign(total, 0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int n12 = nspecial[i][0];
+    if (n12 == 0) continue;
+    int *jlist = list->firstneigh[i];
+    char *flag = &bonded[bonded_first[i]];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const tagint tj = tag[jlist[jj] & NEIGHMASK];
+      for (int k = 0; k < n12; k++)
+        if (special[i][k] == tj) flag[jj] = 1;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one pair, read-only: returns the elastic energy; fforce * del is the normal force;
+   svector = F_n, |F_t|, F_t (x,y,z), overlap, sliding (0/1)
+------------------------------------------------------------------------- */
+
+double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
+                               double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  const double radi = atom->radius[i], radj = atom->radius[j], radsum = radi + radj;
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  if (rsq >= radsum * radsum) return 0.0;
+  if (atom->molecular == 1) {
+    for (int k = 0; k < atom->nspecial[i][0]; k++)
+      if (atom->special[i][k] == atom->tag[j]) return 0.0;    // bonded
+  }
+
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+  const double r = sqrt(rsq), rinv = 1.0 / r, rsqinv = 1.0 / rsq;
+  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+  const double vnnr = vr[0] * del[0] + vr[1] * del[1] + vr[2] * del[2];
+  const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * rinv;
+  const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * rinv;
+  const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * rinv;
+  const double vtr[3] = {vr[0] - del[0] * vnnr * rsqinv - (del[2] * wr2 - del[1] * wr3),
+                         vr[1] - del[1] * vnnr * rsqinv - (del[0] * wr3 - del[2] * wr1),
+                         vr[2] - del[2] * vnnr * rsqinv - (del[1] * wr1 - del[0] * wr2)};
+  const double mi = atom->rmass[i], mj = atom->rmass[j];
+  double meff = mi * mj / (mi + mj);
+  if (atom->mask[i] & freeze_group_bit) meff = mj;
+  if (atom->mask[j] & freeze_group_bit) meff = mi;
+
+  // the stored spring of this pair: on i's list, or (with the opposite sign) on j's
+  double shear[3] = {0.0, 0.0, 0.0};
+  auto find = [&](int a, int b, double sign) {
+    if (a >= atom->nlocal || !list) return false;
+    const int n = list->numneigh[a];
+    int *jl = list->firstneigh[a];
+    for (int jj = 0; jj < n; jj++)
+      if ((jl[jj] & NEIGHMASK) == b) {
+        const double *s = &fix_history->firstvalue[a][3 * jj];
+        for (int k = 0; k < 3; k++) shear[k] = sign * s[k];
+        return true;
+      }
+    return false;
+  };
+  if (!find(i, j, 1.0)) find(j, i, -1.0);
+
+  Seaice::ContactLaw c;
+  Seaice::ContactForce out;
+  law(itype, jtype, radi, radj, meff, c);
+  Seaice::contact_force(c, del, rsq, r, radsum - r, vr, vtr, shear, false, dt, false, out);
+  fforce = out.ccel;
+  svector[0] = out.ccel * r;
+  svector[1] = sqrt(out.fs[0] * out.fs[0] + out.fs[1] * out.fs[1] + out.fs[2] * out.fs[2]);
+  svector[2] = out.fs[0];
+  svector[3] = out.fs[1];
+  svector[4] = out.fs[2];
+  svector[5] = radsum - r;
+  svector[6] = out.sliding ? 1.0 : 0.0;
+  return out.energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairFloeCoulomb::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = qlocal[i][0];
+    buf[m++] = qlocal[i][1];
+  }
+  return m;
+}
+
+void PairFloeCoulomb::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    qlocal[list_[k]][0] += buf[m++];
+    qlocal[list_[k]][1] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairFloeCoulomb::write_restart_settings(FILE *fp)
+{
+  fwrite(&width, sizeof(double), 1, fp);
+  fwrite(&heat, sizeof(int), 1, fp);
+}
+
+void PairFloeCoulomb::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &width, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&width, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&heat, 1, MPI_INT, 0, world);
+}
+
+void PairFloeCoulomb::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        for (double **a : {youngs, poisson, friction, zeta_n, zeta_t})
+          fwrite(&a[i][j], sizeof(double), 1, fp);
+      }
+    }
+}
+
+void PairFloeCoulomb::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) {
+        if (comm->me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairFloeCoulomb::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g\n", i, youngs[i][i], poisson[i][i],
+            friction[i][i], zeta_n[i][i], zeta_t[i][i]);
+}
+
+void PairFloeCoulomb::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g\n", i, j, youngs[i][j], poisson[i][j],
+              friction[i][j], zeta_n[i][j], zeta_t[i][j]);
+}
+
+double PairFloeCoulomb::memory_usage()
+{
+  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+}

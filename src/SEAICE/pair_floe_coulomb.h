@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(floe_coulomb,PairFloeCoulomb);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_FLOE_COULOMB_H
+#define LMP_PAIR_FLOE_COULOMB_H
+
+#include "pair.h"
+#include "seaice_contact.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairFloeCoulomb : public Pair {
+ public:
+  PairFloeCoulomb(class LAMMPS *);
+  ~PairFloeCoulomb() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ private:
+  double width;    // out-of-plane length of a 2d disk (m)
+  int heat;        // tally per-atom dissipated energy
+  double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
+  double *maxrad;    // largest radius per type (cutoff)
+  double dt;
+  int freeze_group_bit;
+  class FixNeighHistory *fix_history;
+  int iheat_fric, iheat_damp;    // custom per-atom vectors of the heat fix
+  int nmax;
+  double **qlocal;                  // this step's heat per local and ghost atom (friction, damping)
+  std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded
+  std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
+
+  void allocate();
+  void heat_storage();
+  void mark_bonded();
+  void mix(int, int);
+  void law(int, int, double, double, double, Seaice::ContactLaw &) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

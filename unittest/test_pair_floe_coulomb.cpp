@@ -1,0 +1,467 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: tests of pair_style floe_coulomb against closed
+   forms and against LAMMPS's gran/hooke/history.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include "force.h"
+#include "pair.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+
+std::string num(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// a dense, overlapping 2d packing of n x n disks with radii and velocities from their IDs,
+// made atom by atom so that IDs do not depend on the decomposition
+std::string packing2d(int n, const std::string &diameter)
+{
+  std::string d = "units si\n"
+                  "dimension 2\n"
+                  "atom_style sphere\n"
+                  "atom_modify map array\n"
+                  "comm_modify vel yes\n"
+                  "neighbor 0.3 bin\n"
+                  "region box block 0 " +
+                  num(0.95 * n) + " 0 " + num(0.95 * n) +
+                  " -0.5 0.5\n"
+                  "create_box 2 box\n";
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++)
+      d += "create_atoms " + std::to_string(1 + (i + j) % 2) + " single " + num(0.95 * (i + 0.5)) +
+           " " + num(0.95 * (j + 0.5)) + " 0\n";
+  d += "variable d atom " + diameter +
+       "\n"
+       "set group all diameter v_d\n"
+       "set group all density/disc 900\n"
+       "variable vx atom sin(3.1*id)\n"
+       "variable vy atom cos(2.3*id)\n"
+       "velocity all set v_vx v_vy 0\n"
+       "set group all omega 0 0 0.5\n"
+       "fix nve all nve/sphere disc\n"
+       "fix 2d all enforce2d\n"
+       "timestep 0.0005\n";
+  return d;
+}
+
+class FloeCoulomb : public Fixture {};
+
+// ---------------------------------------------------------------- against gran/hooke/history
+
+// same packing, same steps: forces, torques, positions agree to round-off
+void compare_with_gran(const std::string &base, const std::string &ours, const std::string &gran,
+                       int steps)
+{
+  auto a = make_lammps(MPI_COMM_WORLD), b = make_lammps(MPI_COMM_WORLD);
+  run_deck(a, base + ours);
+  run_deck(b, base + gran);
+  for (int s = 0; s <= steps; s += 20) {
+    const std::string run = "run " + std::to_string(s == 0 ? 0 : 20) + "\n";
+    run_deck(a, run);
+    run_deck(b, run);
+    for (const char *name : {"f", "torque", "x", "omega"}) {
+      auto va = gather(a, name, 3), vb = gather(b, name, 3);
+      double scale = 0.0;
+      for (double q : vb) scale = std::max(scale, std::fabs(q));
+      for (size_t i = 0; i < va.size(); i++)
+        ASSERT_NEAR(va[i], vb[i], 1e-10 * scale) << name << "[" << i << "] step " << s;
+    }
+  }
+  delete a;
+  delete b;
+}
+
+TEST(FloeCoulombVsGran, PolydisperseFrictional2D)
+{
+  // 2d: k_n = E w, k_t = k_n 2(1-nu)/(2-nu); no damping, so no mass mapping is needed
+  const double e = 2e5, nu = 0.3, kn = e, kt = kn * 2 * (1 - nu) / (2 - nu);
+  compare_with_gran(packing2d(10, "0.9+0.2*(0.5+0.5*sin(7.3*id))"),
+                    "pair_style floe_coulomb\npair_coeff * * 2e5 0.3 0.4 0.0\n",
+                    "pair_style gran/hooke/history " + num(kn) + " " + num(kt) +
+                        " 0 0 0.4 1 limit_damping\npair_coeff * *\n",
+                    100);
+}
+
+TEST(FloeCoulombVsGran, MonodisperseDamped2D)
+{
+  // equal masses m: m_eff = m/2, gran's gamma = 2 zeta sqrt(k / m_eff) (1/s)
+  const double e = 2e5, nu = 0.25, kn = e, kt = kn * 2 * (1 - nu) / (2 - nu);
+  const double m = 900 * PI * 0.5 * 0.5, meff = 0.5 * m, zn = 0.3, zt = 0.2;
+  compare_with_gran(packing2d(10, "1.0+0*id"),
+                    "pair_style floe_coulomb\npair_coeff * * 2e5 0.25 0.5 0.3 0.2\n",
+                    "pair_style gran/hooke/history " + num(kn) + " " + num(kt) + " " +
+                        num(2 * zn * sqrt(kn / meff)) + " " + num(2 * zt * sqrt(kt / meff)) +
+                        " 0.5 1 limit_damping\npair_coeff * *\n",
+                    100);
+}
+
+TEST(FloeCoulombVsGran, MonodisperseDamped3D)
+{
+  // 3d linear: k_n = pi E R_ij / 2 with R_ij = r for equal spheres
+  const double e = 1e5, nu = 0.3, r = 0.5, kn = 0.5 * PI * e * r, kt = kn * 2 * (1 - nu) / (2 - nu);
+  const double m = 900 * 4.0 / 3.0 * PI * r * r * r, meff = 0.5 * m, zn = 0.2;
+  std::string base = "units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                     "neighbor 0.3 bin\nregion box block 0 4.75 0 4.75 0 4.75\ncreate_box 1 box\n";
+  for (int i = 0; i < 5; i++)
+    for (int j = 0; j < 5; j++)
+      for (int k = 0; k < 5; k++)
+        base += "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) +
+                " " + num(0.95 * (k + 0.5)) + "\n";
+  base +=
+      "set group all diameter 1.0\nset group all density 900\n"
+      "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\nvariable vz atom sin(1.3*id)\n"
+      "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\ntimestep 0.0005\n";
+  compare_with_gran(base, "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0.2\n",
+                    "pair_style gran/hooke/history " + num(kn) + " " + num(kt) + " " +
+                        num(2 * zn * sqrt(kn / meff)) + " " + num(2 * zn * sqrt(kt / meff)) +
+                        " 0.5 1 limit_damping\npair_coeff * *\n",
+                    100);
+}
+
+// ---------------------------------------------------------------- friction
+
+std::string sliding_block(double mu, double vx)
+{
+  // a disk (not rotating: fix nve) on a huge fixed disk, pressed by gravity
+  return "units si\n"
+         "dimension 2\n"
+         "atom_style sphere\n"
+         "atom_modify map array\n"
+         "comm_modify vel yes\n"
+         "boundary f f p\n"
+         "neighbor 0.2 nsq\n"
+         "region box block -100 100 -20020 20 -0.5 0.5\n"
+         "create_box 2 box\n"
+         "create_atoms 2 single 0 -10000 0\n"
+         "create_atoms 1 single 0 0.4999 0\n"
+         "set atom 1 diameter 20000\n"
+         "set atom 2 diameter 1.0\n"
+         "set atom 1 mass 1e12\n"
+         "set atom 2 mass 785\n"
+         "group block id 2\n"
+         "pair_style floe_coulomb\n"
+         "pair_coeff * * 1e7 0.3 " +
+         num(mu) +
+         " 1.0 1.0\n"
+         "fix nve block nve\n"
+         "fix g block gravity 9.81 vector 0 -1 0\n"
+         "fix 2d all enforce2d\n"
+         "timestep 1e-4\n"
+         "run 5000\n"    // settle on the ground (critical normal damping)
+         "velocity block set " +
+         num(vx) + " 0 0\n";
+}
+
+TEST_F(FloeCoulomb, SlidingBlockDeceleratesAtMuG)
+{
+  const double mu = 0.3, v0 = 2.0, g = 9.81;
+  deck(sliding_block(mu, v0));
+  deck("run 2000\n");
+  const double t1 = 0.2, v1 = eval("vx[2]");
+  deck("run 2000\n");
+  const double v2 = eval("vx[2]");
+  EXPECT_NEAR((v1 - v2) / (0.2 * mu * g), 1.0, 1e-3) << "v1 " << v1 << " v2 " << v2;
+  EXPECT_NEAR((v0 - v1) / (t1 * mu * g), 1.0, 1e-2);
+  // it stops at v0 / (mu g) = 0.68 s and then sticks
+  deck("run 5000\n");
+  EXPECT_LT(std::fabs(eval("vx[2]")), 1e-4);
+}
+
+TEST_F(FloeCoulomb, StickSlipAtMuFn)
+{
+  // a horizontal pull ramping at 2000 N/s: sliding starts when it reaches mu m g
+  const double mu = 0.4, m = 785.0, g = 9.81;
+  deck(sliding_block(mu, 0.0));
+  deck("variable fpull equal 2000.0*(time-0.5)\n"
+       "fix pull block addforce v_fpull 0 0\n");
+  auto pair = lmp->force->pair;
+  double fonset = -1.0;
+  for (int k = 0; k < 400 && fonset < 0.0; k++) {
+    deck("run 50\n");
+    const double rsq =
+        std::pow(eval("x[2]") - eval("x[1]"), 2) + std::pow(eval("y[2]") - eval("y[1]"), 2);
+    double fforce;
+    const int i = lmp->atom->map(2), j = lmp->atom->map(1);
+    pair->single(i, j, 1, 2, rsq, 1.0, 1.0, fforce);
+    const double fn = pair->svector[0], ft = pair->svector[1];
+    if (pair->svector[6] > 0.5) {
+      fonset = eval("v_fpull");
+      EXPECT_NEAR(ft / (mu * fn), 1.0, 1e-9);
+    } else {
+      EXPECT_LE(ft, mu * fn * (1 + 1e-12));
+    }
+  }
+  ASSERT_GT(fonset, 0.0) << "never slid";
+  EXPECT_NEAR(fonset / (mu * m * g), 1.0, 0.01);
+}
+
+// ---------------------------------------------------------------- restitution
+
+TEST_F(FloeCoulomb, RestitutionOfHeadOnCollision)
+{
+  // linear spring-dashpot that never pulls: the contact ends when the force reaches zero,
+  // at omega_d t* = pi - atan(2 zeta sqrt(1-zeta^2) / (1 - 2 zeta^2)); e = -v(t*)/v0
+  for (double zeta : {0.05, 0.2, 0.5}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+         "neighbor 0.5 bin\nregion box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+         "create_atoms 1 single -0.5001 0 0\ncreate_atoms 1 single 0.5001 0 0\n"
+         "set group all diameter 1.0\nset group all mass 100\n"
+         "pair_style floe_coulomb\npair_coeff * * 1e6 0.3 0.5 " +
+         num(zeta) +
+         "\n"
+         "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
+         "velocity all set 0 0 0\nset atom 1 vx 1.0\nset atom 2 vx -1.0\n"
+         "timestep 1e-6\nrun 40000\n");
+    const double wd = std::sqrt(1 - zeta * zeta);
+    const double phi = PI - std::atan(2 * zeta * wd / (1 - 2 * zeta * zeta));
+    const double tau = phi / wd;    // omega t*
+    const double e = -std::exp(-zeta * tau) * (std::cos(phi) - zeta / wd * std::sin(phi));
+    EXPECT_NEAR(eval("vx[2]") / e, 1.0, 2e-3) << "zeta " << zeta;
+    EXPECT_NEAR(eval("vx[1]"), -eval("vx[2]"), 1e-12);
+  }
+}
+
+// ---------------------------------------------------------------- energy, Newton, single
+
+TEST_F(FloeCoulomb, DissipationClosesTheEnergyBudget)
+{
+  // KE (translation + rotation of disks, I = m r^2 / 2) + elastic + dissipated = constant
+  auto budget = [&](double dt) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(packing2d(10, "0.95+0.1*sin(7.3*id)"));
+    deck("pair_style floe_coulomb heat yes\npair_coeff * * 1e5 0.3 0.5 0.1\n"
+         "compute pe all pair floe_coulomb\ncompute ke all ke\n"
+         "compute prop all property/atom radius omegaz\n"
+         "variable erot atom 0.25*mass*c_prop[1]^2*c_prop[2]^2\n"
+         "compute er all reduce sum v_erot\n"
+         "compute q all property/atom d_floe_heat_fric d_floe_heat_damp\n"
+         "compute heat all reduce sum c_q[1] c_q[2]\n"
+         "variable etot equal c_ke+c_er+pe+c_pe[1]+c_pe[2]\n"
+         "thermo_style custom step pe v_etot c_heat[1] c_heat[2]\n"
+         "timestep " +
+         num(dt) + "\nrun 0\n");
+    const double e0 = eval("v_etot");
+    deck("run " + std::to_string((int)std::lround(0.5 / dt)) + "\n");
+    const double diss = eval("c_pe[1]+c_pe[2]");
+    EXPECT_GT(eval("c_pe[1]"), 0.05 * diss);    // both kinds happened
+    EXPECT_GT(eval("c_pe[2]"), 0.05 * diss);
+    // the per-atom heat adds up to the totals
+    EXPECT_NEAR(eval("c_heat[1]"), eval("c_pe[1]"), 1e-9 * diss);
+    EXPECT_NEAR(eval("c_heat[2]"), eval("c_pe[2]"), 1e-9 * diss);
+    return std::fabs(eval("v_etot") - e0) / diss;
+  };
+  const double err1 = budget(5e-4), err2 = budget(2.5e-4);
+  // first order in dt (the work of the tangential spring at the end of each step)
+  EXPECT_LT(err2, 3e-3) << "relative budget error " << err2;
+  EXPECT_LT(err2, 0.7 * err1) << "not converging: " << err1 << " -> " << err2;
+}
+
+TEST_F(FloeCoulomb, NewtonsThirdLaw)
+{
+  for (const char *newton : {"on", "off"}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(std::string("newton ") + newton + "\n");
+    deck(packing2d(8, "0.95+0.1*sin(7.3*id)"));
+    deck("pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0.2\nrun 200\n");
+    auto f = gather("f", 3);
+    double sum[2] = {0, 0}, scale = 0;
+    for (size_t i = 0; i < f.size(); i += 3) {
+      sum[0] += f[i];
+      sum[1] += f[i + 1];
+      scale = std::max(scale, std::fabs(f[i]));
+    }
+    EXPECT_NEAR(sum[0], 0.0, 1e-12 * scale * f.size()) << "newton " << newton;
+    EXPECT_NEAR(sum[1], 0.0, 1e-12 * scale * f.size()) << "newton " << newton;
+  }
+}
+
+TEST_F(FloeCoulomb, SingleEqualsCompute)
+{
+  // two disks, one sliding past the other with spin: single() gives what compute() applied
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "neighbor 0.5 bin\nregion box block -10 10 -10 10 -0.5 0.5\ncreate_box 2 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 0.9 0.1 0\n"
+       "set atom 1 diameter 1.0\nset atom 2 diameter 0.9\nset group all density/disc 900\n"
+       "set atom 2 vx -0.05\nset atom 2 vy 3.0\nset atom 1 omega 0 0 0.4\n"
+       "pair_style floe_coulomb\npair_coeff 1 1 1e5 0.3 0.3 0.1\npair_coeff 2 2 2e5 0.2 0.6 0.3\n"
+       "fix nve all nve/sphere disc\ntimestep 1e-4\n");
+  auto pair = lmp->force->pair;
+  int nslide = 0;
+  for (int k = 0; k < 20; k++) {
+    deck("run 25\nrun 0\n");    // setup: forces from the current velocities, as single()
+    const int i = lmp->atom->map(1), j = lmp->atom->map(2);
+    double **x = lmp->atom->x;
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], 0.0};
+    const double rsq = del[0] * del[0] + del[1] * del[1];
+    if (rsq >= 0.95 * 0.95) break;
+    double fforce;
+    pair->single(i, j, 1, 2, rsq, 1.0, 1.0, fforce);
+    const double *sv = pair->svector;
+    auto f = gather("f", 3);
+    EXPECT_NEAR(del[0] * fforce + sv[2], f[0], 1e-9 * std::fabs(sv[0])) << "step " << 25 * k;
+    EXPECT_NEAR(del[1] * fforce + sv[3], f[1], 1e-9 * std::fabs(sv[0]));
+    EXPECT_NEAR(f[3], -f[0], 1e-12 * std::fabs(sv[0]));
+    EXPECT_NEAR(sv[5], 0.95 - std::sqrt(rsq), 1e-15);
+    EXPECT_LE(sv[1], 0.3 * sv[0] * (1 + 1e-12));    // Coulomb, mu = min(0.3, 0.6)
+    nslide += (sv[1] > 0.999 * 0.3 * sv[0]);
+  }
+  EXPECT_GT(nslide, 0);    // it did reach the Coulomb limit
+}
+
+TEST_F(FloeCoulomb, MixingOfUnlikeTypes)
+{
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 2 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 0.9 0 0\n"
+       "set group all diameter 1.0\nset group all density/disc 900\n"
+       "pair_style floe_coulomb\npair_coeff 1 1 1e5 0.3 0.3 0.0\npair_coeff 2 2 3e5 0.2 0.6 0.0\n"
+       "run 0\n");
+  // harmonic mean of E: k_n = 2 E1 E2 / (E1 + E2) (w = 1): F = k_n * overlap 0.1
+  EXPECT_NEAR(eval("fx[1]"), -1.5e5 * 0.1, 1e-6);
+  EXPECT_NEAR(eval("pe"), 0.5 * 1.5e5 * 0.01, 1e-6);
+}
+
+TEST_F(FloeCoulomb, WidthScalesTheStiffness)
+{
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.9 0 0\n"
+       "set group all diameter 1.0\nset group all density/disc 900\n"
+       "pair_style floe_coulomb width 2.5\npair_coeff * * 1e5 0.3 0.3 0.0\nrun 0\n");
+  EXPECT_NEAR(eval("fx[1]"), -2.5e5 * 0.1, 1e-6);
+}
+
+// ---------------------------------------------------------------- restart
+
+TEST_F(FloeCoulomb, HistoryThroughRestart)
+{
+  const std::string setup =
+      packing2d(8, "0.95+0.1*sin(7.3*id)") +
+      "pair_style floe_coulomb heat yes\npair_coeff * * 1e5 0.3 0.5 0.1\nrun 300\n";
+  deck(setup);
+  // run 0 first: LAMMPS 29Sep2021's FixNeighHistory reads uninitialized partner counts when
+  // write_restart follows a run directly (gran/hooke/history too; seen with valgrind)
+  deck("run 0\nwrite_restart test_floe_coulomb.restart\nrun 200\n");
+  auto x1 = gather("x", 3), w1 = gather("omega", 3);
+  const auto q1 = gather("d_floe_heat_fric", 1);
+  ASSERT_GT(q1[4], 0.0);
+
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_floe_coulomb.restart\n"
+       "neighbor 0.3 bin\n"    // not kept in restart files
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\nrun 200\n");
+  auto x2 = gather("x", 3), w2 = gather("omega", 3);
+  for (size_t i = 0; i < x1.size(); i++) {
+    EXPECT_NEAR(x1[i], x2[i], 1e-12) << i;
+    EXPECT_NEAR(w1[i], w2[i], 1e-12) << i;
+  }
+  auto q2 = gather("d_floe_heat_fric", 1);
+  for (size_t i = 0; i < q1.size(); i++) EXPECT_NEAR(q2[i], q1[i], 1e-9 * (1 + q1[i])) << i;
+  remove("test_floe_coulomb.restart");
+}
+
+// ---------------------------------------------------------------- bonded pairs
+
+TEST_F(FloeCoulomb, BondedPairFeelsOnlyTheBond)
+{
+  // special_bonds lj 0: a bonded pair is not in the pair's neighbor list; once the bond is
+  // deleted the two touch as a fresh contact (zero tangential history)
+  deck("units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+       "comm_modify vel yes\nregion box block -10 10 -10 10 -0.5 0.5\n"
+       "create_box 1 box bond/types 1 extra/bond/per/atom 1\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.9 0 0\n"
+       "set group all diameter 1.0\nset group all density/disc 900\n"
+       "create_bonds single/bond 1 1 2\n"
+       "bond_style harmonic\nbond_coeff 1 1000.0 1.0\nspecial_bonds lj 0 1 1\n"
+       "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.3 0.0\n"
+       "set atom 2 vy 0.2\nfix nve all nve/sphere disc\ntimestep 1e-4\nrun 0\n");
+  // bond only: F = -2 k (r - r0) along x (LAMMPS's harmonic has no 1/2)
+  EXPECT_NEAR(eval("fx[1]"), -2 * 1000.0 * 0.1, 1e-9);
+  EXPECT_EQ(eval("fy[1]"), 0.0);
+  deck("delete_bonds all bond 1 remove special\nrun 0\n");
+  EXPECT_NEAR(eval("fx[1]"), -1e5 * 0.1, 1e-6);
+  EXPECT_NEAR(eval("fy[1]"), 0.0, 1e-12);    // fresh contact: no tangential spring yet
+}
+
+// ---------------------------------------------------------------- errors
+
+TEST_F(FloeCoulomb, Errors)
+{
+  deck(packing2d(2, "1.0+0*id"));
+  EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style floe_coulomb colour 1"));
+  EXPECT_LMP_ERROR("width -1: must be > 0", deck("pair_style floe_coulomb width -1"));
+  EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
+  deck("pair_style floe_coulomb");
+  EXPECT_LMP_ERROR("pair_coeff I J E nu mu zeta_n", deck("pair_coeff * * 1e5 0.3"));
+  EXPECT_LMP_ERROR("Young's modulus E = -5 must be > 0", deck("pair_coeff * * -5 0.3 0.5 0"));
+  EXPECT_LMP_ERROR("Poisson's ratio nu = 0.7", deck("pair_coeff * * 1e5 0.7 0.5 0"));
+  EXPECT_LMP_ERROR("friction coefficient mu = -1", deck("pair_coeff * * 1e5 0.3 -1 0"));
+  EXPECT_LMP_ERROR("damping ratios", deck("pair_coeff * * 1e5 0.3 0.5 -0.1"));
+  EXPECT_LMP_ERROR("All pair coeffs are not set", deck("pair_coeff 1 1 1e5 0.3 0.5 0\nrun 0"));
+  EXPECT_LMP_ERROR("comm_modify vel yes",
+                   deck("comm_modify vel no\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
+}
+
+TEST_F(FloeCoulomb, ErrorOnPointParticles)
+{
+  deck("units si\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+       "mass 1 1.0\npair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0\n");
+  EXPECT_LMP_ERROR("requires an atom style with radius", deck("run 0"));
+}
+
+// ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST(FloeCoulombMPI, TwoRanksMatchOneRank)
+{
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const std::string d = packing2d(12, "0.95+0.1*sin(7.3*id)") +
+                        "pair_style floe_coulomb heat yes\npair_coeff 1 1 1e5 0.3 0.5 0.1\n"
+                        "pair_coeff 2 2 2e5 0.25 0.3 0.2\ncompute pe all pair floe_coulomb\n"
+                        "thermo_style custom step c_pe[1] c_pe[2]\nrun 400\n";
+
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_deck(lmp, d);
+  auto x = gather(lmp, "x", 3), w = gather(lmp, "omega", 3);
+  auto q = gather(lmp, "d_floe_heat_fric", 1);
+  const double fric = eval(lmp, "c_pe[1]"), damp = eval(lmp, "c_pe[2]");
+  delete lmp;
+
+  if (me == 0) {
+    auto ref = make_lammps(MPI_COMM_SELF);
+    run_deck(ref, d);
+    auto x1 = gather(ref, "x", 3), w1 = gather(ref, "omega", 3);
+    auto q1 = gather(ref, "d_floe_heat_fric", 1);
+    for (size_t i = 0; i < x.size(); i++) {
+      EXPECT_NEAR(x[i], x1[i], 1e-10) << "x " << i;
+      EXPECT_NEAR(w[i], w1[i], 1e-8) << "omega " << i;
+    }
+    for (size_t i = 0; i < q.size(); i++)
+      EXPECT_NEAR(q[i], q1[i], 1e-8 * (1 + std::fabs(q1[i]))) << i;
+    EXPECT_NEAR(fric, eval(ref, "c_pe[1]"), 1e-9 * fric);
+    EXPECT_NEAR(damp, eval(ref, "c_pe[2]"), 1e-9 * damp);
+    delete ref;
+  }
+}
+
+}    // namespace
