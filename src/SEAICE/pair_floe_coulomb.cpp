@@ -40,7 +40,8 @@ static const char HEAT_ID[] = "SEAICE_FLOE_HEAT";
 
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
-      zeta_n(nullptr), zeta_t(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
+      zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr), dampn(nullptr),
+    dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
       fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr)
 {
   Seaice::cite(lmp);
@@ -83,6 +84,11 @@ PairFloeCoulomb::~PairFloeCoulomb()
     memory->destroy(friction);
     memory->destroy(zeta_n);
     memory->destroy(zeta_t);
+    memory->destroy(kfac);
+    memory->destroy(ktfac);
+    memory->destroy(dampn);
+    memory->destroy(dampt);
+    memory->destroy(damped);
     delete[] maxrad;
   }
   memory->destroy(qlocal);
@@ -103,6 +109,11 @@ void PairFloeCoulomb::allocate()
   memory->create(friction, n, n, "pair:friction");
   memory->create(zeta_n, n, n, "pair:zeta_n");
   memory->create(zeta_t, n, n, "pair:zeta_t");
+  memory->create(kfac, n, n, "pair:kfac");
+  memory->create(ktfac, n, n, "pair:ktfac");
+  memory->create(dampn, n, n, "pair:dampn");
+  memory->create(dampt, n, n, "pair:dampt");
+  memory->create(damped, n, n, "pair:damped");
   maxrad = new double[n];
   for (int i = 0; i < n; i++) maxrad[i] = 0.0;
 }
@@ -265,25 +276,34 @@ double PairFloeCoulomb::init_one(int i, int j)
 {
   if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
   for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
+  const double nu = poisson[i][j];
+  kfac[i][j] = kfac[j][i] = (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
+  ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
+  dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
+  dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+  damped[i][j] = damped[j][i] = (zeta_n[i][j] > 0.0 || zeta_t[i][j] > 0.0);
   return maxrad[i] + maxrad[j];
 }
 
 /* ----------------------------------------------------------------------
    the contact law of one pair: k_n = E w (2d) or pi E R_ij / 2 (3d),
-   k_t = k_n 2(1-nu)/(2-nu), dashpots 2 zeta sqrt(m_eff k)
+   k_t = k_n 2(1-nu)/(2-nu), dashpots 2 zeta sqrt(m_eff k); the parts that depend only on the
+   types are in kfac, ktfac, dampn, dampt (init_one)
 ------------------------------------------------------------------------- */
 
+template <int DIM>
 inline void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
                                  Seaice::ContactLaw &c) const
 {
-  const double e = youngs[itype][jtype], nu = poisson[itype][jtype];
-  c.kn =
-      (domain->dimension == 2) ? e * width : 0.5 * MY_PI * e * (2.0 * radi * radj / (radi + radj));
-  c.kt = c.kn * 2.0 * (1.0 - nu) / (2.0 - nu);
-  const double zn = zeta_n[itype][jtype], zt = zeta_t[itype][jtype];
-  c.gn = (zn > 0.0) ? 2.0 * zn * sqrt(meff * c.kn) : 0.0;
-  c.gt = (zt > 0.0) ? 2.0 * zt * sqrt(meff * c.kt) : 0.0;
+  c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
+  c.kt = c.kn * ktfac[itype][jtype];
   c.mu = friction[itype][jtype];
+  if (damped[itype][jtype]) {
+    const double s = sqrt(meff * c.kn);
+    c.gn = dampn[itype][jtype] * s;
+    c.gt = dampt[itype][jtype] * s;
+  } else
+    c.gn = c.gt = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -291,6 +311,21 @@ inline void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj,
 void PairFloeCoulomb::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (domain->dimension == 2) {
+    if (evflag)
+      eval<2, 1>();
+    else
+      eval<2, 0>();
+  } else {
+    if (evflag)
+      eval<3, 1>();
+    else
+      eval<3, 0>();
+  }
+}
+
+template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
+{
   const bool update_history = !update->setupflag;
 
   double **x = atom->x;
@@ -305,6 +340,7 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool tally_heat = heat && update_history;
+  const bool energy = EVFLAG && eflag_either;
 
   if (tally_heat) {
     const int nall = nlocal + atom->nghost;
@@ -327,6 +363,7 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
   double **firstshear = fix_history->firstvalue;
   double efric = 0.0, edamp = 0.0;
   Seaice::ContactLaw c;
+  Seaice::ContactGeometry g = {};    // in 2d del[2] and vtr[2] stay 0
   Seaice::ContactForce out;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -341,23 +378,27 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
+      double *shear = &allshear[3 * jj];
       if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
         touch[jj] = 0;
-        allshear[3 * jj] = allshear[3 * jj + 1] = allshear[3 * jj + 2] = 0.0;
+        shear[0] = shear[1] = shear[2] = 0.0;
         continue;
       }
-      double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      double rsq = 0.0;
+      for (int k = 0; k < DIM; k++) {
+        g.del[k] = x[i][k] - x[j][k];
+        rsq += g.del[k] * g.del[k];
+      }
       const double radj = radius[j];
       const double radsum = radi + radj;
-      double *shear = &allshear[3 * jj];
 
       if (rsq >= radsum * radsum) {
+        if (!touch[jj]) continue;    // not touching before either: its spring is already 0
         // a contact that just ended: the energy left in its tangential spring is dissipated
-        if (touch[jj] && update_history) {
+        if (update_history) {
           const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
           if (s2 > 0.0) {
-            law(itype, type[j], radi, radj, 1.0, c);
+            law<DIM>(itype, type[j], radi, radj, 1.0, c);
             const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             efric += share * q;
             if (tally_heat) {
@@ -370,66 +411,65 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
         shear[0] = shear[1] = shear[2] = 0.0;
         continue;
       }
-      const double r = sqrt(rsq), rinv = 1.0 / r, rsqinv = 1.0 / rsq;
+      g.r = sqrt(rsq);
+      g.rinv = 1.0 / g.r;
+      g.rsqinv = g.rinv * g.rinv;
+      g.overlap = radsum - g.r;
+      geometry<DIM>(i, j, radi, radj, v, omega, g);
 
-      // relative velocity; its tangential part at the contact, with rotation
-      const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      const double vnnr = vr[0] * del[0] + vr[1] * del[1] + vr[2] * del[2];
-      const double vt1 = vr[0] - del[0] * vnnr * rsqinv;
-      const double vt2 = vr[1] - del[1] * vnnr * rsqinv;
-      const double vt3 = vr[2] - del[2] * vnnr * rsqinv;
-      const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * rinv;
-      const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * rinv;
-      const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * rinv;
-      const double vtr[3] = {vt1 - (del[2] * wr2 - del[1] * wr3),
-                             vt2 - (del[0] * wr3 - del[2] * wr1),
-                             vt3 - (del[1] * wr1 - del[0] * wr2)};
-
-      const double mi = rmass[i], mj = rmass[j];
-      double meff = mi * mj / (mi + mj);
-      if (mask[i] & freeze_group_bit) meff = mj;
-      if (mask[j] & freeze_group_bit) meff = mi;
+      double meff = 0.0;    // only the dampers need it
+      if (damped[itype][type[j]]) {
+        const double mi = rmass[i], mj = rmass[j];
+        meff = mi * mj / (mi + mj);
+        if (mask[i] & freeze_group_bit) meff = mj;
+        if (mask[j] & freeze_group_bit) meff = mi;
+      }
 
       touch[jj] = 1;
-      law(itype, type[j], radi, radj, meff, c);
-      Seaice::contact_force(c, del, rsq, r, radsum - r, vr, vtr, shear, update_history, dt,
-                            update_history, out);
+      law<DIM>(itype, type[j], radi, radj, meff, c);
+      Seaice::contact_force<DIM>(c, g, shear, update_history, dt, update_history, energy, out);
 
-      const double fx = del[0] * out.ccel + out.fs[0];
-      const double fy = del[1] * out.ccel + out.fs[1];
-      const double fz = del[2] * out.ccel + out.fs[2];
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
-      const double tor1 = rinv * (del[1] * out.fs[2] - del[2] * out.fs[1]);
-      const double tor2 = rinv * (del[2] * out.fs[0] - del[0] * out.fs[2]);
-      const double tor3 = rinv * (del[0] * out.fs[1] - del[1] * out.fs[0]);
-      torque[i][0] -= radi * tor1;
-      torque[i][1] -= radi * tor2;
-      torque[i][2] -= radi * tor3;
+      double fij[3] = {0.0, 0.0, 0.0};
+      for (int k = 0; k < DIM; k++) {
+        fij[k] = g.del[k] * out.ccel + out.fs[k];
+        f[i][k] += fij[k];
+      }
       const bool jown = newton_pair || j < nlocal;
-      if (jown) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
-        f[j][2] -= fz;
-        torque[j][0] -= radj * tor1;
-        torque[j][1] -= radj * tor2;
-        torque[j][2] -= radj * tor3;
+      if (jown)
+        for (int k = 0; k < DIM; k++) f[j][k] -= fij[k];
+      if (DIM == 2) {
+        const double tor3 = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
+        torque[i][2] -= radi * tor3;
+        if (jown) torque[j][2] -= radj * tor3;
+      } else {
+        const double tor1 = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
+        const double tor2 = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
+        const double tor3 = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
+        torque[i][0] -= radi * tor1;
+        torque[i][1] -= radi * tor2;
+        torque[i][2] -= radi * tor3;
+        if (jown) {
+          torque[j][0] -= radj * tor1;
+          torque[j][1] -= radj * tor2;
+          torque[j][2] -= radj * tor3;
+        }
       }
 
       // a pair with a ghost j and newton off is computed on both ranks: count half here
-      const double share = jown ? 1.0 : 0.5;
-      efric += share * out.pfric;
-      edamp += share * out.pdamp;
-      if (tally_heat) {
-        qlocal[i][0] += 0.5 * out.pfric;
-        qlocal[i][1] += 0.5 * out.pdamp;
-        qlocal[j][0] += 0.5 * out.pfric;
-        qlocal[j][1] += 0.5 * out.pdamp;
+      if (update_history) {
+        const double share = jown ? 1.0 : 0.5;
+        efric += share * out.pfric;
+        edamp += share * out.pdamp;
+        if (tally_heat) {
+          qlocal[i][0] += 0.5 * out.pfric;
+          qlocal[i][1] += 0.5 * out.pdamp;
+          qlocal[j][0] += 0.5 * out.pfric;
+          qlocal[j][1] += 0.5 * out.pdamp;
+        }
       }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fx, fy, fz, del[0], del[1],
-                     del[2]);
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2],
+                     g.del[0], g.del[1], g.del[2]);
     }
   }
 
@@ -442,6 +482,38 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
       qf[i] += qlocal[i][0];
       qd[i] += qlocal[i][1];
     }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   relative normal velocity and tangential velocity of the contact point, with rotation
+   (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j)
+------------------------------------------------------------------------- */
+
+template <int DIM>
+inline void PairFloeCoulomb::geometry(int i, int j, double radi, double radj, double **v,
+                                      double **omega, Seaice::ContactGeometry &g)
+{
+  const double *del = g.del;
+  double vr[3], vnnr = 0.0;
+  for (int k = 0; k < DIM; k++) {
+    vr[k] = v[i][k] - v[j][k];
+    vnnr += vr[k] * del[k];
+  }
+  g.vnnr = vnnr;
+  double vt[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < DIM; k++) vt[k] = vr[k] - del[k] * vnnr * g.rsqinv;
+  const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * g.rinv;
+  if (DIM == 2) {
+    g.vtr[0] = vt[0] + del[1] * wr3;
+    g.vtr[1] = vt[1] - del[0] * wr3;
+    g.vtr[2] = 0.0;
+  } else {
+    const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * g.rinv;
+    const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * g.rinv;
+    g.vtr[0] = vt[0] - (del[2] * wr2 - del[1] * wr3);
+    g.vtr[1] = vt[1] - (del[0] * wr3 - del[2] * wr1);
+    g.vtr[2] = vt[2] - (del[1] * wr1 - del[0] * wr2);
   }
 }
 
@@ -496,17 +568,13 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
       if (atom->special[i][k] == atom->tag[j]) return 0.0;    // bonded
   }
 
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  const double r = sqrt(rsq), rinv = 1.0 / r, rsqinv = 1.0 / rsq;
-  const double vr[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-  const double vnnr = vr[0] * del[0] + vr[1] * del[1] + vr[2] * del[2];
-  const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * rinv;
-  const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * rinv;
-  const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * rinv;
-  const double vtr[3] = {vr[0] - del[0] * vnnr * rsqinv - (del[2] * wr2 - del[1] * wr3),
-                         vr[1] - del[1] * vnnr * rsqinv - (del[0] * wr3 - del[2] * wr1),
-                         vr[2] - del[2] * vnnr * rsqinv - (del[1] * wr1 - del[0] * wr2)};
+  Seaice::ContactGeometry g;
+  double **x = atom->x;
+  for (int k = 0; k < 3; k++) g.del[k] = x[i][k] - x[j][k];
+  g.r = sqrt(rsq);
+  g.rinv = 1.0 / g.r;
+  g.rsqinv = 1.0 / rsq;
+  g.overlap = radsum - g.r;
   const double mi = atom->rmass[i], mj = atom->rmass[j];
   double meff = mi * mj / (mi + mj);
   if (atom->mask[i] & freeze_group_bit) meff = mj;
@@ -530,15 +598,22 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
 
   Seaice::ContactLaw c;
   Seaice::ContactForce out;
-  law(itype, jtype, radi, radj, meff, c);
-  Seaice::contact_force(c, del, rsq, r, radsum - r, vr, vtr, shear, false, dt, false, out);
+  if (domain->dimension == 2) {
+    geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
+    law<2>(itype, jtype, radi, radj, meff, c);
+    Seaice::contact_force<2>(c, g, shear, false, dt, false, true, out);
+  } else {
+    geometry<3>(i, j, radi, radj, atom->v, atom->omega, g);
+    law<3>(itype, jtype, radi, radj, meff, c);
+    Seaice::contact_force<3>(c, g, shear, false, dt, false, true, out);
+  }
   fforce = out.ccel;
-  svector[0] = out.ccel * r;
+  svector[0] = out.ccel * g.r;
   svector[1] = sqrt(out.fs[0] * out.fs[0] + out.fs[1] * out.fs[1] + out.fs[2] * out.fs[2]);
   svector[2] = out.fs[0];
   svector[3] = out.fs[1];
   svector[4] = out.fs[2];
-  svector[5] = radsum - r;
+  svector[5] = g.overlap;
   svector[6] = out.sliding ? 1.0 : 0.0;
   return out.energy;
 }

@@ -43,6 +43,8 @@ class PairFloeCoulomb : public Pair {
   double width;    // out-of-plane length of a 2d disk (m)
   int heat;        // tally per-atom dissipated energy
   double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
+  double **kfac, **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
+  int **damped;                                // zeta_n or zeta_t > 0
   double *maxrad;    // largest radius per type (cutoff)
   double dt;
   int freeze_group_bit;
@@ -57,7 +59,10 @@ class PairFloeCoulomb : public Pair {
   void heat_storage();
   void mark_bonded();
   void mix(int, int);
-  void law(int, int, double, double, double, Seaice::ContactLaw &) const;
+  template <int DIM, int EVFLAG> void eval();
+  template <int DIM> void law(int, int, double, double, double, Seaice::ContactLaw &) const;
+  template <int DIM>
+  void geometry(int, int, double, double, double **, double **, Seaice::ContactGeometry &);
 };
 
 }    // namespace LAMMPS_NS

@@ -32,81 +32,87 @@ namespace Seaice {
     double energy;    // elastic energy of both springs after the step (J)
   };
 
-  // del = x_i - x_j, rsq = |del|^2, r = sqrt(rsq), overlap = r_i + r_j - r > 0, vr = v_i - v_j,
-  // vtr = tangential relative velocity at the contact (with rotation), shear = history (m),
-  // update: advance the history (false at setup and for single()), tally: the works above
-  inline void contact_force(const ContactLaw &c, const double *del, double rsq, double r,
-                            double overlap, const double *vr, const double *vtr, double *shear,
-                            bool update, double dt, bool tally, ContactForce &out)
+  // Pair geometry and motion, as the pair styles compute them anyway: del = x_i - x_j,
+  // r = |del|, overlap = r_i + r_j - r > 0, vnnr = (v_i - v_j).del, vtr = tangential relative
+  // velocity of the contact point (with rotation).
+  struct ContactGeometry {
+    double del[3];
+    double r, rinv, rsqinv, overlap, vnnr;
+    double vtr[3];
+  };
+
+  // One contact, DIM = 2 or 3 (in 2d the z components are zero and skipped).  shear = the
+  // stored spring (m); update: advance it (false in a run's setup and in single());
+  // tally: the dissipated works; energy: the elastic energy.
+  template <int DIM>
+  inline void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
+                            bool update, double dt, bool tally, bool energy, ContactForce &out)
   {
-    const double rinv = 1.0 / r, rsqinv = 1.0 / rsq;
-    const double vnnr = vr[0] * del[0] + vr[1] * del[1] + vr[2] * del[2];
+    const double *del = g.del, *vtr = g.vtr;
+    out.energy = out.pdamp = out.pfric = 0.0;
 
     // normal: spring and dashpot, never attractive
-    double ccel = c.kn * overlap * rinv - c.gn * vnnr * rsqinv;
+    double ccel = c.kn * g.overlap * g.rinv - c.gn * g.vnnr * g.rsqinv;
     if (ccel < 0.0) ccel = 0.0;
 
     // tangential spring: advance, then project onto the current tangent plane
-    if (update) {
-      shear[0] += vtr[0] * dt;
-      shear[1] += vtr[1] * dt;
-      shear[2] += vtr[2] * dt;
+    if (update)
+      for (int k = 0; k < DIM; k++) shear[k] += vtr[k] * dt;
+    double shr2 = 0.0, rsht = 0.0;
+    for (int k = 0; k < DIM; k++) {
+      shr2 += shear[k] * shear[k];
+      rsht += shear[k] * del[k];
     }
-    const double shrmag =
-        std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
-    const double rsht = (shear[0] * del[0] + shear[1] * del[1] + shear[2] * del[2]) * rsqinv;
-    if (update) {
-      shear[0] -= rsht * del[0];
-      shear[1] -= rsht * del[1];
-      shear[2] -= rsht * del[2];
-    }
+    rsht *= g.rsqinv;
+    if (update)
+      for (int k = 0; k < DIM; k++) shear[k] -= rsht * del[k];
 
-    double fs1 = -(c.kt * shear[0] + c.gt * vtr[0]);
-    double fs2 = -(c.kt * shear[1] + c.gt * vtr[1]);
-    double fs3 = -(c.kt * shear[2] + c.gt * vtr[2]);
+    double fs[3] = {0.0, 0.0, 0.0}, fs2 = 0.0;
+    for (int k = 0; k < DIM; k++) {
+      fs[k] = -(c.kt * shear[k] + c.gt * vtr[k]);
+      fs2 += fs[k] * fs[k];
+    }
 
     // Coulomb: rescale spring and force to the limit mu F_n
-    const double trial[3] = {shear[0], shear[1], shear[2]};
-    const double fs = std::sqrt(fs1 * fs1 + fs2 * fs2 + fs3 * fs3);
-    const double fn = c.mu * std::fabs(ccel * r);
-    out.sliding = (fs > fn);
+    const double fn = c.mu * std::fabs(ccel * g.r);
+    double trial[3] = {shear[0], shear[1], shear[2]};
+    out.sliding = (fs2 > fn * fn);
     if (out.sliding) {
-      if (shrmag != 0.0) {
-        const double scale = fn / fs, g = c.gt / c.kt;
-        shear[0] = scale * (shear[0] + g * vtr[0]) - g * vtr[0];
-        shear[1] = scale * (shear[1] + g * vtr[1]) - g * vtr[1];
-        shear[2] = scale * (shear[2] + g * vtr[2]) - g * vtr[2];
-        fs1 *= scale;
-        fs2 *= scale;
-        fs3 *= scale;
+      if (shr2 != 0.0) {
+        const double scale = fn / std::sqrt(fs2), gk = c.gt / c.kt;
+        for (int k = 0; k < DIM; k++) {
+          shear[k] = scale * (shear[k] + gk * vtr[k]) - gk * vtr[k];
+          fs[k] *= scale;
+        }
       } else
-        fs1 = fs2 = fs3 = 0.0;
+        fs[0] = fs[1] = fs[2] = 0.0;
     }
     out.ccel = ccel;
-    out.fs[0] = fs1;
-    out.fs[1] = fs2;
-    out.fs[2] = fs3;
+    for (int k = 0; k < 3; k++) out.fs[k] = fs[k];
 
-    const double new2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-    out.energy = 0.5 * (c.kn * overlap * overlap + c.kt * new2);
-    out.pdamp = out.pfric = 0.0;
-    if (tally) {
-      // dissipation: the dashpots' work and, when sliding, the work done on the spring by
-      // this step's slip b = vtr dt at the new (capped) spring force, less the energy the
-      // spring kept: k_t s.b - (k_t/2)(|s|^2 - |s_old|^2), s_old = trial - b.  Steady
-      // sliding gives mu F_n |b|; a spring released as F_n vanishes gives its energy.
-      out.pdamp = -(ccel * r - c.kn * overlap) * vnnr * rinv * dt;
-      const double dash = c.gt * (vtr[0] * vtr[0] + vtr[1] * vtr[1] + vtr[2] * vtr[2]) * dt;
-      if (out.sliding) {
-        double sb = 0.0, old2 = 0.0;
-        for (int k = 0; k < 3; k++) {
+    if (energy || tally) {
+      double new2 = 0.0;
+      for (int k = 0; k < DIM; k++) new2 += shear[k] * shear[k];
+      out.energy = 0.5 * (c.kn * g.overlap * g.overlap + c.kt * new2);
+      if (tally) {
+        // dissipation: the dashpots' work and, when sliding, the work done on the spring by
+        // this step's slip b = vtr dt at the new (capped) spring force, less the energy the
+        // spring kept: k_t s.b - (k_t/2)(|s|^2 - |s_old|^2), s_old = trial - b.  Steady
+        // sliding gives mu F_n |b|; a spring released as F_n vanishes gives its energy.
+        out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
+        double v2 = 0.0, sb = 0.0, old2 = 0.0;
+        for (int k = 0; k < DIM; k++) {
           const double bk = vtr[k] * dt;
+          v2 += vtr[k] * vtr[k];
           sb += shear[k] * bk;
           old2 += (trial[k] - bk) * (trial[k] - bk);
         }
-        out.pfric = dash + c.kt * sb - 0.5 * c.kt * (new2 - old2);
-      } else
-        out.pdamp += dash;
+        const double dash = c.gt * v2 * dt;
+        if (out.sliding)
+          out.pfric = dash + c.kt * sb - 0.5 * c.kt * (new2 - old2);
+        else
+          out.pdamp += dash;
+      }
     }
   }
 
