@@ -292,7 +292,7 @@ double PairFloeCoulomb::init_one(int i, int j)
 ------------------------------------------------------------------------- */
 
 template <int DIM>
-inline void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
+SEAICE_INLINE void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
                                  Seaice::ContactLaw &c) const
 {
   c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
@@ -415,7 +415,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
       g.rinv = 1.0 / g.r;
       g.rsqinv = g.rinv * g.rinv;
       g.overlap = radsum - g.r;
-      geometry<DIM>(i, j, radi, radj, v, omega, g);
+      Seaice::contact_geometry<DIM>(i, j, radi, radj, v, omega, g);
 
       double meff = 0.0;    // only the dampers need it
       if (damped[itype][type[j]]) {
@@ -482,38 +482,6 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
       qf[i] += qlocal[i][0];
       qd[i] += qlocal[i][1];
     }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   relative normal velocity and tangential velocity of the contact point, with rotation
-   (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j)
-------------------------------------------------------------------------- */
-
-template <int DIM>
-inline void PairFloeCoulomb::geometry(int i, int j, double radi, double radj, double **v,
-                                      double **omega, Seaice::ContactGeometry &g)
-{
-  const double *del = g.del;
-  double vr[3], vnnr = 0.0;
-  for (int k = 0; k < DIM; k++) {
-    vr[k] = v[i][k] - v[j][k];
-    vnnr += vr[k] * del[k];
-  }
-  g.vnnr = vnnr;
-  double vt[3] = {0.0, 0.0, 0.0};
-  for (int k = 0; k < DIM; k++) vt[k] = vr[k] - del[k] * vnnr * g.rsqinv;
-  const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * g.rinv;
-  if (DIM == 2) {
-    g.vtr[0] = vt[0] + del[1] * wr3;
-    g.vtr[1] = vt[1] - del[0] * wr3;
-    g.vtr[2] = 0.0;
-  } else {
-    const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * g.rinv;
-    const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * g.rinv;
-    g.vtr[0] = vt[0] - (del[2] * wr2 - del[1] * wr3);
-    g.vtr[1] = vt[1] - (del[0] * wr3 - del[2] * wr1);
-    g.vtr[2] = vt[2] - (del[1] * wr1 - del[0] * wr2);
   }
 }
 
@@ -599,11 +567,11 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   Seaice::ContactLaw c;
   Seaice::ContactForce out;
   if (domain->dimension == 2) {
-    geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
+    Seaice::contact_geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
     law<2>(itype, jtype, radi, radj, meff, c);
     Seaice::contact_force<2>(c, g, shear, false, dt, false, true, out);
   } else {
-    geometry<3>(i, j, radi, radj, atom->v, atom->omega, g);
+    Seaice::contact_geometry<3>(i, j, radi, radj, atom->v, atom->omega, g);
     law<3>(itype, jtype, radi, radj, meff, c);
     Seaice::contact_force<3>(c, g, shear, false, dt, false, true, out);
   }

@@ -61,8 +61,7 @@ class PairFloeCoulomb : public Pair {
   void mix(int, int);
   template <int DIM, int EVFLAG> void eval();
   template <int DIM> void law(int, int, double, double, double, Seaice::ContactLaw &) const;
-  template <int DIM>
-  void geometry(int, int, double, double, double **, double **, Seaice::ContactGeometry &);
+
 };
 
 }    // namespace LAMMPS_NS

@@ -14,6 +14,14 @@
 
 #include <cmath>
 
+// the kernels sit in the innermost loops: have them inlined so that their inputs and outputs
+// stay in registers
+#if defined(__GNUC__)
+#define SEAICE_INLINE inline __attribute__((always_inline))
+#else
+#define SEAICE_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 namespace Seaice {
 
@@ -41,11 +49,40 @@ namespace Seaice {
     double vtr[3];
   };
 
+  // relative normal velocity (vnnr) and tangential velocity of the contact point with rotation
+  // (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j); needs del, rinv, rsqinv
+  template <int DIM>
+  SEAICE_INLINE void contact_geometry(int i, int j, double radi, double radj, double **v,
+                                      double **omega, ContactGeometry &g)
+  {
+    const double *del = g.del;
+    double vr[3], vnnr = 0.0;
+    for (int k = 0; k < DIM; k++) {
+      vr[k] = v[i][k] - v[j][k];
+      vnnr += vr[k] * del[k];
+    }
+    g.vnnr = vnnr;
+    double vt[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < DIM; k++) vt[k] = vr[k] - del[k] * vnnr * g.rsqinv;
+    const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * g.rinv;
+    if (DIM == 2) {
+      g.vtr[0] = vt[0] + del[1] * wr3;
+      g.vtr[1] = vt[1] - del[0] * wr3;
+      g.vtr[2] = 0.0;
+    } else {
+      const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * g.rinv;
+      const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * g.rinv;
+      g.vtr[0] = vt[0] - (del[2] * wr2 - del[1] * wr3);
+      g.vtr[1] = vt[1] - (del[0] * wr3 - del[2] * wr1);
+      g.vtr[2] = vt[2] - (del[1] * wr1 - del[0] * wr2);
+    }
+  }
+
   // One contact, DIM = 2 or 3 (in 2d the z components are zero and skipped).  shear = the
   // stored spring (m); update: advance it (false in a run's setup and in single());
   // tally: the dissipated works; energy: the elastic energy.
   template <int DIM>
-  inline void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
+  SEAICE_INLINE void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
                             bool update, double dt, bool tally, bool energy, ContactForce &out)
   {
     const double *del = g.del, *vtr = g.vtr;
