@@ -34,6 +34,7 @@ endfunction()
 
 seaice_test(test_fix_buoyancy_drag)
 seaice_test(test_pair_floe_coulomb)
+seaice_test(test_pair_ridge)
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)

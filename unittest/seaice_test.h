@@ -36,7 +36,9 @@
 
 namespace SeaiceTest {
 
-// SEAICE_TEST_SCREEN=1 in the environment shows LAMMPS's screen output (to debug a test)
+// SEAICE_TEST_SCREEN=1 in the environment shows LAMMPS's screen output (to debug a test).
+// With the plugin, only one instance at a time has the styles (LAMMPS keeps one global list
+// of loaded plugins and ignores a second load): tests run SEAICE instances one after another.
 inline LAMMPS_NS::LAMMPS *make_lammps(MPI_Comm comm)
 {
   const bool screen = getenv("SEAICE_TEST_SCREEN") != nullptr;

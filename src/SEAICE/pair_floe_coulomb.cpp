@@ -41,7 +41,7 @@ static const char HEAT_ID[] = "SEAICE_FLOE_HEAT";
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
       zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr), dampn(nullptr),
-    dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
+      dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
       fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr)
 {
   Seaice::cite(lmp);
@@ -277,7 +277,8 @@ double PairFloeCoulomb::init_one(int i, int j)
   if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
   for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
   const double nu = poisson[i][j];
-  kfac[i][j] = kfac[j][i] = (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
+  kfac[i][j] = kfac[j][i] =
+      (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
   ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
   dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
   dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
@@ -293,7 +294,7 @@ double PairFloeCoulomb::init_one(int i, int j)
 
 template <int DIM>
 SEAICE_INLINE void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
-                                 Seaice::ContactLaw &c) const
+                                        Seaice::ContactLaw &c) const
 {
   c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
   c.kt = c.kn * ktfac[itype][jtype];
@@ -468,8 +469,8 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
         }
       }
       if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2],
-                     g.del[0], g.del[1], g.del[2]);
+        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2], g.del[0],
+                     g.del[1], g.del[2]);
     }
   }
 

@@ -45,7 +45,7 @@ class PairFloeCoulomb : public Pair {
   double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
   double **kfac, **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
   int **damped;                                // zeta_n or zeta_t > 0
-  double *maxrad;    // largest radius per type (cutoff)
+  double *maxrad;                              // largest radius per type (cutoff)
   double dt;
   int freeze_group_bit;
   class FixNeighHistory *fix_history;
@@ -61,7 +61,6 @@ class PairFloeCoulomb : public Pair {
   void mix(int, int);
   template <int DIM, int EVFLAG> void eval();
   template <int DIM> void law(int, int, double, double, double, Seaice::ContactLaw &) const;
-
 };
 
 }    // namespace LAMMPS_NS

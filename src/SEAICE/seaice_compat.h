@@ -58,6 +58,16 @@ namespace SeaiceCompat {
 #endif
   }
 
+  // forward communication of a pair style's per-atom values to ghosts (pack/unpack_forward_comm)
+  inline void forward_comm(Comm *comm, Pair *pair)
+  {
+#if SEAICE_LAMMPS_MODERN
+    comm->forward_comm(pair);
+#else
+    comm->forward_comm_pair(pair);
+#endif
+  }
+
 }    // namespace SeaiceCompat
 }    // namespace LAMMPS_NS
 

@@ -83,7 +83,8 @@ namespace Seaice {
   // tally: the dissipated works; energy: the elastic energy.
   template <int DIM>
   SEAICE_INLINE void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
-                            bool update, double dt, bool tally, bool energy, ContactForce &out)
+                                   bool update, double dt, bool tally, bool energy,
+                                   ContactForce &out)
   {
     const double *del = g.del, *vtr = g.vtr;
     out.energy = out.pdamp = out.pfric = 0.0;

@@ -16,12 +16,15 @@
 
 #include "fix_buoyancy_drag.h"
 #include "pair_floe_coulomb.h"
+#include "pair_ridge.h"
 
 #define SEAICE_STYLES(X)                                                                           \
   X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                         \
     "buoyancy of the submerged volume and water/air drag on ice floes")                            \
   X(pair, "floe_coulomb", PairFloeCoulomb,                                                         \
-    "elastic contacts with Coulomb friction between unbonded ice particles")
+    "elastic contacts with Coulomb friction between unbonded ice particles")                       \
+  X(pair, "ridge", PairRidge,                                                                      \
+    "fracture-toughness ridging of plan-view floes: elastic, then Coulomb sliding")
 
 namespace LAMMPS_NS {
 class LAMMPS;

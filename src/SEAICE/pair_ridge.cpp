@@ -1,0 +1,728 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   pair_style ridge: the fracture-toughness ridging parameterization of
+   Damsgaard, Sergienko & Adcroft for plan-view models with one disk per
+   floe.  Elastic-frictional contacts until the contact force reaches
+   K_Ic h_min^(3/2); then, irreversibly while the contact lasts, Coulomb
+   sliding on the horizontal overlap area of the two disks under the normal
+   stress (rho_w - rho_i) g (h_i + h_j).
+------------------------------------------------------------------------- */
+
+#include "pair_ridge.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"
+#include "force.h"
+#include "math_const.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "seaice_cite.h"
+#include "seaice_compat.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+
+static const char HISTORY_ID[] = "NEIGH_HISTORY_RIDGE";
+static const char HEAT_ID[] = "SEAICE_RIDGE_HEAT";
+enum { COMM_THICKNESS, COMM_HEAT };
+
+// history per contact: spring or slip (x, y, z) and the failed flag (+-1: the default
+// transfer of FixNeighHistory negates all values for the partner's copy)
+static constexpr int NHISTORY = 4;
+
+struct PairRidge::Pairwise {
+  double f[3];       // force on i (N)
+  double tor;        // torque on i is -r_i tor, on j -r_j tor (z component)
+  double energy;     // elastic energy (J)
+  double qintact;    // dissipated before failure: friction and damping (J)
+  double qfailed;    // dissipated by post-failure sliding and released at failure (J)
+  double area;       // horizontal overlap area A_h (m^2), after failure
+  bool failed, just_failed, sliding;
+};
+
+/* ---------------------------------------------------------------------- */
+
+PairRidge::PairRidge(LAMMPS *lmp)
+    : Pair(lmp), thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81),
+      persist(0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr), toughness(nullptr),
+      zeta_n(nullptr), zeta_t(nullptr), ktfac(nullptr), dampn(nullptr), dampt(nullptr),
+      maxrad(nullptr), dt(0.0), fix_history(nullptr), iheat_intact(-1), iheat_failed(-1), nmax(0),
+      hall(nullptr), qlocal(nullptr), comm_mode(COMM_THICKNESS)
+{
+  Seaice::cite(lmp);
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;
+  restartinfo = 1;
+  writedata = 1;
+  beyond_contact = 0;
+  nondefault_history_transfer = 0;
+  comm_forward = 1;
+  comm_reverse = 2;
+  single_extra = 8;
+  svector = new double[single_extra];
+  nextra = 5;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
+  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+}
+
+PairRidge::~PairRidge()
+{
+  if (copymode) return;
+  delete[] svector;
+  delete[] pvector;
+  if (modify->nfix) {
+    if (fix_history)
+      modify->delete_fix(HISTORY_ID);
+    else
+      modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
+  }
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t, ktfac, dampn, dampt})
+      memory->destroy(a);
+    delete[] maxrad;
+  }
+  memory->destroy(hall);
+  memory->destroy(qlocal);
+}
+
+void PairRidge::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  for (double ***a :
+       {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t, &ktfac, &dampn, &dampt})
+    memory->create(*a, n, n, "pair:ridge");
+  maxrad = new double[n];
+  for (int i = 0; i < n; i++) maxrad[i] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style ridge [thickness name] [rho_water v] [g v] [persist yes|no] [heat yes|no]
+------------------------------------------------------------------------- */
+
+void PairRidge::settings(int narg, char **arg)
+{
+  auto yesno = [&](int iarg) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, std::string("Illegal pair_style ridge: ") + arg[iarg] + " needs yes or no");
+    if (strcmp(arg[iarg + 1], "yes") == 0) return 1;
+    if (strcmp(arg[iarg + 1], "no") == 0) return 0;
+    error->all(FLERR, std::string("Illegal pair_style ridge ") + arg[iarg] + " value '" +
+                          arg[iarg + 1] + "': must be yes or no");
+    return 0;
+  };
+  auto value = [&](int iarg) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, std::string("Illegal pair_style ridge: ") + arg[iarg] + " needs a value");
+    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (v <= 0.0)
+      error->all(FLERR, std::string("Illegal pair_style ridge ") + arg[iarg] + " " + arg[iarg + 1] +
+                            ": must be > 0");
+    return v;
+  };
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "thickness") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "Illegal pair_style ridge: thickness needs a name");
+      thickness_name = arg[iarg + 1];
+      if (utils::strmatch(thickness_name, "^d_")) thickness_name = thickness_name.substr(2);
+    } else if (strcmp(arg[iarg], "rho_water") == 0) {
+      rho_w = value(iarg);
+    } else if (strcmp(arg[iarg], "g") == 0) {
+      gravity = value(iarg);
+    } else if (strcmp(arg[iarg], "persist") == 0) {
+      persist = yesno(iarg);
+    } else if (strcmp(arg[iarg], "heat") == 0) {
+      heat = yesno(iarg);
+    } else
+      error->all(FLERR, "Illegal pair_style ridge keyword '" + std::string(arg[iarg]) + "'");
+    iarg += 2;
+  }
+  // a failed pair that persists apart keeps its history only if the neighbor build keeps
+  // history for pairs beyond contact
+  beyond_contact = persist;
+  if (heat && domain->box_exist) heat_storage();
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J E nu mu K_Ic [zeta_n [zeta_t]]
+------------------------------------------------------------------------- */
+
+void PairRidge::coeff(int narg, char **arg)
+{
+  if (narg < 6 || narg > 8)
+    error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J E nu mu K_Ic "
+                      "[zeta_n [zeta_t]] for pair_style ridge");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  const double e = utils::numeric(FLERR, arg[2], false, lmp);
+  const double nu = utils::numeric(FLERR, arg[3], false, lmp);
+  const double mu = utils::numeric(FLERR, arg[4], false, lmp);
+  const double kic = utils::numeric(FLERR, arg[5], false, lmp);
+  const double zn = (narg > 6) ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
+  const double zt = (narg > 7) ? utils::numeric(FLERR, arg[7], false, lmp) : zn;
+  if (e <= 0.0)
+    error->all(FLERR,
+               "Pair ridge: Young's modulus E = " + std::string(arg[2]) + " must be > 0 (Pa)");
+  if (nu <= -1.0 || nu >= 0.5)
+    error->all(FLERR, "Pair ridge: Poisson's ratio nu = " + std::string(arg[3]) +
+                          " must lie in (-1, 0.5)");
+  if (mu < 0.0)
+    error->all(FLERR,
+               "Pair ridge: friction coefficient mu = " + std::string(arg[4]) + " must be >= 0");
+  if (kic < 0.0)
+    error->all(FLERR, "Pair ridge: fracture toughness K_Ic = " + std::string(arg[5]) +
+                          " must be >= 0 (Pa m^1/2; 0 disables failure)");
+  if (zn < 0.0 || zt < 0.0)
+    error->all(FLERR, "Pair ridge: damping ratios zeta_n, zeta_t must be >= 0");
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      youngs[i][j] = e;
+      poisson[i][j] = nu;
+      friction[i][j] = mu;
+      toughness[i][j] = kic;
+      zeta_n[i][j] = zn;
+      zeta_t[i][j] = zt;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients of pair_style ridge");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairRidge::heat_storage()
+{
+  int flag, cols;
+  iheat_intact = atom->find_custom("ridge_heat_intact", flag, cols);
+  if (iheat_intact < 0) {
+    modify->add_fix(std::string(HEAT_ID) +
+                    " all property/atom d_ridge_heat_intact d_ridge_heat_failed ghost no");
+    iheat_intact = atom->find_custom("ridge_heat_intact", flag, cols);
+  }
+  iheat_failed = atom->find_custom("ridge_heat_failed", flag, cols);
+  if (iheat_intact < 0 || iheat_failed < 0)
+    error->all(FLERR, "Pair ridge heat yes: per-atom vectors d_ridge_heat_intact and "
+                      "d_ridge_heat_failed are missing or incomplete");
+}
+
+void PairRidge::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Pair ridge is a plan-view style: it requires dimension 2");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair ridge requires an atom style with radius, rmass, omega and torque "
+                      "(e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair ridge requires ghost atoms to store velocities: use "
+                      "'comm_modify vel yes'");
+  int flag, cols;
+  ithickness = atom->find_custom(thickness_name.c_str(), flag, cols);
+  if (ithickness < 0 || flag != 1 || cols != 0)
+    error->all(FLERR, "Pair ridge requires a per-atom floe thickness: define it with 'fix ID "
+                      "all property/atom d_" +
+                          thickness_name + "' and set it");
+  int bad = 0;
+  double *h = atom->dvector[ithickness];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(h[i] > 0.0)) bad++;
+  int allbad;
+  MPI_Allreduce(&bad, &allbad, 1, MPI_INT, MPI_SUM, world);
+  if (allbad)
+    error->all(FLERR, "Pair ridge: " + std::to_string(allbad) + " floes have a thickness d_" +
+                          thickness_name + " <= 0");
+
+  SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
+  dt = update->dt;
+  if (!fix_history) {
+    fix_history = (FixNeighHistory *)modify->replace_fix(
+        std::string(HISTORY_ID) + "_DUMMY",
+        std::string(HISTORY_ID) + " all NEIGH_HISTORY " + std::to_string(NHISTORY), 1);
+    fix_history->pair = this;
+  }
+  if (heat) heat_storage();
+
+  const int ntypes = atom->ntypes;
+  double *local = new double[ntypes + 1];
+  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
+  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  delete[] local;
+}
+
+/* ----------------------------------------------------------------------
+   unlike types: E, nu harmonic means, mu and K_Ic the smaller, zeta arithmetic means
+------------------------------------------------------------------------- */
+
+double PairRidge::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    auto harmonic = [](double a, double b) { return 2.0 * a * b / (a + b); };
+    youngs[i][j] = harmonic(youngs[i][i], youngs[j][j]);
+    poisson[i][j] = harmonic(poisson[i][i], poisson[j][j]);
+    friction[i][j] = std::min(friction[i][i], friction[j][j]);
+    toughness[i][j] = std::min(toughness[i][i], toughness[j][j]);
+    zeta_n[i][j] = 0.5 * (zeta_n[i][i] + zeta_n[j][j]);
+    zeta_t[i][j] = 0.5 * (zeta_t[i][i] + zeta_t[j][j]);
+  }
+  for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t}) a[j][i] = a[i][j];
+  const double nu = poisson[i][j];
+  ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
+  dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
+  dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+  return maxrad[i] + maxrad[j];
+}
+
+/* ----------------------------------------------------------------------
+   A_h: the lens where two disks overlap; the small disk when it lies inside the large
+------------------------------------------------------------------------- */
+
+double PairRidge::overlap_area(double ri, double rj, double d)
+{
+  if (d >= ri + rj) return 0.0;
+  const double rmin = std::min(ri, rj), rmax = std::max(ri, rj);
+  if (d <= rmax - rmin) return MY_PI * rmin * rmin;
+  auto clamp = [](double c) { return std::max(-1.0, std::min(1.0, c)); };
+  const double ai = ri * ri * acos(clamp((d * d + ri * ri - rj * rj) / (2.0 * d * ri)));
+  const double aj = rj * rj * acos(clamp((d * d + rj * rj - ri * ri) / (2.0 * d * rj)));
+  const double k = (-d + ri + rj) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj);
+  return ai + aj - 0.5 * sqrt(std::max(k, 0.0));
+}
+
+/* ----------------------------------------------------------------------
+   the force of one touching pair (rsq < (r_i + r_j)^2); shear = its history (4 values),
+   advanced when update; tally: the dissipated energies
+------------------------------------------------------------------------- */
+
+void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double *shear, bool update,
+                         bool tally, Pairwise &p)
+{
+  double **x = atom->x;
+  const double radi = atom->radius[i], radj = atom->radius[j];
+  const double hi = hall[i], hj = hall[j], hmin = std::min(hi, hj);
+  const double mu = friction[itype][jtype];
+
+  Seaice::ContactGeometry g = {};
+  g.del[0] = x[i][0] - x[j][0];
+  g.del[1] = x[i][1] - x[j][1];
+  g.r = sqrt(rsq);
+  g.rinv = 1.0 / g.r;
+  g.rsqinv = g.rinv * g.rinv;
+  g.overlap = radi + radj - g.r;
+  Seaice::contact_geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
+
+  Seaice::ContactLaw c;
+  c.kn = youngs[itype][jtype] * hmin;    // E A / R with A = R h_min (Granular.jl)
+  c.kt = c.kn * ktfac[itype][jtype];
+  c.mu = mu;
+  const double mi = atom->rmass[i], mj = atom->rmass[j];
+  if (dampn[itype][jtype] > 0.0 || dampt[itype][jtype] > 0.0) {
+    const double s = sqrt(mi * mj / (mi + mj) * c.kn);
+    c.gn = dampn[itype][jtype] * s;
+    c.gt = dampt[itype][jtype] * s;
+  } else
+    c.gn = c.gt = 0.0;
+
+  p.failed = std::fabs(shear[3]) > 0.5;
+  p.just_failed = false;
+  p.qintact = p.qfailed = 0.0;
+  p.area = 0.0;
+
+  // interface normal stress of two overriding floes: (rho_w - rho_i) g (h_i + h_j), with the
+  // pair's mean ice density from the floes' masses and volumes
+  auto residual_strength = [&]() {
+    p.area = overlap_area(radi, radj, g.r);
+    const double rho_i = (mi + mj) / (MY_PI * (radi * radi * hi + radj * radj * hj));
+    return mu * std::fabs((rho_w - rho_i) * gravity * (hi + hj)) * p.area;
+  };
+
+  if (!p.failed) {
+    Seaice::ContactForce out;
+    Seaice::contact_force<2>(c, g, shear, update, dt, tally, true, out);
+    p.f[0] = g.del[0] * out.ccel + out.fs[0];
+    p.f[1] = g.del[1] * out.ccel + out.fs[1];
+    p.f[2] = 0.0;
+    p.energy = out.energy;
+    p.qintact = out.pfric + out.pdamp;
+    p.sliding = out.sliding;
+
+    // failure when the contact force reaches K_Ic h_min^(3/2)
+    const double fmax = toughness[itype][jtype] * hmin * sqrt(hmin);
+    const double fmag = sqrt(p.f[0] * p.f[0] + p.f[1] * p.f[1]);
+    if (update && fmax > 0.0 && fmag >= fmax) {
+      p.failed = p.just_failed = true;
+      shear[3] = 1.0;
+      // the force keeps its direction and drops to the Coulomb limit of the overlap area;
+      // the elastic energy of the contact is released
+      const double cap = residual_strength(), scale = cap / fmag;
+      for (int k = 0; k < 2; k++) {
+        p.f[k] *= scale;
+        shear[k] = -p.f[k] / c.kt;
+      }
+      shear[2] = 0.0;
+      const double e2 = 0.5 * c.kt * (shear[0] * shear[0] + shear[1] * shear[1]);
+      if (tally) p.qfailed = out.energy - e2;
+      p.energy = e2;
+      p.sliding = true;
+    }
+  } else {
+    // post-failure: Coulomb sliding of the overlap; the slip follows the relative velocity of
+    // the contact point, in full (Granular.jl adds its tangential part twice)
+    const double cap = residual_strength();
+    const double u[2] = {g.vtr[0] + g.del[0] * g.vnnr * g.rsqinv,
+                         g.vtr[1] + g.del[1] * g.vnnr * g.rsqinv};
+    const double old2 = shear[0] * shear[0] + shear[1] * shear[1];
+    if (update)
+      for (int k = 0; k < 2; k++) shear[k] += u[k] * dt;
+    double ft[2] = {-c.kt * shear[0], -c.kt * shear[1]};
+    const double f2 = ft[0] * ft[0] + ft[1] * ft[1];
+    p.sliding = f2 > cap * cap;
+    if (p.sliding) {
+      const double scale = cap / sqrt(f2);
+      for (int k = 0; k < 2; k++) {
+        ft[k] *= scale;
+        if (update) shear[k] *= scale;
+      }
+    }
+    p.f[0] = ft[0];
+    p.f[1] = ft[1];
+    p.f[2] = 0.0;
+    const double new2 = shear[0] * shear[0] + shear[1] * shear[1];
+    p.energy = 0.5 * c.kt * new2;
+    if (tally && p.sliding) {
+      const double sb = (shear[0] * u[0] + shear[1] * u[1]) * dt;
+      p.qfailed = c.kt * sb - 0.5 * c.kt * (new2 - old2);
+    }
+  }
+  // torque from the part of the force across the line of centres, with lever arms r_i, r_j
+  p.tor = g.rinv * (g.del[0] * p.f[1] - g.del[1] * p.f[0]);
+}
+
+/* ----------------------------------------------------------------------
+   thickness of ghost floes: refreshed whenever the ghosts are (at reneighboring)
+------------------------------------------------------------------------- */
+
+void PairRidge::refresh_thickness()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(hall);
+    memory->destroy(qlocal);
+    memory->create(hall, nmax, "pair:hall");
+    memory->create(qlocal, nmax, 2, "pair:qlocal");
+  }
+  double *h = atom->dvector[ithickness];
+  for (int i = 0; i < atom->nlocal; i++) hall[i] = h[i];
+  comm_mode = COMM_THICKNESS;
+  SeaiceCompat::forward_comm(comm, this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairRidge::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  if (evflag)
+    eval<1>();
+  else
+    eval<0>();
+}
+
+template <int EVFLAG> void PairRidge::eval()
+{
+  const bool update_history = !update->setupflag;
+  if (neighbor->ago == 0 || !hall) refresh_thickness();
+
+  double **f = atom->f;
+  double **torque = atom->torque;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const bool tally_heat = heat && update_history;
+  if (tally_heat)
+    for (int i = 0; i < nlocal + atom->nghost; i++) qlocal[i][0] = qlocal[i][1] = 0.0;
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+  double qi = 0.0, qf = 0.0, nfailed = 0.0, ncontact = 0.0, nevents = 0.0;
+  double **x = atom->x;
+  Pairwise p;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double radi = radius[i];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      double *hist = &allhist[NHISTORY * jj];
+      const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
+      const double rsq = delx * delx + dely * dely;
+      const double radsum = radi + radius[j];
+      const bool jown = newton_pair || j < nlocal;
+      const double share = jown ? 1.0 : 0.5;
+
+      if (rsq >= radsum * radsum) {
+        if (!touch[jj]) continue;
+        // separated: the energy left in the spring is dissipated; the state resets, unless
+        // persist keeps a failed pair failed while it stays in the neighbor list
+        const bool failed = std::fabs(hist[3]) > 0.5;
+        if (update_history) {
+          const double s2 = hist[0] * hist[0] + hist[1] * hist[1];
+          if (s2 > 0.0) {
+            const double kt =
+                youngs[itype][type[j]] * std::min(hall[i], hall[j]) * ktfac[itype][type[j]];
+            const double q = 0.5 * kt * s2;
+            (failed ? qf : qi) += share * q;
+            if (tally_heat) {
+              qlocal[i][failed ? 1 : 0] += 0.5 * q;
+              qlocal[j][failed ? 1 : 0] += 0.5 * q;
+            }
+          }
+        }
+        hist[0] = hist[1] = hist[2] = 0.0;
+        if (persist && failed) continue;    // touch stays set: FixNeighHistory keeps the flag
+        touch[jj] = 0;
+        hist[3] = 0.0;
+        continue;
+      }
+
+      touch[jj] = 1;
+      interact(i, j, itype, type[j], rsq, hist, update_history, update_history, p);
+      f[i][0] += p.f[0];
+      f[i][1] += p.f[1];
+      torque[i][2] -= radi * p.tor;
+      if (jown) {
+        f[j][0] -= p.f[0];
+        f[j][1] -= p.f[1];
+        torque[j][2] -= radius[j] * p.tor;
+      }
+      qi += share * p.qintact;
+      qf += share * p.qfailed;
+      ncontact += share;
+      if (p.failed) nfailed += share;
+      if (p.just_failed) nevents += share;
+      if (tally_heat) {
+        qlocal[i][0] += 0.5 * p.qintact;
+        qlocal[j][0] += 0.5 * p.qintact;
+        qlocal[i][1] += 0.5 * p.qfailed;
+        qlocal[j][1] += 0.5 * p.qfailed;
+      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, newton_pair, p.energy, 0.0, p.f[0], p.f[1], 0.0, delx, dely,
+                     0.0);
+    }
+  }
+
+  pvector[0] += qi;
+  pvector[1] += qf;
+  pvector[2] = nfailed;
+  pvector[3] = ncontact;
+  pvector[4] += nevents;
+  if (tally_heat) {
+    comm_mode = COMM_HEAT;
+    if (newton_pair) SeaiceCompat::reverse_comm(comm, this);
+    double *q0 = atom->dvector[iheat_intact], *q1 = atom->dvector[iheat_failed];
+    for (int i = 0; i < nlocal; i++) {
+      q0[i] += qlocal[i][0];
+      q1[i] += qlocal[i][1];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   one pair, read-only: returns the elastic energy, fforce * del is the force along the line
+   of centres; svector = F_n, |F_t|, F_x, F_y, overlap, failed (0/1), A_h, sliding (0/1)
+------------------------------------------------------------------------- */
+
+double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double /*factor_coul*/,
+                         double /*factor_lj*/, double &fforce)
+{
+  const double radsum = atom->radius[i] + atom->radius[j];
+  for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
+  fforce = 0.0;
+  if (rsq >= radsum * radsum || !hall) return 0.0;
+
+  double hist[NHISTORY] = {0.0, 0.0, 0.0, 0.0};
+  auto find = [&](int a, int b, double sign) {
+    if (a >= atom->nlocal || !list) return false;
+    const int n = list->numneigh[a];
+    int *jl = list->firstneigh[a];
+    for (int jj = 0; jj < n; jj++)
+      if ((jl[jj] & NEIGHMASK) == b) {
+        const double *s = &fix_history->firstvalue[a][NHISTORY * jj];
+        for (int k = 0; k < NHISTORY; k++) hist[k] = sign * s[k];
+        return true;
+      }
+    return false;
+  };
+  if (!find(i, j, 1.0)) find(j, i, -1.0);
+
+  Pairwise p;
+  interact(i, j, itype, jtype, rsq, hist, false, false, p);
+  double **x = atom->x;
+  const double del[2] = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
+  const double r = sqrt(rsq);
+  const double fn = (p.f[0] * del[0] + p.f[1] * del[1]) / r;
+  fforce = fn / r;
+  svector[0] = fn;
+  svector[1] = std::fabs(p.f[0] * del[1] - p.f[1] * del[0]) / r;
+  svector[2] = p.f[0];
+  svector[3] = p.f[1];
+  svector[4] = radsum - r;
+  svector[5] = p.failed ? 1.0 : 0.0;
+  svector[6] = p.failed ? overlap_area(atom->radius[i], atom->radius[j], r) : 0.0;
+  svector[7] = p.sliding ? 1.0 : 0.0;
+  return p.energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairRidge::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  for (int k = 0; k < n; k++) buf[k] = hall[list_[k]];
+  return n;
+}
+
+void PairRidge::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) hall[first + k] = buf[k];
+}
+
+int PairRidge::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = qlocal[i][0];
+    buf[m++] = qlocal[i][1];
+  }
+  return m;
+}
+
+void PairRidge::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    qlocal[list_[k]][0] += buf[m++];
+    qlocal[list_[k]][1] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairRidge::write_restart_settings(FILE *fp)
+{
+  const int n = thickness_name.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(thickness_name.c_str(), sizeof(char), n, fp);
+  fwrite(&rho_w, sizeof(double), 1, fp);
+  fwrite(&gravity, sizeof(double), 1, fp);
+  fwrite(&persist, sizeof(int), 1, fp);
+  fwrite(&heat, sizeof(int), 1, fp);
+}
+
+void PairRidge::read_restart_settings(FILE *fp)
+{
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  std::vector<char> name(n + 1, '\0');
+  if (comm->me == 0) {
+    utils::sfread(FLERR, name.data(), sizeof(char), n, fp, nullptr, error);
+    utils::sfread(FLERR, &rho_w, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &gravity, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &persist, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(name.data(), n, MPI_CHAR, 0, world);
+  MPI_Bcast(&rho_w, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&gravity, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&persist, 1, MPI_INT, 0, world);
+  MPI_Bcast(&heat, 1, MPI_INT, 0, world);
+  thickness_name = name.data();
+  beyond_contact = persist;
+}
+
+void PairRidge::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j])
+        for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t})
+          fwrite(&a[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairRidge::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t}) {
+        if (comm->me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+void PairRidge::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g %.15g\n", i, youngs[i][i], poisson[i][i],
+            friction[i][i], toughness[i][i], zeta_n[i][i], zeta_t[i][i]);
+}
+
+void PairRidge::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++)
+      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g %.15g\n", i, j, youngs[i][j], poisson[i][j],
+              friction[i][j], toughness[i][j], zeta_n[i][j], zeta_t[i][j]);
+}
+
+double PairRidge::memory_usage()
+{
+  return Pair::memory_usage() + 3.0 * nmax * sizeof(double);
+}

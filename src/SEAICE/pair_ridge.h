@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(ridge,PairRidge);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_RIDGE_H
+#define LMP_PAIR_RIDGE_H
+
+#include "pair.h"
+#include "seaice_contact.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+class PairRidge : public Pair {
+ public:
+  PairRidge(class LAMMPS *);
+  ~PairRidge() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // area of the intersection of two disks of radii ri, rj whose centres are d apart
+  static double overlap_area(double ri, double rj, double d);
+
+ private:
+  std::string thickness_name;
+  int ithickness;
+  double rho_w, gravity;
+  int persist, heat;
+  double **youngs, **poisson, **friction, **toughness, **zeta_n, **zeta_t;
+  double **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
+  double *maxrad;
+  double dt;
+  class FixNeighHistory *fix_history;
+  int iheat_intact, iheat_failed;
+  int nmax;
+  double *hall;       // thickness of local and ghost atoms (forward comm at reneighboring)
+  double **qlocal;    // this step's heat per local and ghost atom (intact, failed)
+  int comm_mode;      // which array the pack/unpack functions move
+
+  void allocate();
+  void heat_storage();
+  void refresh_thickness();
+  template <int EVFLAG> void eval();
+  struct Pairwise;
+  void interact(int, int, int, int, double, double *, bool, bool, Pairwise &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

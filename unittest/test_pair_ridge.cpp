@@ -1,0 +1,377 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: tests of pair_style ridge against closed forms
+   and Granular.jl's compressive-failure tests.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include "force.h"
+#include "pair.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+const double E = 2e7, NU = 0.185, MU = 0.4, KIC = 1285e3, RHO_I = 916.0, RHO_W = 1000.0, G = 9.81;
+
+std::string num(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// independent closed form of the lens area of two disks (MathWorld, circle-circle intersection)
+double lens(double r1, double r2, double d)
+{
+  if (d >= r1 + r2) return 0.0;
+  if (d <= std::fabs(r1 - r2)) return PI * std::pow(std::min(r1, r2), 2);
+  return r1 * r1 * std::acos((d * d + r1 * r1 - r2 * r2) / (2 * d * r1)) +
+         r2 * r2 * std::acos((d * d + r2 * r2 - r1 * r1) / (2 * d * r2)) -
+         0.5 * std::sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2));
+}
+
+// two floes: 1 at the origin, 2 at (x2, y2); radii, thicknesses; masses rho_i pi r^2 h
+std::string two_floes(double x2, double y2, double r1, double r2, double h1, double h2,
+                      const std::string &style = "pair_style ridge\n",
+                      const std::string &coeff = "pair_coeff * * 2e7 0.185 0.4 1285e3\n")
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nneighbor 1.0 bin\n"
+         "region box block -200 200 -200 200 -0.5 0.5\ncreate_box 2 box\n"
+         "fix th all property/atom d_thickness\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 2 single " +
+         num(x2) + " " + num(y2) +
+         " 0\n"
+         "set atom 1 diameter " +
+         num(2 * r1) + "\nset atom 2 diameter " + num(2 * r2) +
+         "\n"
+         "set atom 1 d_thickness " +
+         num(h1) + "\nset atom 2 d_thickness " + num(h2) +
+         "\n"
+         "set atom 1 mass " +
+         num(RHO_I * PI * r1 * r1 * h1) +
+         "\n"
+         "set atom 2 mass " +
+         num(RHO_I * PI * r2 * r2 * h2) +
+         "\n"
+         "group f1 id 1\ngroup f2 id 2\n" +
+         style + coeff +
+         (style.empty() ? std::string()
+                        : "compute rp all pair ridge\n"
+                          "thermo_style custom step c_rp[1] c_rp[2] c_rp[3] c_rp[4] c_rp[5]\n") +
+         "timestep 1e-3\n";
+}
+
+class Ridge : public Fixture {
+ protected:
+  double fx(int id) { return eval("fx[" + std::to_string(id) + "]"); }
+  double fy(int id) { return eval("fy[" + std::to_string(id) + "]"); }
+  double tqz(int id) { return gather("torque", 3)[3 * (id - 1) + 2]; }
+  double nfailed() { return eval("c_rp[3]"); }
+};
+
+// ---------------------------------------------------------------- failure threshold
+
+TEST_F(Ridge, HeadOnFailureAtExactlyKIcHminToTheThreeHalves)
+{
+  for (double h2 : {0.5, 1.0}) {    // equal floes, and a thicker second floe: h_min governs
+    const double h1 = 0.5, hmin = 0.5, kn = E * hmin, fmax = KIC * std::pow(hmin, 1.5);
+    for (double factor : {1.0 - 1e-9, 1.0 + 1e-9}) {
+      delete lmp;
+      lmp = make_lammps(MPI_COMM_WORLD);
+      const double overlap = factor * fmax / kn;    // k_n delta = factor F_max, no motion
+      deck(two_floes(2.0 - overlap, 0.0, 1.0, 1.0, h1, h2));
+      deck("run 1\n");
+      if (factor < 1.0) {
+        EXPECT_EQ(nfailed(), 0.0) << "h2 " << h2;
+        EXPECT_NEAR(-fx(1) / fmax, factor, 1e-12);
+      } else {
+        EXPECT_EQ(nfailed(), 1.0) << "h2 " << h2;
+        EXPECT_EQ(eval("c_rp[5]"), 1.0);    // one failure event
+        EXPECT_LT(fx(1), 0.0);
+      }
+      EXPECT_EQ(fy(1), 0.0);
+      EXPECT_EQ(tqz(1), 0.0);
+      EXPECT_EQ(tqz(2), 0.0);
+    }
+  }
+}
+
+TEST_F(Ridge, HeadOnCompressionAtOneMeterPerSecond)
+{
+  // Granular.jl's test: r = 1, h = 0.5, driven together at 1 m/s: one failure, F_x < 0 on the
+  // first floe, F_y = 0, no torques
+  deck(two_floes(2.01, 0.0, 1.0, 1.0, 0.5, 0.5));
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -1.0 0 0\n"
+       "timestep 1e-5\nrun 10000\n");
+  EXPECT_EQ(eval("c_rp[5]"), 1.0);
+  EXPECT_EQ(nfailed(), 1.0);
+  EXPECT_LT(fx(1), 0.0);
+  EXPECT_NEAR(fy(1), 0.0, 1e-9 * std::fabs(fx(1)));
+  EXPECT_NEAR(tqz(1), 0.0, 1e-9);
+  EXPECT_NEAR(tqz(2), 0.0, 1e-9);
+}
+
+TEST_F(Ridge, ObliqueApproachFailsInShear)
+{
+  // floe 2 slides up past floe 1 at 1 m/s: the contact normal leans towards y and the
+  // tangential spring builds up until the contact fails
+  deck(two_floes(1.0, -1.72, 1.0, 1.0, 0.5, 0.5));    // just touching, below and to the right
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear 0 1.0 0\ntimestep 1e-5\nrun 0\n");
+  int steps = 0;
+  while (eval("c_rp[5]") < 1.0 && steps < 200000) {
+    deck("run 500\n");
+    steps += 500;
+  }
+  ASSERT_EQ(eval("c_rp[5]"), 1.0) << "no failure";
+  EXPECT_GT(std::fabs(fy(1)), std::fabs(fx(1)));
+  const double t1 = tqz(1), t2 = tqz(2);
+  EXPECT_NE(t1, 0.0);
+  EXPECT_GT(t1 * t2, 0.0);    // same sign
+}
+
+// ---------------------------------------------------------------- after failure
+
+TEST_F(Ridge, PostFailureForceIsCoulombOnTheOverlapArea)
+{
+  const double r = 1.0, h = 0.5, hmin = 0.5, kn = E * hmin, fmax = KIC * std::pow(hmin, 1.5);
+  const double overlap = 1.001 * fmax / kn;
+  deck(two_floes(2.0 - overlap, 0.0, r, r, h, h));
+  deck("run 1\n");
+  ASSERT_EQ(nfailed(), 1.0);
+  const double tau = MU * (RHO_W - RHO_I) * G * (h + h);
+  const double fpost = tau * lens(r, r, 2.0 - overlap);
+  EXPECT_NEAR(std::hypot(fx(1), fy(1)) / fpost, 1.0, 1e-12);
+  EXPECT_GT(fmax / fpost, 100.0);
+  // and single() agrees, with the overlap area
+  double fforce;
+  const double d = 2.0 - overlap;
+  lmp->force->pair->single(lmp->atom->map(1), lmp->atom->map(2), 1, 2, d * d, 1, 1, fforce);
+  EXPECT_EQ(lmp->force->pair->svector[5], 1.0);
+  EXPECT_NEAR(lmp->force->pair->svector[6] / lens(r, r, d), 1.0, 1e-12);
+}
+
+TEST_F(Ridge, OverlapAreaCases)
+{
+  // complete overlap of equal disks, partial overlap, a small disk inside a large one
+  struct Case {
+    double r1, r2, d;
+  } cases[] = {
+      {1.0, 1.0, 1e-6}, {1.0, 1.0, 1.2}, {1.0, 1.0, 1.9}, {5.0, 0.1, 2.0}, {3.0, 2.0, 4.0}};
+  for (const auto &c : cases) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(two_floes(c.d, 0.0, c.r1, c.r2, 1.0, 1.0, "pair_style ridge\n",
+                   "pair_coeff * * 2e7 0.185 0.4 1.0\n"));    // tiny K_Ic: fails at once
+    deck("run 1\n");
+    ASSERT_EQ(nfailed(), 1.0);
+    const double tau = MU * (RHO_W - RHO_I) * G * 2.0;
+    const double area = lens(c.r1, c.r2, c.d);
+    EXPECT_NEAR(std::hypot(fx(1), fy(1)) / (tau * area), 1.0, 1e-9)
+        << c.r1 << " " << c.r2 << " " << c.d;
+    if (c.d <= std::fabs(c.r1 - c.r2)) {
+      EXPECT_NEAR(area, PI * 0.01, 1e-15);
+    }
+  }
+}
+
+TEST_F(Ridge, PaperParametersDropByMoreThanTwoOrders)
+{
+  // h = 1 m, r = 50 m floes: F_max / F_post ~ 1.6e4 (physics.md section 4 table)
+  const double r = 50.0, h = 1.0, kn = E * h, fmax = KIC;
+  const double overlap = 1.0001 * fmax / kn;
+  deck(two_floes(2 * r - overlap, 0.0, r, r, h, h));
+  deck("run 1\n");
+  ASSERT_EQ(nfailed(), 1.0);
+  const double ratio = fmax / std::hypot(fx(1), fy(1));
+  EXPECT_GT(ratio, 1e4);
+  EXPECT_LT(ratio, 3e4);
+}
+
+TEST_F(Ridge, SlidingAfterFailureStaysAtTheLimitAndGrowsWithArea)
+{
+  deck(two_floes(1.99, 0.0, 1.0, 1.0, 0.5, 0.5, "pair_style ridge\n",
+                 "pair_coeff * * 2e7 0.185 0.4 1.0\n"));
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -0.5 0.2 0\n"
+       "timestep 1e-4\nrun 1\n");
+  ASSERT_EQ(nfailed(), 1.0);
+  double last = 0.0;
+  for (int k = 0; k < 10; k++) {
+    deck("run 200\n");
+    const double d = std::hypot(eval("x[2]") - eval("x[1]"), eval("y[2]") - eval("y[1]"));
+    const double fpost = MU * (RHO_W - RHO_I) * G * 1.0 * lens(1.0, 1.0, d);
+    const double f = std::hypot(fx(1), fy(1));
+    EXPECT_NEAR(f / fpost, 1.0, 1e-9) << "step " << 200 * k;
+    EXPECT_GT(f, last);    // overriding: the overlap area grows
+    last = f;
+    // the friction opposes the relative motion of floe 2
+    EXPECT_GT(fx(2), 0.0);
+    EXPECT_LT(fy(2), 0.0);
+  }
+  EXPECT_GT(eval("c_rp[2]"), 0.0);    // post-failure dissipation tallied
+}
+
+// ---------------------------------------------------------------- separation
+
+TEST_F(Ridge, SeparationResetsByDefaultAndPersistKeepsTheFailure)
+{
+  for (int persist = 0; persist < 2; persist++) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    const double hmin = 0.5, fmax = KIC * std::pow(hmin, 1.5), overlap = 1.01 * fmax / (E * hmin);
+    deck(two_floes(2.0 - overlap, 0.0, 1.0, 1.0, 0.5, 0.5,
+                   persist ? "pair_style ridge persist yes\n" : "pair_style ridge\n"));
+    deck("run 1\n");
+    ASSERT_EQ(nfailed(), 1.0);
+    deck("set atom 2 x 2.1\nrun 1\n");    // apart (still neighbors: skin 1 m)
+    EXPECT_EQ(fx(1), 0.0);
+    deck("set atom 2 x " + num(2.0 - 0.5 * overlap) + "\nrun 1\n");    // touching again
+    if (persist) {
+      // still failed: a static overlap slips nowhere, so no force (intact, it would push back)
+      EXPECT_EQ(nfailed(), 1.0);
+      EXPECT_EQ(fx(1), 0.0);
+    } else {
+      EXPECT_EQ(nfailed(), 0.0);
+      EXPECT_NEAR(-fx(1), E * hmin * 0.5 * overlap, 1e-6);    // intact, elastic again
+    }
+  }
+}
+
+// ---------------------------------------------------------------- K_Ic = 0
+
+TEST(RidgeVsFloeCoulomb, WithoutTheCapItIsTheElasticFrictionalContact)
+{
+  // equal thickness h = w: k_n = E h in both; the same packing, the same steps
+  std::string base = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                     "comm_modify vel yes\nneighbor 0.3 bin\n"
+                     "region box block 0 9.5 0 9.5 -0.5 0.5\ncreate_box 1 box\n"
+                     "fix th all property/atom d_thickness\n";
+  for (int i = 0; i < 10; i++)
+    for (int j = 0; j < 10; j++)
+      base +=
+          "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) + " 0\n";
+  base += "variable d atom 0.95+0.1*sin(7.3*id)\nset group all diameter v_d\n"
+          "set group all density/disc 900\nset group all d_thickness 0.7\n"
+          "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\n"
+          "velocity all set v_vx v_vy 0\nfix nve all nve/sphere disc\nfix 2d all enforce2d\n"
+          "timestep 0.0005\n";
+  // one instance at a time: a LAMMPS with PLUGIN loads a plugin into one instance at a time
+  auto run = [&](const std::string &pair) {
+    auto l = make_lammps(MPI_COMM_WORLD);
+    run_deck(l, base + pair + "run 200\n");
+    std::vector<std::vector<double>> out;
+    for (const char *name : {"x", "v", "omega", "f", "torque"}) out.push_back(gather(l, name, 3));
+    delete l;
+    return out;
+  };
+  auto va = run("pair_style ridge\npair_coeff * * 1e5 0.3 0.5 0.0 0.2 0.1\n");
+  auto vb = run("pair_style floe_coulomb width 0.7\npair_coeff * * 1e5 0.3 0.5 0.2 0.1\n");
+  for (size_t n = 0; n < va.size(); n++) {
+    double scale = 0;
+    for (double q : vb[n]) scale = std::max(scale, std::fabs(q));
+    for (size_t i = 0; i < va[n].size(); i++)
+      ASSERT_NEAR(va[n][i], vb[n][i], 1e-10 * scale) << "array " << n << " [" << i << "]";
+  }
+}
+
+// ---------------------------------------------------------------- restart
+
+TEST_F(Ridge, FailedStateThroughRestart)
+{
+  const double hmin = 0.5, fmax = KIC * std::pow(hmin, 1.5), overlap = 1.01 * fmax / (E * hmin);
+  deck(two_floes(2.0 - overlap, 0.0, 1.0, 1.0, 0.5, 0.5));
+  deck("run 1\nrun 0\n");    // run 0: see HistoryThroughRestart of floe_coulomb
+  ASSERT_EQ(nfailed(), 1.0);
+  const double f1 = fx(1);
+  ASSERT_NE(f1, 0.0);
+  deck("write_restart test_ridge.restart\n");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_ridge.restart\nneighbor 1.0 bin\n"
+       "fix th all property/atom d_thickness\n"    // LAMMPS restores its values
+       "compute rp all pair ridge\nthermo_style custom step c_rp[3]\nrun 1\n");
+  EXPECT_EQ(nfailed(), 1.0);
+  EXPECT_NEAR(fx(1), f1, 1e-12 * std::fabs(f1));
+  remove("test_ridge.restart");
+}
+
+// ---------------------------------------------------------------- errors
+
+TEST_F(Ridge, Errors)
+{
+  deck(two_floes(1.9, 0.0, 1.0, 1.0, 0.5, 0.5, "", ""));
+  EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style ridge colour 1"));
+  EXPECT_LMP_ERROR("rho_water -1: must be > 0", deck("pair_style ridge rho_water -1"));
+  EXPECT_LMP_ERROR("persist value 'maybe'", deck("pair_style ridge persist maybe"));
+  deck("pair_style ridge");
+  EXPECT_LMP_ERROR("pair_coeff I J E nu mu K_Ic", deck("pair_coeff * * 2e7 0.3 0.4"));
+  EXPECT_LMP_ERROR("fracture toughness K_Ic = -1", deck("pair_coeff * * 2e7 0.3 0.4 -1"));
+  EXPECT_LMP_ERROR("Young's modulus E = 0", deck("pair_coeff * * 0 0.3 0.4 1e6"));
+  EXPECT_LMP_ERROR("thickness d_h <= 0", deck("fix h all property/atom d_h\n"
+                                              "pair_style ridge thickness d_h\n"
+                                              "pair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
+  EXPECT_LMP_ERROR("requires a per-atom floe thickness.*d_hh",
+                   deck("pair_style ridge thickness hh\npair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
+}
+
+TEST_F(Ridge, ErrorIn3D)
+{
+  deck("units si\natom_style sphere\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"
+       "pair_style ridge\npair_coeff * * 2e7 0.3 0.4 1e6\n");
+  EXPECT_LMP_ERROR("requires dimension 2", deck("run 0"));
+}
+
+// ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST(RidgeMPI, TwoRanksMatchOneRank)
+{
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  // floes of varying size and thickness squeezed together: many fail, some stay intact
+  std::string d = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                  "comm_modify vel yes\nneighbor 2.0 bin\n"
+                  "region box block 0 190 0 95 -0.5 0.5\ncreate_box 1 box\n"
+                  "fix th all property/atom d_thickness\n";
+  for (int i = 0; i < 20; i++)
+    for (int j = 0; j < 10; j++)
+      d += "create_atoms 1 single " + num(9.5 * (i + 0.5)) + " " + num(9.5 * (j + 0.5)) + " 0\n";
+  d += "variable dd atom 9.6+0.6*sin(7.3*id)\nset group all diameter v_dd\n"
+       "variable h atom 0.6+0.4*(0.5+0.5*sin(3.3*id))\nset group all d_thickness v_h\n"
+       "variable m atom 916*PI*(0.5*v_dd)^2*v_h\nset group all mass v_m\n"
+       "variable vx atom 0.5*sin(3.1*id)\nvariable vy atom 0.5*cos(2.3*id)\n"
+       "velocity all set v_vx v_vy 0\n"
+       "pair_style ridge heat yes\npair_coeff * * 2e7 0.185 0.4 1285e3 0.1\n"
+       "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[3] c_rp[5]\n"
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.002\nrun 1000\n";
+
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_deck(lmp, d);
+  auto x = gather(lmp, "x", 3);
+  auto q = gather(lmp, "d_ridge_heat_failed", 1);
+  const double nf = eval(lmp, "c_rp[3]"), ne = eval(lmp, "c_rp[5]"), qi = eval(lmp, "c_rp[1]");
+  delete lmp;
+  if (me == 0) {
+    auto ref = make_lammps(MPI_COMM_SELF);
+    run_deck(ref, d);
+    EXPECT_GT(eval(ref, "c_rp[5]"), 0.0);
+    EXPECT_EQ(nf, eval(ref, "c_rp[3]"));
+    EXPECT_EQ(ne, eval(ref, "c_rp[5]"));
+    EXPECT_NEAR(qi, eval(ref, "c_rp[1]"), 1e-9 * std::fabs(qi));
+    auto x1 = gather(ref, "x", 3);
+    auto q1 = gather(ref, "d_ridge_heat_failed", 1);
+    for (size_t i = 0; i < x.size(); i++) EXPECT_NEAR(x[i], x1[i], 1e-9) << i;
+    for (size_t i = 0; i < q.size(); i++) EXPECT_NEAR(q[i], q1[i], 1e-8 * (1 + std::fabs(q1[i])));
+    delete ref;
+  }
+}
+
+}    // namespace
