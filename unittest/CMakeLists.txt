@@ -49,21 +49,27 @@ foreach(deck ${SEAICE_EXAMPLES})
   get_filename_component(scene ${dir} NAME)
   get_filename_component(deckname ${deck} NAME)
   set(name example_${scene}_${deckname})
+  # run in a copy of the scene's folder, as a user would (decks include each other)
   set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
-  file(MAKE_DIRECTORY ${work})
+  file(GLOB scene_decks ${dir}/in.*)
+  file(COPY ${scene_decks} DESTINATION ${work})
   if(SEAICE_LAMMPS STREQUAL "current")
-    add_test(NAME ${name} COMMAND ${SEAICE_LAMMPS_BIN} -in ${deck} -log none
-                                  -var plugin yes -var so $<TARGET_FILE:seaiceplugin> WORKING_DIRECTORY ${work})
+    add_test(NAME ${name} COMMAND ${SEAICE_LAMMPS_BIN} -in ${deckname} -log none
+                                  -var plugin yes -var so $<TARGET_FILE:seaiceplugin>
+             WORKING_DIRECTORY ${work})
   else()
-    add_test(NAME ${name} COMMAND lmp_seaice -in ${deck} -log none WORKING_DIRECTORY ${work})
+    add_test(NAME ${name} COMMAND lmp_seaice -in ${deckname} -log none WORKING_DIRECTORY ${work})
   endif()
-  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name})
+  # the decks of one scene share its folder: one at a time
+  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name}
+                                          RESOURCE_LOCK example_${scene})
   if(SEAICE_LAMMPS_ENV)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SEAICE_LAMMPS_ENV}")
   endif()
   if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
     add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check
              WORKING_DIRECTORY ${work})
-    set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name})
+    set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name}
+                                                  RESOURCE_LOCK example_${scene})
   endif()
 endforeach()
