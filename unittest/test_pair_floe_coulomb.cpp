@@ -338,6 +338,22 @@ TEST_F(FloeCoulomb, MixingOfUnlikeTypes)
   EXPECT_NEAR(eval("pe"), 0.5 * 1.5e5 * 0.01, 1e-6);
 }
 
+TEST_F(FloeCoulomb, FrictionlessContactIsNormalOnly)
+{
+  // mu = 0: disks sliding and spinning past each other feel only the normal force
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "neighbor 0.5 bin\nregion box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 0.9 0.05 0\n"
+       "set group all diameter 1.0\nset group all density/disc 900\n"
+       "set atom 2 vy 2.0\nset atom 1 omega 0 0 3.0\n"
+       "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.0 0.2\n"
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 1e-4\nrun 100\n");
+  const double dx = eval("x[1]") - eval("x[2]"), dy = eval("y[1]") - eval("y[2]");
+  EXPECT_NEAR(eval("fx[1]") * dy - eval("fy[1]") * dx, 0.0, 1e-9 * std::fabs(eval("fx[1]")));
+  EXPECT_EQ(gather("torque", 3)[2], 0.0);
+  EXPECT_EQ(gather("omega", 3)[2], 3.0);
+}
+
 TEST_F(FloeCoulomb, WidthScalesTheStiffness)
 {
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"

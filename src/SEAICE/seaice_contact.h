@@ -93,6 +93,17 @@ namespace Seaice {
     double ccel = c.kn * g.overlap * g.rinv - c.gn * g.vnnr * g.rsqinv;
     if (ccel < 0.0) ccel = 0.0;
 
+    // frictionless: no tangential spring, at no cost
+    if (c.mu == 0.0) {
+      shear[0] = shear[1] = shear[2] = 0.0;
+      out.ccel = ccel;
+      out.fs[0] = out.fs[1] = out.fs[2] = 0.0;
+      out.sliding = false;
+      out.energy = 0.5 * c.kn * g.overlap * g.overlap;
+      if (tally) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
+      return;
+    }
+
     // tangential spring: advance, then project onto the current tangent plane
     if (update)
       for (int k = 0; k < DIM; k++) shear[k] += vtr[k] * dt;
