@@ -14,6 +14,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "bond.h"
 #include "fix.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -42,7 +43,8 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
       zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr), dampn(nullptr),
       dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
-      fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr)
+      fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr),
+      bonds_broken_seen(0)
 {
   Seaice::cite(lmp);
   single_enable = 1;
@@ -353,8 +355,15 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
     for (int i = 0; i < nall; i++) qlocal[i][0] = qlocal[i][1] = 0.0;
   }
 
+  // bonded pairs: flagged at each neighbor list build, and again on the step after a beam
+  // bond broke (bond_style seaice_beam counts them), so that the contact takes over at once
   const bool bonds = (atom->molecular == 1);
-  if (bonds && neighbor->ago == 0) mark_bonded();
+  if (bonds) {
+    int dim;
+    auto nbroken = force->bond ? (bigint *)force->bond->extract("seaice_nbroken", dim) : nullptr;
+    if (neighbor->ago == 0 || (nbroken && *nbroken != bonds_broken_seen)) mark_bonded();
+    if (nbroken) bonds_broken_seen = *nbroken;
+  }
 
   const int inum = list->inum;
   int *ilist = list->ilist;

@@ -54,6 +54,7 @@ class PairFloeCoulomb : public Pair {
   double **qlocal;                  // this step's heat per local and ghost atom (friction, damping)
   std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded
   std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
+  bigint bonds_broken_seen;         // beam bonds broken when they were last flagged
 
   void allocate();
   void heat_storage();

@@ -11,6 +11,7 @@
 #define LMP_SEAICE_COMPAT_H
 
 #include "comm.h"
+#include "fix.h"
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "pair.h"
@@ -58,13 +59,21 @@ namespace SeaiceCompat {
 #endif
   }
 
-  // forward communication of a pair style's per-atom values to ghosts (pack/unpack_forward_comm)
+  // forward communication of a pair style's or fix's per-atom values to the ghosts
   inline void forward_comm(Comm *comm, Pair *pair)
   {
 #if SEAICE_LAMMPS_MODERN
     comm->forward_comm(pair);
 #else
     comm->forward_comm_pair(pair);
+#endif
+  }
+  inline void forward_comm(Comm *comm, Fix *fix)
+  {
+#if SEAICE_LAMMPS_MODERN
+    comm->forward_comm(fix);
+#else
+    comm->forward_comm_fix(fix);
 #endif
   }
 

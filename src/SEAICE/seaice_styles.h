@@ -14,17 +14,23 @@
 #ifndef LMP_SEAICE_STYLES_H
 #define LMP_SEAICE_STYLES_H
 
+#include "bond_seaice_beam.h"
 #include "fix_buoyancy_drag.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
+#include "seaice_beam_state.h"
 
 #define SEAICE_STYLES(X)                                                                           \
+  X(bond, "seaice_beam", BondSeaiceBeam,                                                           \
+    "beam bonds between ice particles: stretch, shear, bending, twist; breaking")                  \
   X(fix, "buoyancy/drag", FixBuoyancyDrag,                                                         \
     "buoyancy of the submerged volume and water/air drag on ice floes")                            \
   X(pair, "floe_coulomb", PairFloeCoulomb,                                                         \
     "elastic contacts with Coulomb friction between unbonded ice particles")                       \
   X(pair, "ridge", PairRidge,                                                                      \
-    "fracture-toughness ridging of plan-view floes: elastic, then Coulomb sliding")
+    "fracture-toughness ridging of plan-view floes: elastic, then Coulomb sliding")                \
+  X(fix, "SEAICE_BEAM_STATE", FixSeaiceBeamState,                                                  \
+    "internal: particle orientations and bond references of seaice_beam")
 
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,61 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(seaice_beam,BondSeaiceBeam);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_SEAICE_BEAM_H
+#define LMP_BOND_SEAICE_BEAM_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class BondSeaiceBeam : public Bond {
+ public:
+  BondSeaiceBeam(class LAMMPS *);
+  ~BondSeaiceBeam() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+  enum { NEVER, ELASTIC, PLASTIC };
+
+  // the beam of one bond: section, stiffness and internal forces
+  struct Beam {
+    double rbar, area, inertia, polar, kappa;    // section (m, m^2, m^4, m^4)
+    double ka, kb, phi, ktw;                     // EA/L, EI/(L(1+phi)), 12EI/(kappa G A L^2), GJ/L
+    double fa[3], ta[3], tb[3];                  // force on a, torques on a and b
+    double energy, axial, moment, shear, twist;    // elastic energy; N, max |M|, |V|, |T|
+  };
+
+ private:
+  double width;    // out-of-plane width of a 2d bond (m)
+  int window;      // store/local: steps per output window of broken bonds
+  double *youngs, *poisson, *lambda, *zeta, *sigma_t, *tau_c, *sigma_c;
+  int *mode;
+  double *maxlength;
+  class FixSeaiceBeamState *state;
+
+  void allocate();
+  void make_reference(int, int, double *);
+  void beam(int, int, int, const double *, bool, Beam &);
+  bool breaks(int, const Beam &) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

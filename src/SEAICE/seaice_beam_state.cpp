@@ -1,0 +1,292 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#include "seaice_beam_state.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "memory.h"
+#include "seaice_compat.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), ref(nullptr), nbroken(0), window(0),
+      maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+{
+  if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
+  if (!atom->molecular)
+    error->all(FLERR, "Bond style seaice_beam requires an atom style with bonds");
+  maxbond = atom->bond_per_atom;
+  restart_global = 1;
+  restart_peratom = 1;
+  scalar_flag = 1;
+  extscalar = 0;
+  global_freq = 1;
+  local_flag = 1;
+  size_local_cols = 6;
+  local_freq = 1;
+  comm_forward = 4;
+  create_attribute = 1;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  size_local_rows = 0;
+}
+
+FixSeaiceBeamState::~FixSeaiceBeamState()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(quat);
+  memory->destroy(rot);
+  memory->destroy(ref);
+  memory->destroy(local);
+}
+
+int FixSeaiceBeamState::setmask()
+{
+  return POST_INTEGRATE;
+}
+
+void FixSeaiceBeamState::init()
+{
+  if (atom->bond_per_atom > maxbond)
+    error->all(FLERR, "Bond style seaice_beam: the number of bonds per atom grew from " +
+                          std::to_string(maxbond) + " to " + std::to_string(atom->bond_per_atom) +
+                          " after the bond style was defined");
+}
+
+/* ----------------------------------------------------------------------
+   q <- dq(omega dt) q for local atoms; ghosts by forward comm; rotation matrices
+------------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::update_orientations()
+{
+  const int nlocal = atom->nlocal;
+  if (!update->setupflag && last_update != update->ntimestep) {
+    last_update = update->ntimestep;
+    double **omega = atom->omega;
+    const double dt = update->dt;
+    for (int i = 0; i < nlocal; i++) {
+      const double wx = omega[i][0] * dt, wy = omega[i][1] * dt, wz = omega[i][2] * dt;
+      const double angle = sqrt(wx * wx + wy * wy + wz * wz);
+      if (angle == 0.0) continue;
+      const double c = cos(0.5 * angle), s = sin(0.5 * angle) / angle;
+      const double dq[4] = {c, s * wx, s * wy, s * wz};
+      double *q = quat[i];
+      const double nq[4] = {dq[0] * q[0] - dq[1] * q[1] - dq[2] * q[2] - dq[3] * q[3],
+                            dq[0] * q[1] + dq[1] * q[0] + dq[2] * q[3] - dq[3] * q[2],
+                            dq[0] * q[2] - dq[1] * q[3] + dq[2] * q[0] + dq[3] * q[1],
+                            dq[0] * q[3] + dq[1] * q[2] - dq[2] * q[1] + dq[3] * q[0]};
+      const double norm = 1.0 / sqrt(nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3]);
+      for (int k = 0; k < 4; k++) q[k] = nq[k] * norm;
+    }
+  }
+  SeaiceCompat::forward_comm(comm, this);
+
+  const int nall = nlocal + atom->nghost;
+  if (nall > nmax_rot) {
+    nmax_rot = atom->nmax;
+    memory->destroy(rot);
+    memory->create(rot, nmax_rot, 9, "seaice_beam:rot");
+  }
+  for (int i = 0; i < nall; i++) {
+    const double w = quat[i][0], x = quat[i][1], y = quat[i][2], z = quat[i][3];
+    double *r = rot[i];
+    r[0] = 1 - 2 * (y * y + z * z);
+    r[1] = 2 * (x * y - w * z);
+    r[2] = 2 * (x * z + w * y);
+    r[3] = 2 * (x * y + w * z);
+    r[4] = 1 - 2 * (x * x + z * z);
+    r[5] = 2 * (y * z - w * x);
+    r[6] = 2 * (x * z - w * y);
+    r[7] = 2 * (y * z + w * x);
+    r[8] = 1 - 2 * (x * x + y * y);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double *FixSeaiceBeamState::reference(int i, tagint jtag)
+{
+  for (int m = 0; m < atom->num_bond[i]; m++)
+    if (atom->bond_atom[i][m] == jtag) return &ref[i][NREF * m];
+  return nullptr;
+}
+
+void FixSeaiceBeamState::remove_bond(int i, int m)
+{
+  const int last = atom->num_bond[i] - 1;
+  if (m != last) {
+    atom->bond_atom[i][m] = atom->bond_atom[i][last];
+    atom->bond_type[i][m] = atom->bond_type[i][last];
+    memcpy(&ref[i][NREF * m], &ref[i][NREF * last], NREF * sizeof(double));
+  }
+  for (int k = 0; k < NREF; k++) ref[i][NREF * last + k] = 0.0;
+  atom->num_bond[i]--;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::record_broken(const std::vector<tagint> &tags,
+                                       const std::vector<double> &where)
+{
+  if (window <= 0) return;
+  for (size_t k = 0; 2 * k < tags.size(); k++) {
+    records.push_back(tags[2 * k]);
+    records.push_back(tags[2 * k + 1]);
+    records.push_back(update->atime + (update->ntimestep - update->atimestep) * update->dt);
+    for (int d = 0; d < 3; d++) records.push_back(where[3 * k + d]);
+  }
+  refresh_local();
+}
+
+// a new output window begins on the step after each multiple of window (after its dump)
+void FixSeaiceBeamState::post_integrate()
+{
+  if (window > 0 && (update->ntimestep - 1) % window == 0 && !records.empty()) {
+    records.clear();
+    refresh_local();
+  }
+}
+
+void FixSeaiceBeamState::refresh_local()
+{
+  const int n = records.size() / 6;
+  if (n > nmax_local) {
+    nmax_local = n;
+    memory->destroy(local);
+    memory->create(local, nmax_local, 6, "seaice_beam:local");
+  }
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 6; c++) local[k][c] = records[6 * k + c];
+  size_local_rows = n;
+  array_local = local;
+}
+
+double FixSeaiceBeamState::compute_scalar()
+{
+  return (double)nbroken;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    int size = sizeof(double);
+    double n = (double)nbroken;
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&n, sizeof(double), 1, fp);
+  }
+}
+
+void FixSeaiceBeamState::restart(char *buf)
+{
+  double n;
+  memcpy(&n, buf, sizeof(double));
+  nbroken = (bigint)n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::grow_arrays(int nmax)
+{
+  memory->grow(quat, nmax, 4, "seaice_beam:quat");
+  memory->grow(ref, nmax, (maxbond > 0 ? maxbond : 1) * NREF, "seaice_beam:ref");
+}
+
+void FixSeaiceBeamState::copy_arrays(int i, int j, int /*delflag*/)
+{
+  memcpy(quat[j], quat[i], 4 * sizeof(double));
+  memcpy(ref[j], ref[i], maxbond * NREF * sizeof(double));
+}
+
+void FixSeaiceBeamState::set_arrays(int i)
+{
+  quat[i][0] = 1.0;
+  quat[i][1] = quat[i][2] = quat[i][3] = 0.0;
+  for (int k = 0; k < maxbond * NREF; k++) ref[i][k] = 0.0;
+}
+
+int FixSeaiceBeamState::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < 4; k++) buf[m++] = quat[i][k];
+  for (int k = 0; k < maxbond * NREF; k++) buf[m++] = ref[i][k];
+  return m;
+}
+
+int FixSeaiceBeamState::unpack_exchange(int i, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < 4; k++) quat[i][k] = buf[m++];
+  for (int k = 0; k < maxbond * NREF; k++) ref[i][k] = buf[m++];
+  return m;
+}
+
+int FixSeaiceBeamState::pack_restart(int i, double *buf)
+{
+  const int n = 4 + maxbond * NREF;
+  buf[0] = n + 1;
+  for (int k = 0; k < 4; k++) buf[1 + k] = quat[i][k];
+  for (int k = 0; k < maxbond * NREF; k++) buf[5 + k] = ref[i][k];
+  return n + 1;
+}
+
+void FixSeaiceBeamState::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 4; k++) quat[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < maxbond * NREF; k++) ref[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixSeaiceBeamState::size_restart(int /*i*/)
+{
+  return 5 + maxbond * NREF;
+}
+
+int FixSeaiceBeamState::maxsize_restart()
+{
+  return 5 + maxbond * NREF;
+}
+
+int FixSeaiceBeamState::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                          int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 4; c++) buf[m++] = quat[list[k]][c];
+  return m;
+}
+
+void FixSeaiceBeamState::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 4; c++) quat[i][c] = buf[m++];
+}
+
+double FixSeaiceBeamState::memory_usage()
+{
+  return (double)atom->nmax * (4 + maxbond * NREF) * sizeof(double) +
+         (double)nmax_rot * 9 * sizeof(double) + records.size() * sizeof(double);
+}

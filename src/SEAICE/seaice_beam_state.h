@@ -1,0 +1,85 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+// Internal fix of bond_style seaice_beam (made by the bond style, not by users): the per-atom
+// orientation of every particle (a quaternion integrated from its angular velocity) and the
+// reference state of each of its bonds, kept per bond slot.  Both migrate with the atoms and go
+// to restart files; ghosts get the orientations by forward communication.  Its global scalar
+// is the number of bonds broken so far; its local array holds the bonds broken in the current
+// output window (id1 id2 time x y z) for dump local.
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(SEAICE_BEAM_STATE,FixSeaiceBeamState);
+// clang-format on
+#else
+
+#ifndef LMP_SEAICE_BEAM_STATE_H
+#define LMP_SEAICE_BEAM_STATE_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixSeaiceBeamState : public Fix {
+ public:
+  // reference of one bond, stored on the atom that holds the bond, a = the lower tag:
+  // partner tag (0 = not set), L0, then in the body frames of a and b the bond axis t and a
+  // perpendicular s, as they were when the bond was made
+  enum { TAG = 0, LENGTH = 1, TA = 2, SA = 5, TB = 8, SB = 11, NREF = 14 };
+
+  FixSeaiceBeamState(class LAMMPS *, int, char **);
+  ~FixSeaiceBeamState() override;
+  int setmask() override;
+  void init() override;
+  void post_integrate() override;
+  double compute_scalar() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // advance the orientations of local atoms by omega dt (once per step, not in setup),
+  // send them to the ghosts and make the rotation matrices of local and ghost atoms
+  void update_orientations();
+  // the reference of the bond stored on atom i with partner tag jtag (nullptr: none)
+  double *reference(int i, tagint jtag);
+  // drop slot m of atom i's bonds (bond_atom, bond_type and the reference)
+  void remove_bond(int i, int m);
+  // record broken bonds: every rank passes its own (tag pairs and midpoints)
+  void record_broken(const std::vector<tagint> &tags, const std::vector<double> &where);
+
+  double **quat;     // orientation of each atom (w, x, y, z)
+  double **rot;      // its rotation matrix (row-major), local and ghost atoms
+  double **ref;      // bond references, NREF per bond slot
+  bigint nbroken;    // bonds broken so far (all ranks)
+  int window;        // store/local: steps per output window (0: keep nothing)
+
+ private:
+  int maxbond, nmax_rot;
+  bigint last_update;
+  std::vector<double> records;    // 6 values per bond broken in this window on this rank
+  double **local;                 // their view for dump local
+  int nmax_local;
+  void refresh_local();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
