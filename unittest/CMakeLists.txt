@@ -32,6 +32,7 @@ function(seaice_test name)
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endfunction()
 
+seaice_test(test_bond_seaice_beam)
 seaice_test(test_fix_buoyancy_drag)
 seaice_test(test_pair_floe_coulomb)
 seaice_test(test_pair_ridge)

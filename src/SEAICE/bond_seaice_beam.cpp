@@ -342,6 +342,16 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
     cross(omega[b], tb, w1);
     cross(e, w1, w2);
     for (int k = 0; k < 3; k++) dpsib[k] += w2[k];
+    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
+    // about e), so that a rigidly turning beam is not damped
+    double spin[3], w3[3];
+    cross(e, edot, spin);
+    const double about = 0.5 * (dot(omega[a], e) + dot(omega[b], e));
+    for (int k = 0; k < 3; k++) spin[k] += about * e[k];
+    cross(spin, psia, w3);
+    for (int k = 0; k < 3; k++) dpsia[k] -= w3[k];
+    cross(spin, psib, w3);
+    for (int k = 0; k < 3; k++) dpsib[k] -= w3[k];
     const double cb = z2 * sqrt(ieff * c1);
     for (int k = 0; k < 3; k++) {
       ga[k] += cb * dpsia[k];

@@ -1,0 +1,546 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: tests of bond_style seaice_beam against beam theory.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include "force.h"
+#include "bond.h"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+const double E = 1e9, NU = 0.3, G = E / (2 * (1 + NU));
+
+std::string num(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// section of a bond between particles of radius r (lambda = 1): 2d rectangle 2r x 1, 3d circle
+struct Section {
+  double A, I, J, kappa;
+};
+Section section(int dim, double r)
+{
+  if (dim == 2) return {2 * r, 2.0 / 3.0 * r * r * r, 0.0, 5.0 / 6.0};
+  return {PI * r * r, PI * r * r * r * r / 4, PI * r * r * r * r / 2, 0.9};
+}
+
+// n particles of radius 0.5 in a row along x (1 m apart), bonded neighbour to neighbour
+std::string chain(int dim, int n, const std::string &coeff, const std::string &special = "0 1 1")
+{
+  std::string d = "units si\n";
+  d += (dim == 2) ? "dimension 2\n" : "";
+  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
+       "boundary f f f\nneighbor 0.2 bin\n";
+  d += (dim == 2) ? "region box block -2 " + num(n + 2) + " -10 10 -0.5 0.5\nboundary f f p\n"
+                  : "region box block -2 " + num(n + 2) + " -10 10 -10 10\n";
+  d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
+  for (int i = 0; i < n; i++) d += "create_atoms 1 single " + num(i) + " 0 0\n";
+  d += "set group all diameter 1.0\n";
+  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
+  d += "special_bonds lj 0 1 1\n"
+       "pair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+       "bond_style seaice_beam\nbond_coeff 1 " +
+       coeff +
+       "\n"
+       "create_bonds many all all 1 0.99 1.01\n";
+  if (special != "0 1 1") d += "special_bonds lj " + special + "\n";
+  d += "variable nbroken equal f_SEAICE_BEAM_STATE\n"
+       "thermo_style custom step ebond\ntimestep 1e-5\n";
+  return d;
+}
+
+class Beam : public Fixture {
+ protected:
+  std::vector<double> f, t;
+  void forces()
+  {
+    f = gather("f", 3);
+    t = gather("torque", 3);
+  }
+};
+
+// ---------------------------------------------------------------- stiffness of one bond
+
+TEST_F(Beam, AxialStiffnessIsEAOverL)
+{
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    deck("run 0\nset atom 2 x 1.001\nrun 0\n");
+    forces();
+    const Section s = section(dim, 0.5);
+    EXPECT_NEAR(f[3] / (E * s.A / 1.0 * 0.001), -1.0, 1e-12) << "dim " << dim;
+    EXPECT_NEAR(f[0], -f[3], 1e-9);
+    EXPECT_NEAR(eval("ebond") / (0.5 * E * s.A * 1e-6), 1.0, 1e-9);
+  }
+}
+
+TEST_F(Beam, TransverseOffsetGivesTimoshenkoShearAndMoments)
+{
+  // ends held (no rotation), relative offset v: V = 12 EI v / (L^3 (1+phi)),
+  // M = 6 EI v / (L^2 (1+phi)) at both ends
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    const double v = 1e-6;
+    deck("run 0\nset atom 2 y " + num(v) + "\nrun 0\n");
+    forces();
+    const Section s = section(dim, 0.5);
+    const double phi = 12 * E * s.I / (s.kappa * G * s.A);
+    const double shear = 12 * E * s.I * v / (1 + phi), moment = 6 * E * s.I * v / (1 + phi);
+    EXPECT_NEAR(f[4] / -shear, 1.0, 1e-5) << "dim " << dim;
+    EXPECT_NEAR(t[2] / moment, 1.0, 1e-5);
+    EXPECT_NEAR(t[5] / moment, 1.0, 1e-5);
+  }
+}
+
+TEST_F(Beam, EndRotationGivesTheBeamElementMoments)
+{
+  // particle 2 turned by theta about z: M_2 = (4+phi) EI theta / (L(1+phi)),
+  // M_1 = (2-phi) EI theta / (L(1+phi)), V = 6 EI theta / (L^2 (1+phi))
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    const double theta = 1e-6;
+    deck("run 0\nset atom 2 omega 0 0 " + num(theta / 1e-5) + "\nrun 1\n");
+    forces();
+    const Section s = section(dim, 0.5);
+    const double phi = 12 * E * s.I / (s.kappa * G * s.A), k = E * s.I / (1 + phi) * theta;
+    EXPECT_NEAR(t[5] / (-(4 + phi) * k), 1.0, 1e-5) << "dim " << dim;
+    EXPECT_NEAR(t[2] / (-(2 - phi) * k), 1.0, 1e-5);
+    EXPECT_NEAR(std::fabs(f[4]) / (6 * k), 1.0, 1e-5);
+  }
+}
+
+TEST_F(Beam, TwistIsGJOverL)
+{
+  deck(chain(3, 2, "1e9 0.3 1.0 0.0 never"));
+  const double theta = 1e-6;
+  deck("run 0\nset atom 2 omega " + num(theta / 1e-5) + " 0 0\nrun 1\n");
+  forces();
+  const Section s = section(3, 0.5);
+  EXPECT_NEAR(t[3] / (-G * s.J * theta), 1.0, 1e-5);
+  EXPECT_NEAR(t[0] / (G * s.J * theta), 1.0, 1e-5);
+  EXPECT_NEAR(f[3], 0.0, 1e-9);
+}
+
+// ---------------------------------------------------------------- cantilever
+
+double cantilever_tip(LAMMPS_NS::LAMMPS *lmp, int dim, int n, double load)
+{
+  run_deck(lmp, chain(dim, n, "1e9 0.3 1.0 0.3 never"));
+  run_deck(lmp, "group clamp id 1\ngroup free subtract all clamp\ngroup tip id " +
+                    std::to_string(n) +
+                    "\n"
+                    "fix nve free nve/sphere" +
+                    std::string(dim == 2 ? " disc" : "") +
+                    "\n"
+                    "fix visc free viscous 3000\nfix load tip addforce 0 " +
+                    num(-load) + " 0\n" + (dim == 2 ? "fix 2d all enforce2d\n" : "") +
+                    "timestep 5e-5\nrun 200000\n");
+  return eval(lmp, "y[" + std::to_string(n) + "]");
+}
+
+TEST_F(Beam, CantileverTipDeflection2D)
+{
+  // slender: L = 20, h = 1: Euler-Bernoulli within 2%, Timoshenko to round-off
+  const double p = 100, l = 20;
+  const Section s = section(2, 0.5);
+  const double eb = p * l * l * l / (3 * E * s.I), timo = eb + p * l / (s.kappa * G * s.A);
+  const double tip = -cantilever_tip(lmp, 2, 21, p);
+  EXPECT_NEAR(tip / eb, 1.0, 0.02);
+  EXPECT_NEAR(tip / timo, 1.0, 1e-6);
+}
+
+TEST_F(Beam, CantileverTipDeflection3D)
+{
+  const double p = 100, l = 20;
+  const Section s = section(3, 0.5);
+  const double eb = p * l * l * l / (3 * E * s.I), timo = eb + p * l / (s.kappa * G * s.A);
+  const double tip = -cantilever_tip(lmp, 3, 21, p);
+  EXPECT_NEAR(tip / eb, 1.0, 0.02);
+  EXPECT_NEAR(tip / timo, 1.0, 1e-6);
+}
+
+TEST_F(Beam, ShortCantileverNeedsTimoshenko)
+{
+  // L = 3, h = 1: shear adds ~10%: Euler-Bernoulli is off, Timoshenko is not
+  const double p = 1000, l = 3;
+  const Section s = section(2, 0.5);
+  const double eb = p * l * l * l / (3 * E * s.I), timo = eb + p * l / (s.kappa * G * s.A);
+  const double tip = -cantilever_tip(lmp, 2, 4, p);
+  EXPECT_GT(std::fabs(tip / eb - 1.0), 0.05);
+  EXPECT_NEAR(tip / timo, 1.0, 1e-6);
+}
+
+// ---------------------------------------------------------------- breaking
+
+// one bond: reference at run 0, then one step with particle 2 moved to (x, y) and turned by
+// theta (about z); returns whether the bond broke
+bool breaks_under(LAMMPS_NS::LAMMPS *lmp, int dim, const std::string &coeff, double x, double y,
+                  double theta, double twist = 0.0)
+{
+  run_deck(lmp, chain(dim, 2, coeff));
+  run_deck(lmp, "run 0\nset atom 2 x " + num(x) + "\nset atom 2 y " + num(y) + "\n" +
+                    "set atom 2 omega " + num(twist / 1e-5) + " 0 " + num(theta / 1e-5) +
+                    "\nrun 1\n");
+  return eval(lmp, "v_nbroken") > 0.5;
+}
+
+TEST_F(Beam, BreaksInTensionAtSigmaT)
+{
+  // N/A = sigma_t: strain sigma_t / E
+  const double st = 1e6;
+  for (int dim : {2, 3})
+    for (double factor : {0.999, 1.001}) {
+      delete lmp;
+      lmp = make_lammps(MPI_COMM_WORLD);
+      const bool broke =
+          breaks_under(lmp, dim, "1e9 0.3 1.0 0.0 elastic 1e6 1e12", 1.0 + factor * st / E, 0, 0);
+      EXPECT_EQ(broke, factor > 1.0) << "dim " << dim << " factor " << factor;
+    }
+}
+
+TEST_F(Beam, BreaksInBendingAtTheFirstFibre)
+{
+  // end rotation theta: M = (4+phi) EI theta / (L(1+phi)), sigma = M c / I
+  const double st = 1e6;
+  for (int dim : {2, 3}) {
+    const Section s = section(dim, 0.5);
+    const double phi = 12 * E * s.I / (s.kappa * G * s.A);
+    const double theta1 = st * s.I / 0.5 / ((4 + phi) * E * s.I / (1 + phi));
+    for (double factor : {0.99, 1.01}) {
+      delete lmp;
+      lmp = make_lammps(MPI_COMM_WORLD);
+      EXPECT_EQ(breaks_under(lmp, dim, "1e9 0.3 1.0 0.0 elastic 1e6 1e12", 1.0, 0, factor * theta1),
+                factor > 1.0)
+          << "dim " << dim << " factor " << factor;
+    }
+  }
+}
+
+TEST_F(Beam, BreaksInShearAtTauC)
+{
+  // offset v: V = 12 EI v / (L^3(1+phi)); bending strength set out of reach
+  const double tc = 1e5;
+  for (int dim : {2, 3}) {
+    const Section s = section(dim, 0.5);
+    const double phi = 12 * E * s.I / (s.kappa * G * s.A);
+    const double v1 = tc * s.A * (1 + phi) / (12 * E * s.I);
+    for (double factor : {0.99, 1.01}) {
+      delete lmp;
+      lmp = make_lammps(MPI_COMM_WORLD);
+      EXPECT_EQ(breaks_under(lmp, dim, "1e9 0.3 1.0 0.0 elastic 1e12 1e5", 1.0, factor * v1, 0),
+                factor > 1.0)
+          << "dim " << dim << " factor " << factor;
+    }
+  }
+}
+
+TEST_F(Beam, PlasticInteractionOfTensionAndBending)
+{
+  // N = N_p / 2 and the moment that completes the interaction: rectangle M/Mp = 1 - n^2,
+  // circle M/Mp = cos^3 phi with n = (2/pi)(phi + sin phi cos phi)
+  const double st = 1e6, r = 0.5;
+  for (int dim : {2, 3}) {
+    const Section s = section(dim, r);
+    const double phi_t = 12 * E * s.I / (s.kappa * G * s.A);
+    const double n = 0.5, mp = (dim == 2) ? st * r * r : 4.0 / 3.0 * st * r * r * r;
+    double mcrit;
+    if (dim == 2) {
+      mcrit = (1 - n * n) * mp;
+    } else {
+      double lo = 0, hi = PI / 2;
+      for (int it = 0; it < 100; it++) {
+        const double mid = 0.5 * (lo + hi);
+        ((2 / PI) * (mid + std::sin(mid) * std::cos(mid)) < n ? lo : hi) = mid;
+      }
+      mcrit = std::pow(std::cos(lo), 3) * mp;
+    }
+    const double strain = n * st / E;    // N = E A strain = n sigma_t A
+    const double theta1 = mcrit / ((4 + phi_t) * E * s.I / (1 + phi_t));
+    for (double factor : {0.99, 1.01}) {
+      delete lmp;
+      lmp = make_lammps(MPI_COMM_WORLD);
+      EXPECT_EQ(breaks_under(lmp, dim, "1e9 0.3 1.0 0.0 plastic 1e6 1e12", 1.0 + strain, 0,
+                             factor * theta1),
+                factor > 1.0)
+          << "dim " << dim << " factor " << factor;
+    }
+  }
+}
+
+TEST_F(Beam, CompressiveStrengthAndNever)
+{
+  const double sc = 2e6;
+  for (double factor : {0.999, 1.001}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    EXPECT_EQ(
+        breaks_under(lmp, 2, "1e9 0.3 1.0 0.0 elastic 1e6 1e12 2e6", 1.0 - factor * sc / E, 0, 0),
+        factor > 1.0);
+  }
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  EXPECT_FALSE(breaks_under(lmp, 2, "1e9 0.3 1.0 0.0 never", 1.1, 0.1, 0.1));
+}
+
+// ---------------------------------------------------------------- consistency
+
+TEST_F(Beam, RigidRotationLeavesAClusterUnstressed)
+{
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    // a triangle (2d) or a tetrahedron (3d) of bonded particles, turned by 90 degrees in one
+    // step: positions by displace_atoms, orientations by omega dt
+    std::string d = chain(dim, 2, "1e9 0.3 1.0 0.0 never");
+    d += "create_atoms 1 single 0.5 " + num(std::sqrt(0.75)) + " 0\n";
+    if (dim == 3)
+      d += "create_atoms 1 single 0.5 " + num(std::sqrt(0.75) / 3) + " " +
+           num(std::sqrt(2.0 / 3.0)) + "\n";
+    d += "set group all diameter 1.0\nset group all density 900\n"
+         "create_bonds many all all 1 0.99 1.01\nrun 0\n";
+    deck(d);
+    ASSERT_EQ(lmp->atom->nbonds, dim == 2 ? 3 : 6);
+    const double w = 0.5 * PI / 1e-5;
+    if (dim == 2)
+      deck("displace_atoms all rotate 0.5 0.3 0 0 0 1 90\nset group all omega 0 0 " + num(w) +
+           "\nrun 1\n");
+    else
+      deck("displace_atoms all rotate 0.5 0.3 0.2 0 1 0 90\nset group all omega 0 " + num(w) +
+           " 0\nrun 1\n");
+    forces();
+    for (size_t k = 0; k < f.size(); k++) {
+      EXPECT_NEAR(f[k], 0.0, 1e-6) << "dim " << dim << " f " << k;    // vs ~1e9 per metre
+      EXPECT_NEAR(t[k], 0.0, 1e-6) << "dim " << dim << " torque " << k;
+    }
+    EXPECT_NEAR(eval("ebond"), 0.0, 1e-12);
+  }
+}
+
+TEST_F(Beam, ForceIsMinusTheGradientOfTheEnergy)
+{
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(dim, 3, "1e9 0.3 1.0 0.0 never"));
+    deck("run 0\nset atom 1 omega 0.1 0.2 3.0\nset atom 2 omega -0.4 0.3 -2.0\n"
+         "set atom 3 omega 0.2 -0.1 1.0\nrun 1\nset group all omega 0 0 0\n"
+         "set atom 2 x 1.002\nset atom 2 y 0.003\nset atom 3 y -0.002\n");
+    if (dim == 3) deck("set atom 2 z 0.001\n");
+    deck("run 0\n");
+    forces();
+    const double h = 1e-7;
+    for (int atom = 1; atom <= 3; atom++)
+      for (int k = 0; k < dim; k++) {
+        const char *c[3] = {"x", "y", "z"};
+        const std::string id = std::to_string(atom);
+        const double x0 = eval(std::string(c[k]) + "[" + id + "]");
+        deck("set atom " + id + " " + c[k] + " " + num(x0 + h) + "\nrun 0\n");
+        const double up = eval("ebond");
+        deck("set atom " + id + " " + c[k] + " " + num(x0 - h) + "\nrun 0\n");
+        const double down = eval("ebond");
+        deck("set atom " + id + " " + c[k] + " " + num(x0) + "\n");
+        const double numeric = -(up - down) / (2 * h), analytic = f[3 * (atom - 1) + k];
+        EXPECT_NEAR(analytic, numeric, 1e-5 * std::max(1.0, std::fabs(analytic)) + 1e-2)
+            << "dim " << dim << " atom " << atom << " " << c[k];
+      }
+  }
+}
+
+TEST_F(Beam, NewtonAndAngularMomentum)
+{
+  // the elastic forces and torques conserve linear and angular momentum exactly (the dampers
+  // conserve linear momentum, and angular momentum to second order in the deformation)
+  for (int dim : {2, 3}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(dim, 4, "1e9 0.3 1.0 0.0 never"));
+    deck("run 0\nset atom 2 omega 0.1 0.2 30.0\nset atom 3 vy 0.3\nset atom 4 omega 5 -2 1\n"
+         "set atom 2 y 0.01\nset atom 4 z 0.005\nrun 1\n");
+    forces();
+    auto x = gather("x", 3);
+    double fs[3] = {0, 0, 0}, ls[3] = {0, 0, 0}, scale = 0;
+    for (int i = 0; i < 4; i++) {
+      const double *xi = &x[3 * i], *fi = &f[3 * i];
+      for (int k = 0; k < 3; k++) {
+        fs[k] += fi[k];
+        scale = std::max(scale, std::fabs(fi[k]));
+      }
+      ls[0] += t[3 * i] + xi[1] * fi[2] - xi[2] * fi[1];
+      ls[1] += t[3 * i + 1] + xi[2] * fi[0] - xi[0] * fi[2];
+      ls[2] += t[3 * i + 2] + xi[0] * fi[1] - xi[1] * fi[0];
+    }
+    for (int k = 0; k < 3; k++) {
+      EXPECT_NEAR(fs[k], 0.0, 1e-12 * scale) << "dim " << dim;
+      EXPECT_NEAR(ls[k], 0.0, 1e-10 * scale) << "dim " << dim;
+    }
+  }
+}
+
+TEST_F(Beam, SingleEqualsCompute)
+{
+  deck(chain(2, 3, "1e9 0.3 1.0 0.0 never"));
+  deck("run 0\nset atom 2 x 1.001\nset atom 3 y 0.002\nrun 0\n");
+  auto bond = lmp->force->bond;
+  double fforce, esum = 0;
+  const int i1 = lmp->atom->map(1), i2 = lmp->atom->map(2), i3 = lmp->atom->map(3);
+  esum += bond->single(1, 0.0, i1, i2, fforce);
+  const Section s = section(2, 0.5);
+  EXPECT_NEAR(fforce * -1.001, E * s.A * 0.001, 1e-3);    // stretched: pulls 1 towards 2
+  esum += bond->single(1, 0.0, i3, i2, fforce);
+  EXPECT_NEAR(esum, eval("ebond"), 1e-12 * esum);
+}
+
+TEST_F(Beam, UndampedVibrationConservesEnergy)
+{
+  // a free-free beam of 8 particles set vibrating: KE (translation + rotation) + bond energy
+  deck(chain(2, 8, "1e9 0.3 1.0 0.0 never"));
+  deck("variable vy atom 0.01*sin(0.9*id)\nvelocity all set 0 v_vy 0\n"
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
+       "compute ke all ke\ncompute p all property/atom radius omegaz\n"
+       "variable er atom 0.25*mass*c_p[1]^2*c_p[2]^2\ncompute er all reduce sum v_er\n"
+       "variable e equal c_ke+c_er+ebond\nthermo_style custom step ebond v_e\n"
+       "timestep 2e-5\nrun 0\n");
+  const double e0 = eval("v_e");
+  double emax = 0, bmax = 0;
+  for (int k = 0; k < 20; k++) {
+    deck("run 500\n");
+    emax = std::max(emax, std::fabs(eval("v_e") - e0));
+    bmax = std::max(bmax, eval("ebond"));
+  }
+  EXPECT_GT(bmax, 0.1 * e0);    // it really vibrated
+  EXPECT_LT(emax, 1e-4 * e0) << "energy drift " << emax << " of " << e0;
+}
+
+// ---------------------------------------------------------------- hand-over to the contact
+
+TEST_F(Beam, BrokenBondHandsOverToTheContact)
+{
+  // two particles pressed together (overlap 0.01): the bond alone pushes back; it breaks in
+  // compression (sigma_c) and on the next step floe_coulomb's contact acts
+  for (const char *special : {"0 1 1", "1 1 1"}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special));
+    const Section s = section(2, 0.5);
+    deck("run 0\nset atom 2 x 0.999\nrun 0\n");
+    EXPECT_NEAR(eval("fx[2]") / (E * s.A * 0.001), 1.0, 1e-9);    // bond only: compression
+    deck("set atom 2 x 0.99\nrun 1\n");                           // sigma = 1e7 > sigma_c
+    EXPECT_EQ(eval("v_nbroken"), 1.0);
+    EXPECT_EQ(lmp->atom->nbonds, 0);
+    deck("run 1\n");
+    EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.01, 1e-3) << "special " << special;    // the contact
+  }
+}
+
+// ---------------------------------------------------------------- restart
+
+TEST_F(Beam, RestartKeepsReferencesAndOrientations)
+{
+  const std::string setup =
+      chain(2, 6, "1e9 0.3 1.0 0.1 elastic 5e5 1e12") +
+      "variable vy atom 0.02*sin(0.9*id)\nvelocity all set 0 v_vy 0\nset atom 3 omega 0 0 0.4\n"
+      "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 2e-5\nrun 300\nrun 0\n";
+  deck(setup);
+  deck("write_restart test_beam.restart\nrun 300\n");
+  auto x1 = gather("x", 3), w1 = gather("omega", 3);
+  const double e1 = eval("ebond");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_beam.restart\nneighbor 0.2 bin\n"
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\nthermo_style custom step ebond\n"
+       "run 300\n");
+  auto x2 = gather("x", 3), w2 = gather("omega", 3);
+  for (size_t i = 0; i < x1.size(); i++) {
+    EXPECT_NEAR(x1[i], x2[i], 1e-12) << i;
+    EXPECT_NEAR(w1[i], w2[i], 1e-9) << i;
+  }
+  EXPECT_NEAR(eval("ebond"), e1, 1e-9 * e1);
+  remove("test_beam.restart");
+}
+
+// ---------------------------------------------------------------- errors
+
+TEST_F(Beam, Errors)
+{
+  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
+  EXPECT_LMP_ERROR("keyword 'colour'", deck("bond_style seaice_beam colour 1"));
+  EXPECT_LMP_ERROR("width -1: must be > 0", deck("bond_style seaice_beam width -1"));
+  EXPECT_LMP_ERROR("criterion 'soft'", deck("bond_coeff 1 1e9 0.3 1.0 0.0 soft"));
+  EXPECT_LMP_ERROR("needs sigma_t and tau_c", deck("bond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6"));
+  EXPECT_LMP_ERROR("lambda = 1.5", deck("bond_coeff 1 1e9 0.3 1.5 0.0 never"));
+  EXPECT_LMP_ERROR("Young's modulus E = -1", deck("bond_coeff 1 -1 0.3 1.0 0.0 never"));
+  EXPECT_LMP_ERROR("strengths sigma_t, tau_c must be > 0",
+                   deck("bond_coeff 1 1e9 0.3 1.0 0.0 plastic -1 1e6"));
+  EXPECT_LMP_ERROR("comm_modify vel yes", deck("comm_modify vel no\nrun 0"));
+}
+
+TEST_F(Beam, ErrorWithoutNewtonBond)
+{
+  EXPECT_LMP_ERROR("requires newton_bond on",
+                   deck("newton on off\n" + chain(2, 2, "1e9 0.3 1.0 0.0 never")));
+}
+
+// ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST(BeamMPI, TwoRanksBreakTheSameBonds)
+{
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  // a bonded bar of 30 x 3 particles, clamped at the left, pulled down at the right end
+  std::string d = "units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+                  "comm_modify vel yes cutoff 3.0\nboundary f f p\nneighbor 0.2 bin\n"
+                  "region box block -2 32 -10 5 -0.5 0.5\n"
+                  "create_box 1 box bond/types 1 extra/bond/per/atom 8 extra/special/per/atom 30\n";
+  for (int i = 0; i < 30; i++)
+    for (int j = 0; j < 3; j++)
+      d += "create_atoms 1 single " + num(i + 0.5 * (j % 2)) + " " + num(std::sqrt(0.75) * j) +
+           " 0\n";
+  d += "set group all diameter 1.0\nset group all density/disc 900\nspecial_bonds lj 0 1 1\n"
+       "pair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.2\n"
+       "bond_style seaice_beam store/local 100\n"
+       "bond_coeff 1 1e9 0.3 1.0 0.1 elastic 4e5 4e5\n"
+       "create_bonds many all all 1 0.99 1.01\n"
+       "variable left atom x<0.1\ngroup clamp variable left\ngroup free subtract all clamp\n"
+       "variable right atom x>28.9\ngroup tip variable right\n"
+       "fix nve free nve/sphere disc\nfix load tip addforce 0 -30000 0\nfix 2d all enforce2d\n"
+       "thermo_style custom step ebond f_SEAICE_BEAM_STATE\ntimestep 2e-5\nrun 5000\n";
+
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_deck(lmp, d);
+  auto x = gather(lmp, "x", 3);
+  const double nb = eval(lmp, "f_SEAICE_BEAM_STATE");
+  const LAMMPS_NS::bigint nbonds = lmp->atom->nbonds;
+  delete lmp;
+  if (me == 0) {
+    auto ref = make_lammps(MPI_COMM_SELF);
+    run_deck(ref, d);
+    EXPECT_GT(eval(ref, "f_SEAICE_BEAM_STATE"), 0.0) << "nothing broke";
+    EXPECT_EQ(nb, eval(ref, "f_SEAICE_BEAM_STATE"));
+    EXPECT_EQ(nbonds, ref->atom->nbonds);
+    auto x1 = gather(ref, "x", 3);
+    for (size_t i = 0; i < x.size(); i++) EXPECT_NEAR(x[i], x1[i], 1e-9) << i;
+    delete ref;
+  }
+}
+
+}    // namespace
