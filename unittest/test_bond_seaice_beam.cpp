@@ -4,8 +4,10 @@
 
 #include "seaice_test.h"
 
-#include "force.h"
 #include "bond.h"
+#include "fix.h"
+#include "force.h"
+#include "modify.h"
 
 #include <cmath>
 #include <cstdio>
@@ -448,6 +450,49 @@ TEST_F(Beam, BrokenBondHandsOverToTheContact)
     deck("run 1\n");
     EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.01, 1e-3) << "special " << special;    // the contact
   }
+}
+
+// ---------------------------------------------------------------- outputs, new bonds
+
+TEST_F(Beam, BondsPerAtomAndBrokenBondRecords)
+{
+  // a chain of 4 pulled apart at the right end: the last bond breaks
+  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
+  deck("bond_style seaice_beam store/local 10\nbond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6 1e12\n"
+       "run 0\n");
+  auto fix = lmp->modify->fix[lmp->modify->find_fix("SEAICE_BEAM_STATE")];
+  auto per_atom = [&]() {
+    std::vector<double> n;
+    for (int id = 1; id <= 4; id++) n.push_back(fix->vector_atom[lmp->atom->map(id)]);
+    return n;
+  };
+  EXPECT_EQ(per_atom(), (std::vector<double>{1, 2, 2, 1}));
+  deck("set atom 4 x 3.01\nrun 1\n");
+  EXPECT_EQ(eval("v_nbroken"), 1.0);
+  EXPECT_EQ(per_atom(), (std::vector<double>{1, 2, 1, 0}));
+  ASSERT_EQ(fix->size_local_rows, 1);
+  EXPECT_EQ(fix->array_local[0][0], 3.0);    // ids
+  EXPECT_EQ(fix->array_local[0][1], 4.0);
+  EXPECT_NEAR(fix->array_local[0][2], 1e-5, 1e-15);                  // time of the break
+  EXPECT_NEAR(fix->array_local[0][3], 0.5 * (2.0 + 3.01), 1e-12);    // where (midpoint)
+  deck("run 10\n");    // the next output window starts empty
+  EXPECT_EQ(fix->size_local_rows, 0);
+}
+
+TEST_F(Beam, BondsMadeDuringARunTakeTheirStateThen)
+{
+  // fix bond/create joins two touching particles: the new bond is unstressed when made,
+  // though they overlap, and resists from then on
+  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
+  deck("delete_bonds all bond 1 remove special\nset atom 2 x 0.98\nrun 0\n");
+  EXPECT_EQ(lmp->atom->nbonds, 0);
+  EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.02, 1e-3);    // the contact pushes
+  deck("fix join all bond/create 1 1 1 1.0 1 prob 1.0 1234\nrun 1\nunfix join\nrun 0\n");
+  EXPECT_EQ(lmp->atom->nbonds, 1);
+  EXPECT_NEAR(eval("fx[2]"), 0.0, 1e-6);    // the bond alone, at its reference
+  const Section s = section(2, 0.5);
+  deck("set atom 2 x 0.981\nrun 0\n");
+  EXPECT_NEAR(eval("fx[2]") / (-E * s.A * 0.001 / 0.98), 1.0, 1e-6);
 }
 
 // ---------------------------------------------------------------- restart

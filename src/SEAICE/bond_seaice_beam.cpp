@@ -22,6 +22,7 @@
 #include "neighbor.h"
 #include "seaice_beam_state.h"
 #include "seaice_cite.h"
+#include "seaice_compat.h"
 #include "update.h"
 
 #include <algorithm>
@@ -64,11 +65,19 @@ BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
       maxlength(nullptr), state(nullptr)
 {
   Seaice::cite(lmp);
+#if SEAICE_LAMMPS_MODERN
+  // extra values of single() for compute bond/local: L0, strain, N, |M|, |V|, |T|
+  single_extra = 6;
+  svector = new double[single_extra];
+#endif
 }
 
 BondSeaiceBeam::~BondSeaiceBeam()
 {
   if (copymode) return;
+#if SEAICE_LAMMPS_MODERN
+  delete[] svector;
+#endif
   if (allocated) {
     memory->destroy(setflag);
     for (double *a : {youngs, poisson, lambda, zeta, sigma_t, tau_c, sigma_c, maxlength})
@@ -463,6 +472,7 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   std::vector<tagint> broken;
   std::vector<double> where;
   Beam bm;
+  state->clear_counts();
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
@@ -491,6 +501,8 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
       continue;
     }
 
+    state->count(a);
+    state->count(b);
     for (int k = 0; k < 3; k++) {
       f[a][k] += bm.fa[k];
       f[b][k] -= bm.fa[k];
@@ -518,6 +530,8 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
       }
     }
   }
+
+  state->finish_counts();
 
   // broken bonds: every rank learns them now, drops them from the special lists of its atoms
   // and counts them once
@@ -570,7 +584,13 @@ double BondSeaiceBeam::single(int type, double /*rsq*/, int i, int j, double &ff
   beam(swap ? j : i, swap ? i : j, type, ref, false, bm);
   double **x = atom->x;
   const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-  fforce = -bm.axial / sqrt(dot(del, del));    // the axial force along del = x_i - x_j
+  const double r = sqrt(dot(del, del));
+  fforce = -bm.axial / r;    // the axial force along del = x_i - x_j
+#if SEAICE_LAMMPS_MODERN
+  const double vals[6] = {
+      ref[Ref::LENGTH], r / ref[Ref::LENGTH] - 1.0, bm.axial, bm.moment, bm.shear, bm.twist};
+  for (int k = 0; k < 6; k++) svector[k] = vals[k];
+#endif
   return bm.energy;
 }
 

@@ -21,8 +21,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), ref(nullptr), nbroken(0), window(0),
-      maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), ref(nullptr), nbond(nullptr), nbroken(0),
+      window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -37,6 +37,10 @@ FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
   size_local_cols = 6;
   local_freq = 1;
   comm_forward = 4;
+  comm_reverse = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 0;
+  peratom_freq = 1;
   create_attribute = 1;
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -55,6 +59,7 @@ FixSeaiceBeamState::~FixSeaiceBeamState()
   memory->destroy(quat);
   memory->destroy(rot);
   memory->destroy(ref);
+  memory->destroy(nbond);
   memory->destroy(local);
 }
 
@@ -207,18 +212,22 @@ void FixSeaiceBeamState::restart(char *buf)
 
 void FixSeaiceBeamState::grow_arrays(int nmax)
 {
+  memory->grow(nbond, nmax, "seaice_beam:nbond");
+  vector_atom = nbond;
   memory->grow(quat, nmax, 4, "seaice_beam:quat");
   memory->grow(ref, nmax, (maxbond > 0 ? maxbond : 1) * NREF, "seaice_beam:ref");
 }
 
 void FixSeaiceBeamState::copy_arrays(int i, int j, int /*delflag*/)
 {
+  nbond[j] = nbond[i];
   memcpy(quat[j], quat[i], 4 * sizeof(double));
   memcpy(ref[j], ref[i], maxbond * NREF * sizeof(double));
 }
 
 void FixSeaiceBeamState::set_arrays(int i)
 {
+  nbond[i] = 0.0;
   quat[i][0] = 1.0;
   quat[i][1] = quat[i][2] = quat[i][3] = 0.0;
   for (int k = 0; k < maxbond * NREF; k++) ref[i][k] = 0.0;
@@ -283,6 +292,28 @@ void FixSeaiceBeamState::unpack_forward_comm(int n, int first, double *buf)
   int m = 0;
   for (int i = first; i < first + n; i++)
     for (int c = 0; c < 4; c++) quat[i][c] = buf[m++];
+}
+
+void FixSeaiceBeamState::clear_counts()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) nbond[i] = 0.0;
+}
+
+void FixSeaiceBeamState::finish_counts()
+{
+  SeaiceCompat::reverse_comm(comm, this);
+}
+
+int FixSeaiceBeamState::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = nbond[first + k];
+  return n;
+}
+
+void FixSeaiceBeamState::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) nbond[list[k]] += buf[k];
 }
 
 double FixSeaiceBeamState::memory_usage()

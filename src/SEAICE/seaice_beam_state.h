@@ -7,8 +7,9 @@
 // orientation of every particle (a quaternion integrated from its angular velocity) and the
 // reference state of each of its bonds, kept per bond slot.  Both migrate with the atoms and go
 // to restart files; ghosts get the orientations by forward communication.  Its global scalar
-// is the number of bonds broken so far; its local array holds the bonds broken in the current
-// output window (id1 id2 time x y z) for dump local.
+// is the number of bonds broken so far; its per-atom vector the number of intact bonds of each
+// atom; its local array holds the bonds broken in the current output window
+// (id1 id2 time x y z) for dump local.
 
 #ifdef FIX_CLASS
 // clang-format off
@@ -52,6 +53,8 @@ class FixSeaiceBeamState : public Fix {
   int maxsize_restart() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // advance the orientations of local atoms by omega dt (once per step, not in setup),
@@ -61,12 +64,17 @@ class FixSeaiceBeamState : public Fix {
   double *reference(int i, tagint jtag);
   // drop slot m of atom i's bonds (bond_atom, bond_type and the reference)
   void remove_bond(int i, int m);
+  // bonds per atom (its per-atom vector): zero them, count a bond, sum the ghosts' counts
+  void clear_counts();
+  void count(int i) { nbond[i] += 1.0; }
+  void finish_counts();
   // record broken bonds: every rank passes its own (tag pairs and midpoints)
   void record_broken(const std::vector<tagint> &tags, const std::vector<double> &where);
 
   double **quat;     // orientation of each atom (w, x, y, z)
   double **rot;      // its rotation matrix (row-major), local and ghost atoms
   double **ref;      // bond references, NREF per bond slot
+  double *nbond;     // intact bonds per atom, both ends (local and ghost atoms)
   bigint nbroken;    // bonds broken so far (all ranks)
   int window;        // store/local: steps per output window (0: keep nothing)
 

@@ -59,6 +59,15 @@ namespace SeaiceCompat {
 #endif
   }
 
+  inline void reverse_comm(Comm *comm, Fix *fix)
+  {
+#if SEAICE_LAMMPS_MODERN
+    comm->reverse_comm(fix);
+#else
+    comm->reverse_comm_fix(fix);
+#endif
+  }
+
   // forward communication of a pair style's or fix's per-atom values to the ghosts
   inline void forward_comm(Comm *comm, Pair *pair)
   {
