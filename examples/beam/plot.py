@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Deflection of the bonded beams of in.cantilever and in.threepoint beside beam theory.
+
+Section of a 2d seaice_beam bond between particles of radius r (lambda = 1): a rectangle of
+height 2r and width 1 m: A = 2r, I = (2r)^3/12, shear factor 5/6; G = E / (2(1+nu)).
+  cantilever, tip load P at x = L:  w(x) = P x^2 (3L - x) / (6EI) + P x / (k G A)
+  three-point, load P at mid-span:  w(x) = P x (3L^2 - 4x^2) / (48EI) + P x / (2 k G A),
+                                    x <= L/2 (and symmetric)
+  python3 plot.py [--check]   writes beam.png; --check: deflections within 2% of the curves
+"""
+import os
+import sys
+
+import numpy as np
+
+E, NU, R = 1.0e9, 0.3, 0.5
+G, A, I, K = E / (2 * (1 + NU)), 2 * R, (2 * R) ** 3 / 12, 5.0 / 6.0
+
+
+def read(path):
+    with open(path) as f:
+        lines = f.readlines()
+    start = next(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS")) + 1
+    data = np.array([[float(v) for v in l.split()] for l in lines[start:] if l.strip()])
+    return data[:, 1], data[:, 2]
+
+
+def cantilever(x, p=200.0, length=30.0):
+    return -(p * x * x * (3 * length - x) / (6 * E * I) + p * x / (K * G * A))
+
+
+def threepoint(x, p=400.0, length=40.0):
+    s = np.minimum(x, length - x)
+    return -(p * s * (3 * length**2 - 4 * s * s) / (48 * E * I) + p * s / (2 * K * G * A))
+
+
+def main():
+    ok, curves = True, []
+    for name, law in (("cantilever", cantilever), ("threepoint", threepoint)):
+        if not os.path.exists(f"{name}.dump"):
+            continue
+        x, y = read(f"{name}.dump")
+        x = x - x[0]
+        exact = law(x)
+        peak = np.abs(exact).max()
+        err = np.abs(y - exact).max() / peak
+        print(f"{name}: max deflection {np.abs(y).max():.6g} m, analytic {peak:.6g} m, "
+              f"max error {err:.2e} of the peak")
+        ok &= err < 0.02
+        curves.append((name, x, y, law))
+    if not curves:
+        print("no dump files: run the decks first")
+        return 1
+    if "--check" in sys.argv:
+        return 0 if ok else 1
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(curves), 1, figsize=(6, 3 * len(curves)))
+    for ax, (name, x, y, law) in zip(np.atleast_1d(axes), curves):
+        xs = np.linspace(0, x.max(), 400)
+        ax.plot(xs, 1000 * law(xs), "k-", label="Timoshenko beam")
+        ax.plot(x, 1000 * y, "o", ms=3, label="bond_style seaice_beam")
+        ax.set_title(name)
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("deflection (mm)")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig("beam.png", dpi=120)
+    print("wrote beam.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
