@@ -543,7 +543,86 @@ TEST_F(Beam, ErrorWithoutNewtonBond)
                    deck("newton on off\n" + chain(2, 2, "1e9 0.3 1.0 0.0 never")));
 }
 
+// ---------------------------------------------------------------- against BPM
+
+#if SEAICE_LAMMPS_MODERN
+// the same small 3d deformations with bpm/rotational (k_r = EA/L, k_s = kappa GA/L,
+// k_t = GJ/L, k_b = EI/L): stretch, pure bending (ends turned by -theta/2 and +theta/2) and
+// twist; heavy particles, so that nothing moves in the one step
+std::vector<double> one_step(bool bpm, double x2, const double *w1, const double *w2)
+{
+  const Section s = section(3, 0.5);
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  std::string d =
+      std::string("units si\natom_style ") + (bpm ? "bpm/sphere" : "hybrid sphere bond") +
+      "\natom_modify map array\ncomm_modify vel yes cutoff 3.0\nregion box block -3 4 -3 3 -3 3\n"
+      "create_box 1 box bond/types 1 extra/bond/per/atom 2 extra/special/per/atom 4\n"
+      "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+      "set group all diameter 1.0\nset group all density 9e12\n";
+  if (bpm)
+    d += "special_bonds lj 0 1 1 coul 1 1 1\npair_style zero 1.0\npair_coeff * *\n"
+         "bond_style bpm/rotational break no smooth no\nbond_coeff 1 " +
+         num(E * s.A) + " " + num(s.kappa * G * s.A) + " " + num(G * s.J) + " " + num(E * s.I) +
+         " 1 1 1 1 0 0 0 0\n"
+         "fix nve all nve/bpm/sphere\n";
+  else
+    d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.0\n"
+         "bond_style seaice_beam\nbond_coeff 1 1e9 0.3 1.0 0.0 never\nfix nve all nve/sphere\n";
+  d += "create_bonds single/bond 1 1 2\ntimestep 1e-5\nrun 0 post no\nset atom 2 x " + num(x2) +
+       "\nset atom 1 omega " + num(w1[0]) + " " + num(w1[1]) + " " + num(w1[2]) +
+       "\nset atom 2 omega " + num(w2[0]) + " " + num(w2[1]) + " " + num(w2[2]) +
+       "\nrun 1 post no\n";
+  run_deck(lmp, d);
+  auto f = gather(lmp, "f", 3), t = gather(lmp, "torque", 3);
+  delete lmp;
+  f.insert(f.end(), t.begin(), t.end());
+  return f;
+}
+
+TEST(BeamVsBPM, SmallStrainForcesAndTorquesAgree)
+{
+  const double w = 1e-6 / 1e-5, zero[3] = {0, 0, 0};
+  const double bend1[3] = {0, 0, -0.5 * w}, bend2[3] = {0, 0, 0.5 * w}, twist[3] = {w, 0, 0};
+  struct Case {
+    const char *name;
+    double x2;
+    const double *w1, *w2;
+    double tol;
+  } cases[] = {{"stretch", 1.001, zero, zero, 1e-6},
+               {"bending", 1.0, bend1, bend2, 5e-3},
+               {"twist", 1.0, zero, twist, 5e-3}};
+  for (const auto &c : cases) {
+    auto ours = one_step(false, c.x2, c.w1, c.w2), bpm = one_step(true, c.x2, c.w1, c.w2);
+    double scale = 0;
+    for (double v : ours) scale = std::max(scale, std::fabs(v));
+    ASSERT_GT(scale, 0.0);
+    for (size_t k = 0; k < ours.size(); k++)
+      EXPECT_NEAR(ours[k], bpm[k], c.tol * scale) << c.name << " component " << k;
+  }
+}
+#endif
+
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST(BeamMPI, HandOverAcrossRanks)
+{
+  // the two particles of the bond sit on different ranks: the break is seen by both and the
+  // contact acts on the next step, for both special_bonds settings
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  for (const char *special : {"0 1 1", "1 1 1"}) {
+    auto lmp = make_lammps(MPI_COMM_WORLD);
+    run_deck(lmp, "processors 2 1 1\n" +
+                      chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special) +
+                      "run 0\nset atom 1 x 0.01\nrun 1\n");    // 1 on rank 0, 2 on rank 1
+    EXPECT_EQ(eval(lmp, "v_nbroken"), 1.0);
+    EXPECT_EQ(lmp->atom->nbonds, 0);
+    run_deck(lmp, "run 1\n");
+    EXPECT_NEAR(eval(lmp, "fx[2]"), 1e9 * 0.01, 1e-3) << "special " << special;
+    delete lmp;
+  }
+}
 
 TEST(BeamMPI, TwoRanksBreakTheSameBonds)
 {
