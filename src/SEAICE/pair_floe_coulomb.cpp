@@ -25,6 +25,7 @@
 #include "neighbor.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "seaice_pair_common.h"
 #include "update.h"
 
 #include <algorithm>
@@ -35,7 +36,6 @@ using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
-static const char HEAT_ID[] = "SEAICE_FLOE_HEAT";
 
 /* ---------------------------------------------------------------------- */
 
@@ -43,7 +43,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
       zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr), dampn(nullptr),
       dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
-      fix_history(nullptr), iheat_fric(-1), iheat_damp(-1), nmax(0), qlocal(nullptr),
+      fix_history(nullptr), heat_tally("SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"),
       bonds_broken_seen(0)
 {
   Seaice::cite(lmp);
@@ -93,7 +93,6 @@ PairFloeCoulomb::~PairFloeCoulomb()
     memory->destroy(damped);
     delete[] maxrad;
   }
-  memory->destroy(qlocal);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -150,7 +149,9 @@ void PairFloeCoulomb::settings(int narg, char **arg)
     } else
       error->all(FLERR, "Illegal pair_style floe_coulomb keyword '" + std::string(arg[iarg]) + "'");
   }
-  if (heat && domain->box_exist) heat_storage();
+  // per-atom heat in d_floe_heat_fric, d_floe_heat_damp: made now, so that computes and dumps
+  // can name them before the first run
+  if (heat && domain->box_exist) heat_tally.attach(lmp, "floe_coulomb");
 }
 
 /* ----------------------------------------------------------------------
@@ -215,49 +216,15 @@ void PairFloeCoulomb::init_style()
   SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
   dt = update->dt;
 
-  if (!fix_history) {
-    fix_history = (FixNeighHistory *)modify->replace_fix(
-        std::string(HISTORY_ID) + "_DUMMY", std::string(HISTORY_ID) + " all NEIGH_HISTORY 3", 1);
-    fix_history->pair = this;
-  }
-
-  if (heat) heat_storage();
+  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, HISTORY_ID, 3);
+  if (heat) heat_tally.attach(lmp, "floe_coulomb");
 
   int ifreeze = -1;
   for (int i = 0; i < modify->nfix; i++)
     if (utils::strmatch(modify->fix[i]->style, "^freeze")) ifreeze = i;
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
 
-  // cutoff: the largest radius of each type
-  const int ntypes = atom->ntypes;
-  double *local = new double[ntypes + 1];
-  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
-  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
-  delete[] local;
-}
-
-/* ----------------------------------------------------------------------
-   per-atom heat: custom vectors d_floe_heat_fric, d_floe_heat_damp of a fix property/atom,
-   which migrates them with the atoms and keeps them in restart files.  Made here unless the
-   deck made them (as it must, with the same fix ID, to read them back from a restart file
-   before the first run).
-------------------------------------------------------------------------- */
-
-void PairFloeCoulomb::heat_storage()
-{
-  int flag, cols;
-  iheat_fric = atom->find_custom("floe_heat_fric", flag, cols);
-  if (iheat_fric < 0) {
-    modify->add_fix(std::string(HEAT_ID) +
-                    " all property/atom d_floe_heat_fric d_floe_heat_damp ghost no");
-    iheat_fric = atom->find_custom("floe_heat_fric", flag, cols);
-  }
-  iheat_damp = atom->find_custom("floe_heat_damp", flag, cols);
-  if (iheat_fric < 0 || iheat_damp < 0)
-    error->all(FLERR, "Pair floe_coulomb heat yes: per-atom vectors d_floe_heat_fric and "
-                      "d_floe_heat_damp are missing or incomplete");
+  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
 }
 
 /* ----------------------------------------------------------------------
@@ -345,15 +312,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
   const bool tally_heat = heat && update_history;
   const bool energy = EVFLAG && eflag_either;
 
-  if (tally_heat) {
-    const int nall = nlocal + atom->nghost;
-    if (atom->nmax > nmax) {
-      nmax = atom->nmax;
-      memory->destroy(qlocal);
-      memory->create(qlocal, nmax, 2, "pair:qlocal");
-    }
-    for (int i = 0; i < nall; i++) qlocal[i][0] = qlocal[i][1] = 0.0;
-  }
+  if (tally_heat) heat_tally.begin(lmp);
 
   // bonded pairs: flagged at each neighbor list build, and again on the step after a beam
   // bond broke (bond_style seaice_beam counts them), so that the contact takes over at once
@@ -411,10 +370,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
             law<DIM>(itype, type[j], radi, radj, 1.0, c);
             const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             efric += share * q;
-            if (tally_heat) {
-              qlocal[i][0] += 0.5 * q;
-              qlocal[j][0] += 0.5 * q;
-            }
+            if (tally_heat) heat_tally.add(i, j, 0, q);
           }
         }
         touch[jj] = 0;
@@ -471,10 +427,8 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
         efric += share * out.pfric;
         edamp += share * out.pdamp;
         if (tally_heat) {
-          qlocal[i][0] += 0.5 * out.pfric;
-          qlocal[i][1] += 0.5 * out.pdamp;
-          qlocal[j][0] += 0.5 * out.pfric;
-          qlocal[j][1] += 0.5 * out.pdamp;
+          heat_tally.add(i, j, 0, out.pfric);
+          heat_tally.add(i, j, 1, out.pdamp);
         }
       }
       if (EVFLAG)
@@ -485,14 +439,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
 
   pvector[0] += efric;
   pvector[1] += edamp;
-  if (tally_heat) {
-    if (newton_pair) SeaiceCompat::reverse_comm(comm, this);
-    double *qf = atom->dvector[iheat_fric], *qd = atom->dvector[iheat_damp];
-    for (int i = 0; i < nlocal; i++) {
-      qf[i] += qlocal[i][0];
-      qd[i] += qlocal[i][1];
-    }
-  }
+  if (tally_heat) heat_tally.finish(lmp, this);
 }
 
 /* ----------------------------------------------------------------------
@@ -558,21 +505,8 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   if (atom->mask[i] & freeze_group_bit) meff = mj;
   if (atom->mask[j] & freeze_group_bit) meff = mi;
 
-  // the stored spring of this pair: on i's list, or (with the opposite sign) on j's
-  double shear[3] = {0.0, 0.0, 0.0};
-  auto find = [&](int a, int b, double sign) {
-    if (a >= atom->nlocal || !list) return false;
-    const int n = list->numneigh[a];
-    int *jl = list->firstneigh[a];
-    for (int jj = 0; jj < n; jj++)
-      if ((jl[jj] & NEIGHMASK) == b) {
-        const double *s = &fix_history->firstvalue[a][3 * jj];
-        for (int k = 0; k < 3; k++) shear[k] = sign * s[k];
-        return true;
-      }
-    return false;
-  };
-  if (!find(i, j, 1.0)) find(j, i, -1.0);
+  double shear[3];
+  Seaice::stored_history(lmp, list, fix_history, i, j, 3, shear);
 
   Seaice::ContactLaw c;
   Seaice::ContactForce out;
@@ -600,21 +534,12 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
 
 int PairFloeCoulomb::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = qlocal[i][0];
-    buf[m++] = qlocal[i][1];
-  }
-  return m;
+  return heat_tally.pack_reverse(n, first, buf);
 }
 
 void PairFloeCoulomb::unpack_reverse_comm(int n, int *list_, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    qlocal[list_[k]][0] += buf[m++];
-    qlocal[list_[k]][1] += buf[m++];
-  }
+  heat_tally.unpack_reverse(n, list_, buf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -681,5 +606,5 @@ void PairFloeCoulomb::write_data_all(FILE *fp)
 
 double PairFloeCoulomb::memory_usage()
 {
-  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + heat_tally.memory_usage();
 }

@@ -14,6 +14,7 @@ PairStyle(floe_coulomb,PairFloeCoulomb);
 
 #include "pair.h"
 #include "seaice_contact.h"
+#include "seaice_pair_common.h"
 
 #include <vector>
 
@@ -49,15 +50,12 @@ class PairFloeCoulomb : public Pair {
   double dt;
   int freeze_group_bit;
   class FixNeighHistory *fix_history;
-  int iheat_fric, iheat_damp;    // custom per-atom vectors of the heat fix
-  int nmax;
-  double **qlocal;                  // this step's heat per local and ghost atom (friction, damping)
+  Seaice::HeatTally heat_tally;     // per-atom friction and damping heat
   std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded
   std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
   bigint bonds_broken_seen;         // beam bonds broken when they were last flagged
 
   void allocate();
-  void heat_storage();
   void mark_bonded();
   void mix(int, int);
   template <int DIM, int EVFLAG> void eval();

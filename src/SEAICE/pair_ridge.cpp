@@ -26,6 +26,7 @@
 #include "neighbor.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "seaice_pair_common.h"
 #include "update.h"
 
 #include <algorithm>
@@ -37,8 +38,6 @@ using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_RIDGE";
-static const char HEAT_ID[] = "SEAICE_RIDGE_HEAT";
-enum { COMM_THICKNESS, COMM_HEAT };
 
 // history per contact: spring or slip (x, y, z) and the failed flag (+-1: the default
 // transfer of FixNeighHistory negates all values for the partner's copy)
@@ -60,8 +59,9 @@ PairRidge::PairRidge(LAMMPS *lmp)
     : Pair(lmp), thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81),
       persist(0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr), toughness(nullptr),
       zeta_n(nullptr), zeta_t(nullptr), ktfac(nullptr), dampn(nullptr), dampt(nullptr),
-      maxrad(nullptr), dt(0.0), fix_history(nullptr), iheat_intact(-1), iheat_failed(-1), nmax(0),
-      hall(nullptr), qlocal(nullptr), comm_mode(COMM_THICKNESS)
+      maxrad(nullptr), dt(0.0), fix_history(nullptr),
+      heat_tally("SEAICE_RIDGE_HEAT", "ridge_heat_intact", "ridge_heat_failed"), nmax(0),
+      hall(nullptr)
 {
   Seaice::cite(lmp);
   single_enable = 1;
@@ -100,7 +100,6 @@ PairRidge::~PairRidge()
     delete[] maxrad;
   }
   memory->destroy(hall);
-  memory->destroy(qlocal);
 }
 
 void PairRidge::allocate()
@@ -163,7 +162,7 @@ void PairRidge::settings(int narg, char **arg)
   // a failed pair that persists apart keeps its history only if the neighbor build keeps
   // history for pairs beyond contact
   beyond_contact = persist;
-  if (heat && domain->box_exist) heat_storage();
+  if (heat && domain->box_exist) heat_tally.attach(lmp, "ridge");
 }
 
 /* ----------------------------------------------------------------------
@@ -217,21 +216,6 @@ void PairRidge::coeff(int narg, char **arg)
 
 /* ---------------------------------------------------------------------- */
 
-void PairRidge::heat_storage()
-{
-  int flag, cols;
-  iheat_intact = atom->find_custom("ridge_heat_intact", flag, cols);
-  if (iheat_intact < 0) {
-    modify->add_fix(std::string(HEAT_ID) +
-                    " all property/atom d_ridge_heat_intact d_ridge_heat_failed ghost no");
-    iheat_intact = atom->find_custom("ridge_heat_intact", flag, cols);
-  }
-  iheat_failed = atom->find_custom("ridge_heat_failed", flag, cols);
-  if (iheat_intact < 0 || iheat_failed < 0)
-    error->all(FLERR, "Pair ridge heat yes: per-atom vectors d_ridge_heat_intact and "
-                      "d_ridge_heat_failed are missing or incomplete");
-}
-
 void PairRidge::init_style()
 {
   if (domain->dimension != 2)
@@ -260,21 +244,10 @@ void PairRidge::init_style()
 
   SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
   dt = update->dt;
-  if (!fix_history) {
-    fix_history = (FixNeighHistory *)modify->replace_fix(
-        std::string(HISTORY_ID) + "_DUMMY",
-        std::string(HISTORY_ID) + " all NEIGH_HISTORY " + std::to_string(NHISTORY), 1);
-    fix_history->pair = this;
-  }
-  if (heat) heat_storage();
+  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, HISTORY_ID, NHISTORY);
+  if (heat) heat_tally.attach(lmp, "ridge");
 
-  const int ntypes = atom->ntypes;
-  double *local = new double[ntypes + 1];
-  for (int i = 0; i <= ntypes; i++) local[i] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    local[atom->type[i]] = std::max(local[atom->type[i]], atom->radius[i]);
-  MPI_Allreduce(local, maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
-  delete[] local;
+  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
 }
 
 /* ----------------------------------------------------------------------
@@ -434,13 +407,10 @@ void PairRidge::refresh_thickness()
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->destroy(hall);
-    memory->destroy(qlocal);
     memory->create(hall, nmax, "pair:hall");
-    memory->create(qlocal, nmax, 2, "pair:qlocal");
   }
   double *h = atom->dvector[ithickness];
   for (int i = 0; i < atom->nlocal; i++) hall[i] = h[i];
-  comm_mode = COMM_THICKNESS;
   SeaiceCompat::forward_comm(comm, this);
 }
 
@@ -467,8 +437,7 @@ template <int EVFLAG> void PairRidge::eval()
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool tally_heat = heat && update_history;
-  if (tally_heat)
-    for (int i = 0; i < nlocal + atom->nghost; i++) qlocal[i][0] = qlocal[i][1] = 0.0;
+  if (tally_heat) heat_tally.begin(lmp);
 
   const int inum = list->inum;
   int *ilist = list->ilist;
@@ -510,10 +479,7 @@ template <int EVFLAG> void PairRidge::eval()
                 youngs[itype][type[j]] * std::min(hall[i], hall[j]) * ktfac[itype][type[j]];
             const double q = 0.5 * kt * s2;
             (failed ? qf : qi) += share * q;
-            if (tally_heat) {
-              qlocal[i][failed ? 1 : 0] += 0.5 * q;
-              qlocal[j][failed ? 1 : 0] += 0.5 * q;
-            }
+            if (tally_heat) heat_tally.add(i, j, failed ? 1 : 0, q);
           }
         }
         hist[0] = hist[1] = hist[2] = 0.0;
@@ -539,10 +505,8 @@ template <int EVFLAG> void PairRidge::eval()
       if (p.failed) nfailed += share;
       if (p.just_failed) nevents += share;
       if (tally_heat) {
-        qlocal[i][0] += 0.5 * p.qintact;
-        qlocal[j][0] += 0.5 * p.qintact;
-        qlocal[i][1] += 0.5 * p.qfailed;
-        qlocal[j][1] += 0.5 * p.qfailed;
+        heat_tally.add(i, j, 0, p.qintact);
+        heat_tally.add(i, j, 1, p.qfailed);
       }
       if (EVFLAG)
         ev_tally_xyz(i, j, nlocal, newton_pair, p.energy, 0.0, p.f[0], p.f[1], 0.0, delx, dely,
@@ -555,15 +519,7 @@ template <int EVFLAG> void PairRidge::eval()
   pvector[2] = nfailed;
   pvector[3] = ncontact;
   pvector[4] += nevents;
-  if (tally_heat) {
-    comm_mode = COMM_HEAT;
-    if (newton_pair) SeaiceCompat::reverse_comm(comm, this);
-    double *q0 = atom->dvector[iheat_intact], *q1 = atom->dvector[iheat_failed];
-    for (int i = 0; i < nlocal; i++) {
-      q0[i] += qlocal[i][0];
-      q1[i] += qlocal[i][1];
-    }
-  }
+  if (tally_heat) heat_tally.finish(lmp, this);
 }
 
 /* ----------------------------------------------------------------------
@@ -579,20 +535,8 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
   fforce = 0.0;
   if (rsq >= radsum * radsum || !hall) return 0.0;
 
-  double hist[NHISTORY] = {0.0, 0.0, 0.0, 0.0};
-  auto find = [&](int a, int b, double sign) {
-    if (a >= atom->nlocal || !list) return false;
-    const int n = list->numneigh[a];
-    int *jl = list->firstneigh[a];
-    for (int jj = 0; jj < n; jj++)
-      if ((jl[jj] & NEIGHMASK) == b) {
-        const double *s = &fix_history->firstvalue[a][NHISTORY * jj];
-        for (int k = 0; k < NHISTORY; k++) hist[k] = sign * s[k];
-        return true;
-      }
-    return false;
-  };
-  if (!find(i, j, 1.0)) find(j, i, -1.0);
+  double hist[NHISTORY];
+  Seaice::stored_history(lmp, list, fix_history, i, j, NHISTORY, hist);
 
   Pairwise p;
   interact(i, j, itype, jtype, rsq, hist, false, false, p);
@@ -627,21 +571,12 @@ void PairRidge::unpack_forward_comm(int n, int first, double *buf)
 
 int PairRidge::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    buf[m++] = qlocal[i][0];
-    buf[m++] = qlocal[i][1];
-  }
-  return m;
+  return heat_tally.pack_reverse(n, first, buf);
 }
 
 void PairRidge::unpack_reverse_comm(int n, int *list_, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    qlocal[list_[k]][0] += buf[m++];
-    qlocal[list_[k]][1] += buf[m++];
-  }
+  heat_tally.unpack_reverse(n, list_, buf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -724,5 +659,5 @@ void PairRidge::write_data_all(FILE *fp)
 
 double PairRidge::memory_usage()
 {
-  return Pair::memory_usage() + 3.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + nmax * sizeof(double) + heat_tally.memory_usage();
 }

@@ -14,6 +14,7 @@ PairStyle(ridge,PairRidge);
 
 #include "pair.h"
 #include "seaice_contact.h"
+#include "seaice_pair_common.h"
 
 #include <string>
 
@@ -54,14 +55,11 @@ class PairRidge : public Pair {
   double *maxrad;
   double dt;
   class FixNeighHistory *fix_history;
-  int iheat_intact, iheat_failed;
+  Seaice::HeatTally heat_tally;    // per-atom heat before and after failure
   int nmax;
-  double *hall;       // thickness of local and ghost atoms (forward comm at reneighboring)
-  double **qlocal;    // this step's heat per local and ghost atom (intact, failed)
-  int comm_mode;      // which array the pack/unpack functions move
+  double *hall;    // thickness of local and ghost atoms (forward comm at reneighboring)
 
   void allocate();
-  void heat_storage();
   void refresh_thickness();
   template <int EVFLAG> void eval();
   struct Pairwise;

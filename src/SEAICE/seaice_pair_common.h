@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+// What the package's contact pair styles (floe_coulomb, ridge) share on the LAMMPS side: the
+// per-atom heat tally, the contact history fix, the stored history of one pair, the cutoff.
+
+#ifndef LMP_SEAICE_PAIR_COMMON_H
+#define LMP_SEAICE_PAIR_COMMON_H
+
+#include <string>
+
+namespace LAMMPS_NS {
+class FixNeighHistory;
+class LAMMPS;
+class NeighList;
+class Pair;
+
+namespace Seaice {
+
+  // Energy dissipated per atom in two columns: custom vectors d_<name0>, d_<name1> of a fix
+  // property/atom (made with fix ID fix_id unless the deck made them), which migrate with the
+  // atoms and go to restart files.  Each step: begin(), add() per contact, finish().
+  class HeatTally {
+   public:
+    HeatTally(const char *fix_id, const char *name0, const char *name1);
+    ~HeatTally();
+    void attach(LAMMPS *lmp, const char *style);
+    void begin(LAMMPS *lmp);
+    void add(int i, int j, int column, double q)
+    {
+      buf[i][column] += 0.5 * q;
+      buf[j][column] += 0.5 * q;
+    }
+    int pack_reverse(int n, int first, double *out) const;
+    void unpack_reverse(int n, int *list, const double *in);
+    void finish(LAMMPS *lmp, Pair *pair);    // ghost shares to their owners, then onto the vectors
+    double memory_usage() const { return 2.0 * nmax * sizeof(double); }
+
+   private:
+    std::string id, names[2];
+    int index[2], nmax;
+    double **buf;
+    LAMMPS *owner;
+  };
+
+  // the history fix (nvalues per contact) that replaces the DUMMY placeholder fix
+  // "<id>_DUMMY" which the pair style's constructor made
+  FixNeighHistory *make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id, int nvalues);
+
+  // the n history values of the pair (i, j): from i's neighbors, or negated from j's
+  void stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, int i, int j, int n,
+                      double *out);
+
+  // the largest radius of each type on all ranks (maxrad[1..ntypes])
+  void max_radius_per_type(LAMMPS *lmp, double *maxrad);
+
+}    // namespace Seaice
+}    // namespace LAMMPS_NS
+
+#endif
