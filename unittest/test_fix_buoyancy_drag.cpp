@@ -445,9 +445,9 @@ TEST_F(BuoyancyDrag, Errors)
   deck(side2d(0.0, 0.5, 10.0));
   EXPECT_LMP_ERROR("expected 'side' or 'plan'", deck("fix bd all buoyancy/drag"));
   EXPECT_LMP_ERROR("mode 'up': must be 'side' or 'plan'", deck("fix bd all buoyancy/drag up"));
-  EXPECT_LMP_ERROR("rho_water value -1.0+: must be > 0",
+  EXPECT_LMP_ERROR("rho_water value -1: must be > 0",
                    deck("fix bd all buoyancy/drag side rho_water -1"));
-  EXPECT_LMP_ERROR("drag value -0.50+: must be >= 0",
+  EXPECT_LMP_ERROR("drag value -0.5: must be >= 0",
                    deck("fix bd all buoyancy/drag side drag -0.5"));
   EXPECT_LMP_ERROR("keyword 'colour'", deck("fix bd all buoyancy/drag side colour 1"));
   EXPECT_LMP_ERROR("keyword 'drag' needs 1 value", deck("fix bd all buoyancy/drag side drag"));
@@ -456,7 +456,8 @@ TEST_F(BuoyancyDrag, Errors)
   EXPECT_LMP_ERROR("'sea_level' is only valid with 'side'",
                    deck("fix bd all buoyancy/drag plan sea_level 1"));
   EXPECT_LMP_ERROR("'current' needs 2 values", deck("fix bd all buoyancy/drag side current 1"));
-  EXPECT_LMP_ERROR("draft value 1.5: must be in", deck("fix bd all buoyancy/drag plan draft 1.5"));
+  EXPECT_LMP_ERROR("draft value 1.5: must be in \\(0,1\\]",
+                   deck("fix bd all buoyancy/drag plan draft 1.5"));
   EXPECT_LMP_ERROR("Variable nope for fix buoyancy/drag current does not exist",
                    deck("fix bd all buoyancy/drag side current v_nope 0\nrun 0"));
   EXPECT_LMP_ERROR(

@@ -86,84 +86,54 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
       error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
                             "' needs " + std::to_string(n) + " value(s)");
   };
-  auto positive = [&](const char *key, double value, bool zero_ok) {
-    if (value < 0.0 || (!zero_ok && value == 0.0))
-      error->all(FLERR, std::string("Illegal fix buoyancy/drag ") + key + " value " +
-                            std::to_string(value) + ": must be " + (zero_ok ? ">= 0" : "> 0"));
-  };
   auto only = [&](const char *key, int which) {
-    if (mode != which)
+    if (which != BOTH && mode != which)
       error->all(FLERR, std::string("Fix buoyancy/drag keyword '") + key + "' is only valid with " +
                             (which == SIDE ? "'side'" : "'plan'"));
   };
 
+  // keywords with one or two numbers: which mode takes them and what they may be
+  enum { ANY, NONNEGATIVE, POSITIVE, FRACTION };
+  struct Numeric {
+    const char *key;
+    int mode;
+    double *first, *second;
+    int bound;
+  };
+  const Numeric numerics[] = {{"sea_level", SIDE, &sea_level, nullptr, ANY},
+                              {"rho_water", BOTH, &rho_w, nullptr, POSITIVE},
+                              {"rho_air", PLAN, &rho_a, nullptr, NONNEGATIVE},
+                              {"g", SIDE, &gravity, nullptr, NONNEGATIVE},
+                              {"drag", SIDE, &cd, nullptr, NONNEGATIVE},
+                              {"lin_drag", SIDE, &clin, nullptr, NONNEGATIVE},
+                              {"rot_drag", SIDE, &crot, nullptr, NONNEGATIVE},
+                              {"ocean_drag", PLAN, &co_form, &co_skin, NONNEGATIVE},
+                              {"air_drag", PLAN, &ca_form, &ca_skin, NONNEGATIVE},
+                              {"draft", PLAN, &draft_fraction, nullptr, FRACTION}};
+  const char *allowed[] = {"", ": must be >= 0", ": must be > 0", ": must be in (0,1]"};
+
   int iarg = 4;
   while (iarg < narg) {
     const char *key = arg[iarg];
-    if (strcmp(key, "sea_level") == 0) {
-      only(key, SIDE);
-      need(iarg, 1);
-      sea_level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else if (strcmp(key, "rho_water") == 0) {
-      need(iarg, 1);
-      rho_w = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, rho_w, false);
-      iarg += 2;
-    } else if (strcmp(key, "rho_air") == 0) {
-      only(key, PLAN);
-      need(iarg, 1);
-      rho_a = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, rho_a, true);
-      iarg += 2;
-    } else if (strcmp(key, "g") == 0) {
-      only(key, SIDE);
-      need(iarg, 1);
-      gravity = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, gravity, true);
-      iarg += 2;
-    } else if (strcmp(key, "drag") == 0) {
-      only(key, SIDE);
-      need(iarg, 1);
-      cd = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, cd, true);
-      iarg += 2;
-    } else if (strcmp(key, "lin_drag") == 0) {
-      only(key, SIDE);
-      need(iarg, 1);
-      clin = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, clin, true);
-      iarg += 2;
-    } else if (strcmp(key, "rot_drag") == 0) {
-      only(key, SIDE);
-      need(iarg, 1);
-      crot = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      positive(key, crot, true);
-      iarg += 2;
-    } else if (strcmp(key, "ocean_drag") == 0) {
-      only(key, PLAN);
-      need(iarg, 2);
-      co_form = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      co_skin = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      positive(key, co_form, true);
-      positive(key, co_skin, true);
-      iarg += 3;
-    } else if (strcmp(key, "air_drag") == 0) {
-      only(key, PLAN);
-      need(iarg, 2);
-      ca_form = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      ca_skin = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      positive(key, ca_form, true);
-      positive(key, ca_skin, true);
-      iarg += 3;
-    } else if (strcmp(key, "draft") == 0) {
-      only(key, PLAN);
-      need(iarg, 1);
-      draft_fraction = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (draft_fraction <= 0.0 || draft_fraction > 1.0)
-        error->all(FLERR, "Illegal fix buoyancy/drag draft value " + std::string(arg[iarg + 1]) +
-                              ": must be in (0,1]");
-      iarg += 2;
+    const Numeric *num = nullptr;
+    for (const auto &n : numerics)
+      if (strcmp(key, n.key) == 0) num = &n;
+    if (num) {
+      only(key, num->mode);
+      const int nvalues = num->second ? 2 : 1;
+      need(iarg, nvalues);
+      for (int k = 0; k < nvalues; k++) {
+        const char *text = arg[iarg + 1 + k];
+        const double value = utils::numeric(FLERR, text, false, lmp);
+        const bool bad = (num->bound == NONNEGATIVE && value < 0.0) ||
+                         (num->bound == POSITIVE && value <= 0.0) ||
+                         (num->bound == FRACTION && (value <= 0.0 || value > 1.0));
+        if (bad)
+          error->all(FLERR, std::string("Illegal fix buoyancy/drag ") + key + " value " + text +
+                                allowed[num->bound]);
+        *(k == 0 ? num->first : num->second) = value;
+      }
+      iarg += 1 + nvalues;
     } else if (strcmp(key, "thickness") == 0) {
       only(key, PLAN);
       need(iarg, 1);

@@ -38,7 +38,7 @@ class FixBuoyancyDrag : public Fix {
   static double submerged_potential(int dim, double r, double d);
 
  private:
-  enum Mode { SIDE, PLAN };
+  enum Mode { SIDE, PLAN, BOTH };
   enum Style { CONSTANT, EQUAL, ATOM };
 
   // a velocity field (water current or wind) given per component as a number or a variable
