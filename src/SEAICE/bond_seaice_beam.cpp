@@ -20,6 +20,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "seaice_beam_state.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
@@ -230,6 +231,18 @@ void BondSeaiceBeam::init_style()
       local[type] = std::max(local[type], len);
     }
   MPI_Allreduce(local.data(), maxlength, atom->nbondtypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // ghosts must reach the far end of the longest bond until it breaks (elastic: at the
+  // stretch sigma_t / E)
+  double reach = 0.0;
+  for (int t = 1; t <= atom->nbondtypes; t++)
+    reach = std::max(reach, maxlength[t] * (1.0 + (mode[t] == NEVER ? 0.0 : sigma_t[t] / youngs[t])));
+  const double cutoff =
+      std::max(comm->cutghostuser, force->pair ? force->pair->cutforce + neighbor->skin : 0.0);
+  if (comm->me == 0 && reach > cutoff)
+    error->warning(FLERR, "Bond seaice_beam: the communication cutoff " + std::to_string(cutoff) +
+                              " is shorter than the longest bond at its breaking stretch, " +
+                              std::to_string(reach) + ": set comm_modify cutoff");
 }
 
 double BondSeaiceBeam::equilibrium_distance(int type)
