@@ -236,7 +236,8 @@ void BondSeaiceBeam::init_style()
   // stretch sigma_t / E)
   double reach = 0.0;
   for (int t = 1; t <= atom->nbondtypes; t++)
-    reach = std::max(reach, maxlength[t] * (1.0 + (mode[t] == NEVER ? 0.0 : sigma_t[t] / youngs[t])));
+    reach =
+        std::max(reach, maxlength[t] * (1.0 + (mode[t] == NEVER ? 0.0 : sigma_t[t] / youngs[t])));
   const double cutoff =
       std::max(comm->cutghostuser, force->pair ? force->pair->cutforce + neighbor->skin : 0.0);
   if (comm->me == 0 && reach > cutoff)

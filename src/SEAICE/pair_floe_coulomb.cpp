@@ -61,8 +61,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
   pvector = new double[nextra];
   pvector[0] = pvector[1] = 0.0;
 
-  // placeholder that keeps the history fix at this position in the list of fixes
-  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+  Seaice::reserve_history_fix(lmp, HISTORY_ID);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -72,24 +71,12 @@ PairFloeCoulomb::~PairFloeCoulomb()
   if (copymode) return;
   delete[] svector;
   delete[] pvector;
-  if (modify->nfix) {
-    if (fix_history)
-      modify->delete_fix(HISTORY_ID);
-    else
-      modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
-  }
+  Seaice::delete_history_fix(lmp, fix_history, HISTORY_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(youngs);
-    memory->destroy(poisson);
-    memory->destroy(friction);
-    memory->destroy(zeta_n);
-    memory->destroy(zeta_t);
-    memory->destroy(kfac);
-    memory->destroy(ktfac);
-    memory->destroy(dampn);
-    memory->destroy(dampt);
+    for (double **a : {youngs, poisson, friction, zeta_n, zeta_t, kfac, ktfac, dampn, dampt})
+      memory->destroy(a);
     memory->destroy(damped);
     delete[] maxrad;
   }

@@ -78,7 +78,7 @@ PairRidge::PairRidge(LAMMPS *lmp)
   nextra = 5;
   pvector = new double[nextra];
   for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
-  modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY");
+  Seaice::reserve_history_fix(lmp, HISTORY_ID);
 }
 
 PairRidge::~PairRidge()
@@ -86,12 +86,7 @@ PairRidge::~PairRidge()
   if (copymode) return;
   delete[] svector;
   delete[] pvector;
-  if (modify->nfix) {
-    if (fix_history)
-      modify->delete_fix(HISTORY_ID);
-    else
-      modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
-  }
+  Seaice::delete_history_fix(lmp, fix_history, HISTORY_ID);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);

@@ -87,6 +87,16 @@ void HeatTally::finish(LAMMPS *lmp, Pair *pair)
 
 /* ---------------------------------------------------------------------- */
 
+void Seaice::reserve_history_fix(LAMMPS *lmp, const std::string &id)
+{
+  lmp->modify->add_fix(id + "_DUMMY all DUMMY");
+}
+
+void Seaice::delete_history_fix(LAMMPS *lmp, FixNeighHistory *fix, const std::string &id)
+{
+  if (lmp->modify->nfix) lmp->modify->delete_fix(fix ? id : id + "_DUMMY");
+}
+
 FixNeighHistory *Seaice::make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id,
                                           int nvalues)
 {

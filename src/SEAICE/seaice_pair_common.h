@@ -45,9 +45,12 @@ namespace Seaice {
     LAMMPS *owner;
   };
 
-  // the history fix (nvalues per contact) that replaces the DUMMY placeholder fix
-  // "<id>_DUMMY" which the pair style's constructor made
+  // the contact history fix "<id>" (nvalues per contact): its placeholder "<id>_DUMMY" is made
+  // by the pair style's constructor (so that the fix keeps that place in the list of fixes),
+  // replaced in the first init_style(), and whichever exists is deleted with the pair style
+  void reserve_history_fix(LAMMPS *lmp, const std::string &id);
   FixNeighHistory *make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id, int nvalues);
+  void delete_history_fix(LAMMPS *lmp, FixNeighHistory *fix, const std::string &id);
 
   // the n history values of the pair (i, j): from i's neighbors, or negated from j's
   void stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, int i, int j, int n,
