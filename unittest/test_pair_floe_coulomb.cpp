@@ -272,6 +272,26 @@ TEST_F(FloeCoulomb, DissipationClosesTheEnergyBudget)
   EXPECT_LT(err2, 0.7 * err1) << "not converging: " << err1 << " -> " << err2;
 }
 
+TEST_F(FloeCoulomb, DissipationNoSkipsTheTallyOnly)
+{
+  // the same forces with and without the tally; without it, nothing is counted
+  std::vector<double> f[2];
+  for (int k = 0; k < 2; k++) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(packing2d(8, "0.95+0.1*sin(7.3*id)"));
+    deck(std::string("pair_style floe_coulomb dissipation ") + (k ? "no" : "yes") +
+         "\npair_coeff * * 1e5 0.3 0.5 0.1\ncompute pe all pair floe_coulomb\n"
+         "thermo_style custom step c_pe[1] c_pe[2]\nrun 200\n");
+    f[k] = gather("f", 3);
+    if (k == 0)
+      EXPECT_GT(eval("c_pe[1]"), 0.0);
+    else
+      EXPECT_EQ(eval("c_pe[1]") + eval("c_pe[2]"), 0.0);
+  }
+  EXPECT_EQ(f[0], f[1]);
+}
+
 TEST_F(FloeCoulomb, NewtonsThirdLaw)
 {
   for (const char *newton : {"on", "off"}) {
@@ -425,6 +445,8 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style floe_coulomb colour 1"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("pair_style floe_coulomb width -1"));
   EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
+  EXPECT_LMP_ERROR("heat yes needs dissipation yes",
+                   deck("pair_style floe_coulomb heat yes dissipation no"));
   deck("pair_style floe_coulomb");
   EXPECT_LMP_ERROR("pair_coeff I J E nu mu zeta_n", deck("pair_coeff * * 1e5 0.3"));
   EXPECT_LMP_ERROR("Young's modulus E = -5 must be > 0", deck("pair_coeff * * -5 0.3 0.5 0"));

@@ -40,11 +40,11 @@ static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
 /* ---------------------------------------------------------------------- */
 
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
-    : Pair(lmp), width(1.0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr),
-      zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr), dampn(nullptr),
-      dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0), freeze_group_bit(0),
-      fix_history(nullptr), heat_tally("SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"),
-      bonds_broken_seen(0)
+    : Pair(lmp), width(1.0), heat(0), dissipation(1), youngs(nullptr), poisson(nullptr),
+      friction(nullptr), zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr),
+      dampn(nullptr), dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0),
+      freeze_group_bit(0), fix_history(nullptr),
+      heat_tally("SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"), bonds_broken_seen(0)
 {
   Seaice::cite(lmp);
   single_enable = 1;
@@ -107,11 +107,14 @@ void PairFloeCoulomb::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style floe_coulomb [width w] [heat yes|no]
+   pair_style floe_coulomb [width w] [heat yes|no] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairFloeCoulomb::settings(int narg, char **arg)
 {
+  width = 1.0;
+  heat = 0;
+  dissipation = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "width") == 0) {
@@ -122,20 +125,23 @@ void PairFloeCoulomb::settings(int narg, char **arg)
         error->all(FLERR, "Illegal pair_style floe_coulomb width " + std::string(arg[iarg + 1]) +
                               ": must be > 0");
       iarg += 2;
-    } else if (strcmp(arg[iarg], "heat") == 0) {
+    } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0) {
       if (iarg + 1 >= narg)
-        error->all(FLERR, "Illegal pair_style floe_coulomb: heat needs yes or no");
-      if (strcmp(arg[iarg + 1], "yes") == 0)
-        heat = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0)
-        heat = 0;
-      else
-        error->all(FLERR, "Illegal pair_style floe_coulomb heat value '" +
-                              std::string(arg[iarg + 1]) + "': must be yes or no");
+        error->all(FLERR, std::string("Illegal pair_style floe_coulomb: ") + arg[iarg] +
+                              " needs yes or no");
+      int flag = -1;
+      if (strcmp(arg[iarg + 1], "yes") == 0) flag = 1;
+      if (strcmp(arg[iarg + 1], "no") == 0) flag = 0;
+      if (flag < 0)
+        error->all(FLERR, std::string("Illegal pair_style floe_coulomb ") + arg[iarg] + " value '" +
+                              arg[iarg + 1] + "': must be yes or no");
+      (strcmp(arg[iarg], "heat") == 0 ? heat : dissipation) = flag;
       iarg += 2;
     } else
       error->all(FLERR, "Illegal pair_style floe_coulomb keyword '" + std::string(arg[iarg]) + "'");
   }
+  if (heat && !dissipation)
+    error->all(FLERR, "Illegal pair_style floe_coulomb: heat yes needs dissipation yes");
   // per-atom heat in d_floe_heat_fric, d_floe_heat_damp: made now, so that computes and dumps
   // can name them before the first run
   if (heat && domain->box_exist) heat_tally.attach(lmp, "floe_coulomb");
@@ -296,6 +302,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
+  const bool tally = dissipation && update_history;
   const bool tally_heat = heat && update_history;
   const bool energy = EVFLAG && eflag_either;
 
@@ -351,7 +358,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
       if (rsq >= radsum * radsum) {
         if (!touch[jj]) continue;    // not touching before either: its spring is already 0
         // a contact that just ended: the energy left in its tangential spring is dissipated
-        if (update_history) {
+        if (tally) {
           const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
           if (s2 > 0.0) {
             law<DIM>(itype, type[j], radi, radj, 1.0, c);
@@ -380,7 +387,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
 
       touch[jj] = 1;
       law<DIM>(itype, type[j], radi, radj, meff, c);
-      Seaice::contact_force<DIM>(c, g, shear, update_history, dt, update_history, energy, out);
+      Seaice::contact_force<DIM>(c, g, shear, update_history, dt, tally, energy, out);
 
       double fij[3] = {0.0, 0.0, 0.0};
       for (int k = 0; k < DIM; k++) {
@@ -409,7 +416,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
       }
 
       // a pair with a ghost j and newton off is computed on both ranks: count half here
-      if (update_history) {
+      if (tally) {
         const double share = jown ? 1.0 : 0.5;
         efric += share * out.pfric;
         edamp += share * out.pdamp;
@@ -535,6 +542,7 @@ void PairFloeCoulomb::write_restart_settings(FILE *fp)
 {
   fwrite(&width, sizeof(double), 1, fp);
   fwrite(&heat, sizeof(int), 1, fp);
+  fwrite(&dissipation, sizeof(int), 1, fp);
 }
 
 void PairFloeCoulomb::read_restart_settings(FILE *fp)
@@ -542,9 +550,11 @@ void PairFloeCoulomb::read_restart_settings(FILE *fp)
   if (comm->me == 0) {
     utils::sfread(FLERR, &width, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dissipation, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&width, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dissipation, 1, MPI_INT, 0, world);
 }
 
 void PairFloeCoulomb::write_restart(FILE *fp)

@@ -41,8 +41,9 @@ class PairFloeCoulomb : public Pair {
   double memory_usage() override;
 
  private:
-  double width;    // out-of-plane length of a 2d disk (m)
-  int heat;        // tally per-atom dissipated energy
+  double width;       // out-of-plane length of a 2d disk (m)
+  int heat;           // tally per-atom dissipated energy
+  int dissipation;    // tally the dissipated energy at all
   double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
   double **kfac, **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
   int **damped;                                // zeta_n or zeta_t > 0
