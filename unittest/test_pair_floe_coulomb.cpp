@@ -414,6 +414,24 @@ TEST_F(FloeCoulomb, HistoryThroughRestart)
   remove("test_floe_coulomb.restart");
 }
 
+TEST_F(FloeCoulomb, DataFileRoundTrip)
+{
+  // write_data keeps the coefficients; a pair style defined before read_data reads them back
+  deck(packing2d(6, "0.95+0.1*sin(7.3*id)"));
+  deck("pair_style floe_coulomb\npair_coeff 1 1 1e5 0.3 0.5 0.1\npair_coeff 2 2 2e5 0.25 0.3 0.2\n"
+       "run 0\nwrite_data test_floe_coulomb.data pair ij\n");
+  auto f1 = gather("f", 3);
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "neighbor 0.3 bin\npair_style floe_coulomb\nread_data test_floe_coulomb.data\n"
+       "fix 2d all enforce2d\nrun 0\n");
+  auto f2 = gather("f", 3);
+  ASSERT_EQ(f1.size(), f2.size());
+  for (size_t i = 0; i < f1.size(); i++) EXPECT_NEAR(f1[i], f2[i], 1e-9 * (1 + std::fabs(f1[i])));
+  remove("test_floe_coulomb.data");
+}
+
 // ---------------------------------------------------------------- bonded pairs
 
 TEST_F(FloeCoulomb, BondedPairFeelsOnlyTheBond)

@@ -6,6 +6,7 @@
 #include "seaice_pair_common.h"
 
 #include "atom.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -89,21 +90,30 @@ void HeatTally::finish(LAMMPS *lmp, Pair *pair)
 
 void Seaice::reserve_history_fix(LAMMPS *lmp, const std::string &id)
 {
-  lmp->modify->add_fix(id + "_DUMMY all DUMMY");
-}
-
-void Seaice::delete_history_fix(LAMMPS *lmp, FixNeighHistory *fix, const std::string &id)
-{
-  if (lmp->modify->nfix) lmp->modify->delete_fix(fix ? id : id + "_DUMMY");
+  // fixes need a box: a pair style defined before read_data (to read its Pair Coeffs) gets
+  // its history fix at the end of the list instead, in the first init_style()
+  if (lmp->domain->box_exist) lmp->modify->add_fix(id + "_DUMMY all DUMMY");
 }
 
 FixNeighHistory *Seaice::make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id,
                                           int nvalues)
 {
-  auto fix = (FixNeighHistory *)lmp->modify->replace_fix(
-      id + "_DUMMY", id + " all NEIGH_HISTORY " + std::to_string(nvalues), 1);
-  fix->pair = pair;
-  return fix;
+  const std::string args = id + " all NEIGH_HISTORY " + std::to_string(nvalues);
+  Fix *fix;
+  if (lmp->modify->find_fix(id + "_DUMMY") >= 0)
+    fix = lmp->modify->replace_fix(id + "_DUMMY", args, 1);
+  else
+    fix = lmp->modify->add_fix(args);
+  auto history = (FixNeighHistory *)fix;
+  history->pair = pair;
+  return history;
+}
+
+void Seaice::delete_history_fix(LAMMPS *lmp, FixNeighHistory *fix, const std::string &id)
+{
+  if (!lmp->modify->nfix) return;
+  const std::string name = fix ? id : id + "_DUMMY";
+  if (lmp->modify->find_fix(name) >= 0) lmp->modify->delete_fix(name);
 }
 
 void Seaice::stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, int i, int j, int n,
