@@ -131,6 +131,51 @@ TEST(FloeCoulombVsGran, MonodisperseDamped3D)
                     100);
 }
 
+TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
+{
+  // normal hertz: F_n = 4/3 E* sqrt(R* delta) delta, k_t = 8 G* sqrt(R* delta), as
+  // gran/hertz/history with Kn = 4/3 E*, Kt = 8 G* (no damping: the dampers differ)
+  const double e = 1e5, nu = 0.3, estar = e / (2 * (1 - nu * nu));
+  const double gstar = e / (2 * (1 + nu)) / (2 * (2 - nu));
+  std::string base = "units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                     "neighbor 0.3 bin\nregion box block 0 4.75 0 4.75 0 4.75\ncreate_box 1 box\n";
+  for (int i = 0; i < 5; i++)
+    for (int j = 0; j < 5; j++)
+      for (int k = 0; k < 5; k++)
+        base += "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) +
+                " " + num(0.95 * (k + 0.5)) + "\n";
+  base +=
+      "variable d atom 0.95+0.1*sin(7.3*id)\nset group all diameter v_d\n"
+      "set group all density 900\n"
+      "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\nvariable vz atom sin(1.3*id)\n"
+      "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\ntimestep 0.0005\n";
+  compare_with_gran(base, "pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0.0\n",
+                    "pair_style gran/hertz/history " + num(4.0 / 3.0 * estar) + " " +
+                        num(8 * gstar) + " 0 0 0.5 1 limit_damping\npair_coeff * *\n",
+                    100);
+}
+
+TEST_F(FloeCoulomb, HertzNormalForceAndEnergy)
+{
+  const double e = 1e6, nu = 0.25, r1 = 0.5, r2 = 0.3, overlap = 0.01;
+  deck("units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+       "region box block -5 5 -5 5 -5 5\ncreate_box 1 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single " +
+       num(r1 + r2 - overlap) +
+       " 0 0\n"
+       "set atom 1 diameter " +
+       num(2 * r1) + "\nset atom 2 diameter " + num(2 * r2) +
+       "\n"
+       "set group all density 900\n"
+       "pair_style floe_coulomb normal hertz\npair_coeff * * 1e6 0.25 0.5 0.3\n"
+       "thermo_style custom step pe\nrun 0\n");
+  const double estar = e / (2 * (1 - nu * nu)), rstar = r1 * r2 / (r1 + r2);
+  const double fn = 4.0 / 3.0 * estar * std::sqrt(rstar) * std::pow(overlap, 1.5);
+  EXPECT_NEAR(eval("fx[2]") / fn, 1.0, 1e-12);
+  EXPECT_NEAR(eval("pe") / (8.0 / 15.0 * estar * std::sqrt(rstar) * std::pow(overlap, 2.5)), 1.0,
+              1e-12);
+}
+
 // ---------------------------------------------------------------- friction
 
 std::string sliding_block(double mu, double vx)
@@ -463,6 +508,11 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style floe_coulomb colour 1"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("pair_style floe_coulomb width -1"));
   EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
+  EXPECT_LMP_ERROR("normal 'soft': must be hooke or hertz",
+                   deck("pair_style floe_coulomb normal soft"));
+  EXPECT_LMP_ERROR(
+      "normal hertz is for 3d spheres",
+      deck("pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
   EXPECT_LMP_ERROR("heat yes needs dissipation yes",
                    deck("pair_style floe_coulomb heat yes dissipation no"));
   deck("pair_style floe_coulomb");

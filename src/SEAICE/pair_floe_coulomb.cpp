@@ -40,7 +40,7 @@ static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
 /* ---------------------------------------------------------------------- */
 
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
-    : Pair(lmp), width(1.0), heat(0), dissipation(1), youngs(nullptr), poisson(nullptr),
+    : Pair(lmp), width(1.0), heat(0), dissipation(1), hertz(0), youngs(nullptr), poisson(nullptr),
       friction(nullptr), zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr),
       dampn(nullptr), dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0),
       freeze_group_bit(0), fix_history(nullptr),
@@ -107,7 +107,7 @@ void PairFloeCoulomb::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style floe_coulomb [width w] [heat yes|no] [dissipation yes|no]
+   pair_style floe_coulomb [width w] [normal hooke|hertz] [heat yes|no] [dissipation yes|no]
 ------------------------------------------------------------------------- */
 
 void PairFloeCoulomb::settings(int narg, char **arg)
@@ -115,6 +115,7 @@ void PairFloeCoulomb::settings(int narg, char **arg)
   width = 1.0;
   heat = 0;
   dissipation = 1;
+  hertz = 0;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "width") == 0) {
@@ -124,6 +125,17 @@ void PairFloeCoulomb::settings(int narg, char **arg)
       if (width <= 0.0)
         error->all(FLERR, "Illegal pair_style floe_coulomb width " + std::string(arg[iarg + 1]) +
                               ": must be > 0");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "normal") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal pair_style floe_coulomb: normal needs hooke or hertz");
+      if (strcmp(arg[iarg + 1], "hooke") == 0)
+        hertz = 0;
+      else if (strcmp(arg[iarg + 1], "hertz") == 0)
+        hertz = 1;
+      else
+        error->all(FLERR, "Illegal pair_style floe_coulomb normal '" + std::string(arg[iarg + 1]) +
+                              "': must be hooke or hertz");
       iarg += 2;
     } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0) {
       if (iarg + 1 >= narg)
@@ -206,6 +218,9 @@ void PairFloeCoulomb::init_style()
     error->all(FLERR, "Pair floe_coulomb requires ghost atoms to store velocities: use "
                       "'comm_modify vel yes'");
 
+  if (hertz && domain->dimension != 3)
+    error->all(FLERR, "Pair floe_coulomb normal hertz is for 3d spheres (a 2d disk contact is "
+                      "linear): use normal hooke");
   SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
   dt = update->dt;
 
@@ -239,11 +254,21 @@ double PairFloeCoulomb::init_one(int i, int j)
   if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
   for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
   const double nu = poisson[i][j];
-  kfac[i][j] = kfac[j][i] =
-      (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
-  ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
-  dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
-  dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+  if (hertz) {
+    // E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)) of two like particles
+    const double estar = youngs[i][j] / (2.0 * (1.0 - nu * nu));
+    const double gstar = youngs[i][j] / (2.0 * (1.0 + nu)) / (2.0 * (2.0 - nu));
+    kfac[i][j] = kfac[j][i] = 4.0 / 3.0 * estar;
+    ktfac[i][j] = ktfac[j][i] = 8.0 * gstar;
+    dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
+    dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j];
+  } else {
+    kfac[i][j] = kfac[j][i] =
+        (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
+    ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
+    dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
+    dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+  }
   damped[i][j] = damped[j][i] = (zeta_n[i][j] > 0.0 || zeta_t[i][j] > 0.0);
   return maxrad[i] + maxrad[j];
 }
@@ -256,11 +281,26 @@ double PairFloeCoulomb::init_one(int i, int j)
 
 template <int DIM>
 SEAICE_INLINE void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
-                                        Seaice::ContactLaw &c) const
+                                        double overlap, Seaice::ContactLaw &c) const
 {
-  c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
-  c.kt = c.kn * ktfac[itype][jtype];
   c.mu = friction[itype][jtype];
+  if (DIM == 3 && hertz) {
+    // Hertz: F_n = 4/3 E* sqrt(R* delta) delta, k_t = 8 G* sqrt(R* delta) (Mindlin); the
+    // dampers from the tangent stiffness 2 E* sqrt(R* delta)
+    const double a = sqrt(std::max(overlap, 0.0) * radi * radj / (radi + radj));
+    c.kn = kfac[itype][jtype] * a;
+    c.en = 0.8 * c.kn;
+    c.kt = ktfac[itype][jtype] * a;
+    if (damped[itype][jtype]) {
+      c.gn = dampn[itype][jtype] * sqrt(meff * 1.5 * c.kn);
+      c.gt = dampt[itype][jtype] * sqrt(meff * c.kt);
+    } else
+      c.gn = c.gt = 0.0;
+    return;
+  }
+  c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
+  c.en = c.kn;
+  c.kt = c.kn * ktfac[itype][jtype];
   if (damped[itype][jtype]) {
     const double s = sqrt(meff * c.kn);
     c.gn = dampn[itype][jtype] * s;
@@ -361,7 +401,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
         if (tally) {
           const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
           if (s2 > 0.0) {
-            law<DIM>(itype, type[j], radi, radj, 1.0, c);
+            law<DIM>(itype, type[j], radi, radj, 1.0, 0.0, c);
             const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             efric += share * q;
             if (tally_heat) heat_tally.add(i, j, 0, q);
@@ -386,7 +426,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
       }
 
       touch[jj] = 1;
-      law<DIM>(itype, type[j], radi, radj, meff, c);
+      law<DIM>(itype, type[j], radi, radj, meff, radsum - g.r, c);
       Seaice::contact_force<DIM>(c, g, shear, update_history, dt, tally, energy, out);
 
       double fij[3] = {0.0, 0.0, 0.0};
@@ -506,11 +546,11 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   Seaice::ContactForce out;
   if (domain->dimension == 2) {
     Seaice::contact_geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
-    law<2>(itype, jtype, radi, radj, meff, c);
+    law<2>(itype, jtype, radi, radj, meff, g.overlap, c);
     Seaice::contact_force<2>(c, g, shear, false, dt, false, true, out);
   } else {
     Seaice::contact_geometry<3>(i, j, radi, radj, atom->v, atom->omega, g);
-    law<3>(itype, jtype, radi, radj, meff, c);
+    law<3>(itype, jtype, radi, radj, meff, g.overlap, c);
     Seaice::contact_force<3>(c, g, shear, false, dt, false, true, out);
   }
   fforce = out.ccel;
@@ -543,6 +583,7 @@ void PairFloeCoulomb::write_restart_settings(FILE *fp)
   fwrite(&width, sizeof(double), 1, fp);
   fwrite(&heat, sizeof(int), 1, fp);
   fwrite(&dissipation, sizeof(int), 1, fp);
+  fwrite(&hertz, sizeof(int), 1, fp);
 }
 
 void PairFloeCoulomb::read_restart_settings(FILE *fp)
@@ -551,10 +592,12 @@ void PairFloeCoulomb::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &width, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &dissipation, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &hertz, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&width, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation, 1, MPI_INT, 0, world);
+  MPI_Bcast(&hertz, 1, MPI_INT, 0, world);
 }
 
 void PairFloeCoulomb::write_restart(FILE *fp)

@@ -44,6 +44,7 @@ class PairFloeCoulomb : public Pair {
   double width;       // out-of-plane length of a 2d disk (m)
   int heat;           // tally per-atom dissipated energy
   int dissipation;    // tally the dissipated energy at all
+  int hertz;          // 3d Hertz-Mindlin instead of the linear contact
   double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
   double **kfac, **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
   int **damped;                                // zeta_n or zeta_t > 0
@@ -60,7 +61,7 @@ class PairFloeCoulomb : public Pair {
   void mark_bonded();
   void mix(int, int);
   template <int DIM, int EVFLAG> void eval();
-  template <int DIM> void law(int, int, double, double, double, Seaice::ContactLaw &) const;
+  template <int DIM> void law(int, int, double, double, double, double, Seaice::ContactLaw &) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -308,6 +308,7 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
 
   Seaice::ContactLaw c;
   c.kn = youngs[itype][jtype] * hmin;    // E A / R with A = R h_min (Granular.jl)
+  c.en = c.kn;
   c.kt = c.kn * ktfac[itype][jtype];
   c.mu = mu;
   const double mi = atom->rmass[i], mj = atom->rmass[j];

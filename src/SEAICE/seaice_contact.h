@@ -26,7 +26,8 @@ namespace LAMMPS_NS {
 namespace Seaice {
 
   struct ContactLaw {
-    double kn, kt;    // normal and tangential stiffness (N/m)
+    double kn, kt;    // normal (secant: F_n = kn overlap) and tangential stiffness (N/m)
+    double en;        // normal elastic energy 1/2 en overlap^2 (en = kn linear, 4/5 kn Hertz)
     double gn, gt;    // normal and tangential dashpots (N s/m)
     double mu;        // Coulomb friction coefficient
   };
@@ -99,7 +100,7 @@ namespace Seaice {
       out.ccel = ccel;
       out.fs[0] = out.fs[1] = out.fs[2] = 0.0;
       out.sliding = false;
-      out.energy = 0.5 * c.kn * g.overlap * g.overlap;
+      out.energy = 0.5 * c.en * g.overlap * g.overlap;
       if (tally) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
       return;
     }
@@ -142,7 +143,7 @@ namespace Seaice {
     if (energy || tally) {
       double new2 = 0.0;
       for (int k = 0; k < DIM; k++) new2 += shear[k] * shear[k];
-      out.energy = 0.5 * (c.kn * g.overlap * g.overlap + c.kt * new2);
+      out.energy = 0.5 * (c.en * g.overlap * g.overlap + c.kt * new2);
       if (tally) {
         // dissipation: the dashpots' work and, when sliding, the work done on the spring by
         // this step's slip b = vtr dt at the new (capped) spring force, less the energy the
