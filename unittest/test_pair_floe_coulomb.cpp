@@ -510,9 +510,6 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
   EXPECT_LMP_ERROR("normal 'soft': must be hooke or hertz",
                    deck("pair_style floe_coulomb normal soft"));
-  EXPECT_LMP_ERROR(
-      "normal hertz is for 3d spheres",
-      deck("pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
   EXPECT_LMP_ERROR("heat yes needs dissipation yes",
                    deck("pair_style floe_coulomb heat yes dissipation no"));
   deck("pair_style floe_coulomb");
@@ -524,6 +521,15 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("All pair coeffs are not set", deck("pair_coeff 1 1 1e5 0.3 0.5 0\nrun 0"));
   EXPECT_LMP_ERROR("comm_modify vel yes",
                    deck("comm_modify vel no\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
+}
+
+TEST_F(FloeCoulomb, ErrorHertzIn2D)
+{
+  // its own instance: with exceptions the error tests above share theirs
+  deck(packing2d(2, "1.0+0*id"));
+  EXPECT_LMP_ERROR(
+      "normal hertz is for 3d spheres",
+      deck("pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
 }
 
 TEST_F(FloeCoulomb, ErrorOnPointParticles)
