@@ -603,45 +603,24 @@ void PairFloeCoulomb::read_restart_settings(FILE *fp)
 void PairFloeCoulomb::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      fwrite(&setflag[i][j], sizeof(int), 1, fp);
-      if (setflag[i][j]) {
-        for (double **a : {youngs, poisson, friction, zeta_n, zeta_t})
-          fwrite(&a[i][j], sizeof(double), 1, fp);
-      }
-    }
+  Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
 }
 
 void PairFloeCoulomb::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   allocate();
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) {
-      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
-      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
-      if (!setflag[i][j]) continue;
-      for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) {
-        if (comm->me == 0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, error);
-        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, world);
-      }
-    }
+  Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
 }
 
 void PairFloeCoulomb::write_data(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    fprintf(fp, "%d %.15g %.15g %.15g %.15g %.15g\n", i, youngs[i][i], poisson[i][i],
-            friction[i][i], zeta_n[i][i], zeta_t[i][i]);
+  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, zeta_n, zeta_t}, false);
 }
 
 void PairFloeCoulomb::write_data_all(FILE *fp)
 {
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++)
-      fprintf(fp, "%d %d %.15g %.15g %.15g %.15g %.15g\n", i, j, youngs[i][j], poisson[i][j],
-              friction[i][j], zeta_n[i][j], zeta_t[i][j]);
+  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, zeta_n, zeta_t}, true);
 }
 
 double PairFloeCoulomb::memory_usage()

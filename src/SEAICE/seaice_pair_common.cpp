@@ -6,6 +6,7 @@
 #include "seaice_pair_common.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_neigh_history.h"
@@ -143,4 +144,47 @@ void Seaice::max_radius_per_type(LAMMPS *lmp, double *maxrad)
     local[t] = std::max(local[t], lmp->atom->radius[i]);
   }
   MPI_Allreduce(local.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void Seaice::write_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays)
+{
+  const int n = lmp->atom->ntypes;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j])
+        for (double **a : arrays) fwrite(&a[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void Seaice::read_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays)
+{
+  const int n = lmp->atom->ntypes;
+  const bool me0 = (lmp->comm->me == 0);
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) {
+      if (me0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, lmp->error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, lmp->world);
+      if (!setflag[i][j]) continue;
+      for (double **a : arrays) {
+        if (me0) utils::sfread(FLERR, &a[i][j], sizeof(double), 1, fp, nullptr, lmp->error);
+        MPI_Bcast(&a[i][j], 1, MPI_DOUBLE, 0, lmp->world);
+      }
+    }
+}
+
+void Seaice::write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all)
+{
+  const int n = lmp->atom->ntypes;
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= (all ? n : i); j++) {
+      if (all)
+        fprintf(fp, "%d %d", i, j);
+      else
+        fprintf(fp, "%d", i);
+      for (double **a : arrays) fprintf(fp, " %.15g", a[i][j]);
+      fprintf(fp, "\n");
+    }
 }

@@ -9,6 +9,8 @@
 #ifndef LMP_SEAICE_PAIR_COMMON_H
 #define LMP_SEAICE_PAIR_COMMON_H
 
+#include <cstdio>
+#include <initializer_list>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -55,6 +57,13 @@ namespace Seaice {
   // the n history values of the pair (i, j): from i's neighbors, or negated from j's
   void stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, int i, int j, int n,
                       double *out);
+
+  // per type pair coefficients: to and from a restart file (setflag[i][j], then the arrays'
+  // values where it is set), and to a data file (one line per type, or per pair with all)
+  using Coeffs = std::initializer_list<double **>;
+  void write_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
+  void read_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
+  void write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all);
 
   // the largest radius of each type on all ranks (maxrad[1..ntypes])
   void max_radius_per_type(LAMMPS *lmp, double *maxrad);
