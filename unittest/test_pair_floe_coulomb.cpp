@@ -57,6 +57,23 @@ std::string packing2d(int n, const std::string &diameter)
   return d;
 }
 
+// the same in 3d: 5 x 5 x 5 spheres
+std::string packing3d(const std::string &diameter)
+{
+  std::string d = "units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+                  "neighbor 0.3 bin\nregion box block 0 4.75 0 4.75 0 4.75\ncreate_box 1 box\n";
+  for (int i = 0; i < 5; i++)
+    for (int j = 0; j < 5; j++)
+      for (int k = 0; k < 5; k++)
+        d += "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) + " " +
+             num(0.95 * (k + 0.5)) + "\n";
+  d += "variable d atom " + diameter +
+       "\nset group all diameter v_d\nset group all density 900\n"
+       "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\nvariable vz atom sin(1.3*id)\n"
+       "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\ntimestep 0.0005\n";
+  return d;
+}
+
 class FloeCoulomb : public Fixture {};
 
 // ---------------------------------------------------------------- against gran/hooke/history
@@ -113,17 +130,7 @@ TEST(FloeCoulombVsGran, MonodisperseDamped3D)
   // 3d linear: k_n = pi E R_ij / 2 with R_ij = r for equal spheres
   const double e = 1e5, nu = 0.3, r = 0.5, kn = 0.5 * PI * e * r, kt = kn * 2 * (1 - nu) / (2 - nu);
   const double m = 900 * 4.0 / 3.0 * PI * r * r * r, meff = 0.5 * m, zn = 0.2;
-  std::string base = "units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-                     "neighbor 0.3 bin\nregion box block 0 4.75 0 4.75 0 4.75\ncreate_box 1 box\n";
-  for (int i = 0; i < 5; i++)
-    for (int j = 0; j < 5; j++)
-      for (int k = 0; k < 5; k++)
-        base += "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) +
-                " " + num(0.95 * (k + 0.5)) + "\n";
-  base +=
-      "set group all diameter 1.0\nset group all density 900\n"
-      "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\nvariable vz atom sin(1.3*id)\n"
-      "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\ntimestep 0.0005\n";
+  const std::string base = packing3d("1.0+0*id");
   compare_with_gran(base, "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0.2\n",
                     "pair_style gran/hooke/history " + num(kn) + " " + num(kt) + " " +
                         num(2 * zn * sqrt(kn / meff)) + " " + num(2 * zn * sqrt(kt / meff)) +
@@ -137,18 +144,7 @@ TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
   // gran/hertz/history with Kn = 4/3 E*, Kt = 8 G* (no damping: the dampers differ)
   const double e = 1e5, nu = 0.3, estar = e / (2 * (1 - nu * nu));
   const double gstar = e / (2 * (1 + nu)) / (2 * (2 - nu));
-  std::string base = "units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-                     "neighbor 0.3 bin\nregion box block 0 4.75 0 4.75 0 4.75\ncreate_box 1 box\n";
-  for (int i = 0; i < 5; i++)
-    for (int j = 0; j < 5; j++)
-      for (int k = 0; k < 5; k++)
-        base += "create_atoms 1 single " + num(0.95 * (i + 0.5)) + " " + num(0.95 * (j + 0.5)) +
-                " " + num(0.95 * (k + 0.5)) + "\n";
-  base +=
-      "variable d atom 0.95+0.1*sin(7.3*id)\nset group all diameter v_d\n"
-      "set group all density 900\n"
-      "variable vx atom sin(3.1*id)\nvariable vy atom cos(2.3*id)\nvariable vz atom sin(1.3*id)\n"
-      "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\ntimestep 0.0005\n";
+  const std::string base = packing3d("0.95+0.1*sin(7.3*id)");
   compare_with_gran(base, "pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0.0\n",
                     "pair_style gran/hertz/history " + num(4.0 / 3.0 * estar) + " " +
                         num(8 * gstar) + " 0 0 0.5 1 limit_damping\npair_coeff * *\n",
