@@ -74,3 +74,20 @@ foreach(deck ${SEAICE_EXAMPLES})
                                                   RESOURCE_LOCK example_${scene})
   endif()
 endforeach()
+
+# the Python tools (tools/seaice): their unit tests, with the floe builder's data file read by
+# this target's LAMMPS (SEAICE_LMP, plus SEAICE_PLUGIN where the styles come from the plugin)
+if(SEAICE_PYTHON)
+  add_test(NAME python_tools
+           COMMAND ${SEAICE_PYTHON} -m unittest discover -s ${CMAKE_SOURCE_DIR}/tools/tests
+                   -t ${CMAKE_SOURCE_DIR}/tools)
+  if(SEAICE_LAMMPS STREQUAL "current")
+    set(_tools_env "SEAICE_LMP=${SEAICE_LAMMPS_BIN}" "SEAICE_PLUGIN=$<TARGET_FILE:seaiceplugin>")
+  else()
+    set(_tools_env "SEAICE_LMP=$<TARGET_FILE:lmp_seaice>")
+  endif()
+  # the sweep tests run mpirun
+  list(APPEND _tools_env ${SEAICE_LAMMPS_ENV} OMPI_MCA_rmaps_base_oversubscribe=1
+       OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
+  set_tests_properties(python_tools PROPERTIES ENVIRONMENT "${_tools_env}")
+endif()

@@ -1,0 +1,1 @@
+"""SEAICE's Python tools: side-view floe scenes, parameter sweeps, analysis and plots."""
