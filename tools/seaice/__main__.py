@@ -1,6 +1,7 @@
 """The `seaice` command: build floes, sweep parameters, analyse and plot LAMMPS output."""
 
 import argparse
+import json
 import os
 import sys
 
@@ -30,6 +31,62 @@ def _cmd_build_floes(a):
     print(scene.report())
     print(f"wrote {a.output} and {include}")
     return 0
+
+
+def _print_figures(figures, as_json):
+    """Print a dict of figures as JSON or as 'key = value' lines."""
+    if as_json:
+        print(json.dumps(figures, indent=1))
+    else:
+        for k, v in figures.items():
+            print(f"{k} = {v:.10g}" if isinstance(v, float) else f"{k} = {v}")
+
+
+def _cmd_analyze_ridging(a):
+    from . import analysis, lammpsio
+    out = {}
+    for path in a.file:
+        t = lammpsio.read_table(path, a.run)
+        x = lammpsio.column(t, a.x or list(t)[0], path)
+        y = lammpsio.column(t, a.y or list(t)[1 if len(t) > 1 else 0], path)
+        out[path] = analysis.ridging(x, y, a.fraction, a.offset)
+    if len(out) == 1:
+        _print_figures(out[a.file[0]], a.json)
+    elif a.json:
+        print(json.dumps(out, indent=1))
+    else:
+        for path, figures in out.items():
+            print(f"{path}:")
+            _print_figures(figures, False)
+    return 0
+
+
+def _cmd_fit_powerlaw(a):
+    from . import analysis, lammpsio
+    t = lammpsio.read_table(a.csv)
+    fit = analysis.powerlaw_fit(lammpsio.column(t, a.x, a.csv), lammpsio.column(t, a.y, a.csv),
+                                a.confidence)
+    if a.json:
+        print(json.dumps(fit, indent=1))
+    else:
+        pct = round(100 * a.confidence)
+        print(f"{a.y} = a {a.x}^b:  a = {fit['a']:.6g}, b = {fit['b']:.6g} "
+              f"({pct}% CI {fit['b_lo']:.6g} .. {fit['b_hi']:.6g}), r^2 = {fit['r2']:.6f}, "
+              f"n = {fit['n']}")
+    return 0
+
+
+def _cmd_sweep(a):
+    from . import sweep
+    s = sweep.Sweep(a.grid, out=a.out, csv_path=a.csv, jobs=a.jobs, np=a.np, lmp=a.lmp,
+                    retry_failed=a.retry_failed)
+    if a.dry_run:
+        sweep.dry_run(s)
+        return 0
+    try:
+        return 1 if s.run() else 0
+    except KeyboardInterrupt:
+        return 130
 
 
 def _parser():
@@ -78,7 +135,93 @@ def _parser():
     f.add_argument("--single-type", action="store_true", help="all particles atom type 1")
     f.add_argument("-o", "--output", required=True, help="data file to write")
     f.add_argument("--include", help="include file to write (default OUTPUT.in)")
-    f.set_defaults(run=_cmd_build_floes)
+    f.set_defaults(func=_cmd_build_floes)
+
+    sw = sub.add_parser("sweep", formatter_class=fmt, help="run a parameter sweep of LAMMPS runs",
+                        description=(
+        "Run a LAMMPS deck once per case of a grid file (TOML), K runs at a time, each in its\n"
+        "own folder GRIDDIR/GRIDNAME.runs/<case>/ named from its parameters ('hmin=0.5_dt=1e-05'),\n"
+        "as  [mpirun -np N] LMP -in DECK -log log.lammps -var NAME VALUE ...  (stdout.txt,\n"
+        "stderr.txt beside).  A case is done when its folder has done.json (parameters,\n"
+        "status, figures, cpu_s = user+sys CPU seconds of its processes, wall_s, and\n"
+        "lammps_wall_s = LAMMPS's 'Total wall time'); a rerun skips done cases, so an\n"
+        "interrupted sweep resumes.  A case fails on a nonzero exit, an ERROR line in its log,\n"
+        "or a failing analyze command; failures never stop the others and are listed at the\n"
+        "end with the tail of their log.  Every sweep ends by rewriting results.csv (beside\n"
+        "the grid file) from all done.json: one row per case, its parameters, status, times\n"
+        "and figures.\n\n"
+        "LMP: --lmp, else $SEAICE_LMP, else lmp_seaice on PATH; with $SEAICE_PLUGIN set (a\n"
+        "seaiceplugin.so) every run also gets -var plugin yes -var so $SEAICE_PLUGIN.\n\n"
+        "Grid file (paths relative to it):\n"
+        '  deck = "in.two_floe"          # the LAMMPS input, copied into every case folder\n'
+        '  copy = ["floes.data"]         # other files to copy there\n'
+        "  np = 1                        # MPI ranks per run\n"
+        "  jobs = 2                      # runs at once\n"
+        '  analyze = "seaice analyze ridging stress.txt --x v_strain --y v_stress --json"\n'
+        "                                # optional, run in the case folder after a good run;\n"
+        "                                # prints JSON or 'key = value' lines: the figures\n"
+        "  [vars]                        # -var values common to every case\n"
+        "  short = 1\n"
+        "  [grid]                        # every combination of these lists is a case\n"
+        "  hmin = [0.25, 0.5, 1.0]\n"
+        "  dt = [1e-5, 2e-5]\n"
+        "  [[case]]                      # optional extra cases, one table of -var values each\n"
+        "  hmin = 2.0\n"
+        "  dt = 1e-5"))
+    sw.add_argument("grid", metavar="GRID.toml", help="the grid file")
+    sw.add_argument("-j", "--jobs", type=int, help="runs at once (default: the grid's jobs, or 1)")
+    sw.add_argument("--np", type=int, help="MPI ranks per run (default: the grid's np, or 1)")
+    sw.add_argument("--lmp", help="LAMMPS executable (default $SEAICE_LMP or lmp_seaice)")
+    sw.add_argument("--out", help="folder of the case folders (default GRIDDIR/GRIDNAME.runs)")
+    sw.add_argument("--csv", help="results table (default GRIDDIR/results.csv)")
+    sw.add_argument("--retry-failed", action="store_true", help="rerun the failed cases too")
+    sw.add_argument("--dry-run", action="store_true",
+                    help="print the command of every case still to do, run nothing")
+    sw.set_defaults(func=_cmd_sweep)
+
+    columns = ("Columns are named as in the file (the last '#' line of a fix ave/time file, the\n"
+               "'Step ...' header of a log's thermo block, the header row of a CSV) or numbered\n"
+               "from 1.")
+    an = sub.add_parser("analyze", help="figures of LAMMPS output").add_subparsers(
+        dest="what", required=True, metavar="WHAT")
+    r = an.add_parser("ridging", formatter_class=fmt, help="peak and post-failure stress",
+                      description=(
+        "Figures of a stress (or force) record y(x) from fix ave/time files or log.lammps:\n"
+        "  peak        the largest y;   x_peak  the x where it is first reached\n"
+        "  level       post-failure level: the median of y from the first sample after the\n"
+        "              peak where y < FRACTION * peak (or, with --offset DX, from the first\n"
+        "              sample with x >= x_peak + DX) to the end of the record\n"
+        "  x_level     the x where that part starts\n"
+        "  drop_ratio  peak / level\n"
+        "level, x_level and drop_ratio are nan when the record never drops that far.\n" +
+        columns + "\n\nexample: seaice analyze ridging stress.txt --x v_strain --y v_stress --json"))
+    r.add_argument("file", nargs="+", metavar="FILE", help="fix ave/time output or log.lammps")
+    r.add_argument("--x", help="column of x, e.g. strain or time (default: the first)")
+    r.add_argument("--y", help="column of the stress or force (default: the second)")
+    r.add_argument("--fraction", type=float, default=0.5,
+                   help="post-failure part starts where y < FRACTION * peak (0.5)")
+    r.add_argument("--offset", type=float, metavar="DX",
+                   help="post-failure part starts at x_peak + DX instead")
+    r.add_argument("--run", default=-1, help="thermo block of a log: 0, 1, ..., -1 the last "
+                                              "(default), or 'all' joined")
+    r.add_argument("--json", action="store_true", help="print JSON instead of key = value lines")
+    r.set_defaults(func=_cmd_analyze_ridging)
+
+    ft = sub.add_parser("fit", help="fit results tables").add_subparsers(
+        dest="what", required=True, metavar="WHAT")
+    pw = ft.add_parser("powerlaw", formatter_class=fmt, help="fit y = a x^b",
+                       description=(
+        "Least-squares fit of log y = log a + b log x to two columns of a table (a sweep's\n"
+        "results.csv, or any file 'analyze' reads); rows with a missing value are skipped.\n"
+        "Prints a, b, the confidence interval of b (Student t with n-2 degrees of freedom)\n"
+        "and r^2 of the log-log fit.  " + columns +
+        "\n\nexample: seaice fit powerlaw results.csv --x hmin --y peak"))
+    pw.add_argument("csv", metavar="CSV", help="table with a header row")
+    pw.add_argument("--x", required=True, help="column of x (> 0)")
+    pw.add_argument("--y", required=True, help="column of y (> 0)")
+    pw.add_argument("--confidence", type=float, default=0.95, help="of the interval (0.95)")
+    pw.add_argument("--json", action="store_true", help="print JSON")
+    pw.set_defaults(func=_cmd_fit_powerlaw)
     return p
 
 
@@ -94,7 +237,7 @@ def main(argv=None):
             argv[i:i + 2] = [argv[i] + "=" + argv[i + 1]]
     args = _parser().parse_args(argv)
     try:
-        return args.run(args)
+        return args.func(args)
     except (ValueError, KeyError, OSError, argparse.ArgumentTypeError) as e:
         print(f"seaice {args.command}: error: {e}", file=sys.stderr)
         return 1

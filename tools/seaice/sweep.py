@@ -1,0 +1,316 @@
+"""Parameter sweeps: a TOML grid file in, one folder per case, one CSV out.
+
+A case is done when its folder holds done.json (parameters, status, figures, times); a
+rerun skips done cases, so an interrupted sweep resumes where it stopped.
+"""
+
+import csv
+import itertools
+import json
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import time
+import tomllib
+
+KEYS = {"deck", "copy", "np", "jobs", "analyze", "vars", "grid", "case"}
+TOOLS_BIN = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bin")
+
+
+def load_grid(path):
+    """Read and check a grid file; returns its dict with defaults filled in."""
+    with open(path, "rb") as f:
+        try:
+            g = tomllib.load(f)
+        except tomllib.TOMLDecodeError as e:
+            raise ValueError(f"{path}: {e}") from None
+    unknown = set(g) - KEYS
+    if unknown:
+        raise ValueError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}; "
+                         f"known: {', '.join(sorted(KEYS))}")
+    if "deck" not in g:
+        raise ValueError(f"{path}: no 'deck' (the LAMMPS input file, relative to the grid file)")
+    g.setdefault("copy", [])
+    g.setdefault("np", 1)
+    g.setdefault("jobs", 1)
+    g.setdefault("vars", {})
+    g.setdefault("grid", {})
+    g.setdefault("case", [])
+    for k, v in g["grid"].items():
+        if not isinstance(v, list) or not v:
+            raise ValueError(f"{path}: grid '{k}' must be a non-empty list of values")
+    return g
+
+
+def _text(v):
+    return repr(v) if isinstance(v, float) else str(v)
+
+
+def expand(g):
+    """The cases of a grid: dicts (name, vars, varied) for the cross product of [grid], then
+    every [[case]]; vars are the [vars] overridden by the case's own values, and the name
+    (the case's folder) is made from the varied ones: 'hmin=0.5_dt=1e-05'."""
+    keys = list(g["grid"])
+    points = [dict(zip(keys, p)) for p in itertools.product(*g["grid"].values())] if keys else []
+    if not keys and not g["case"]:
+        points = [{}]
+    cases, names = [], set()
+    for varied in points + [dict(c) for c in g["case"]]:
+        name = "_".join(f"{k}={_text(v)}" for k, v in varied.items()) or "case"
+        name = re.sub(r"[^A-Za-z0-9._=+-]", "_", name)
+        if name in names:
+            raise ValueError(f"two cases with the same parameters: {name}")
+        names.add(name)
+        cases.append(dict(name=name, vars={**g["vars"], **varied}, varied=varied))
+    return cases
+
+
+def lammps_command(lmp=None):
+    """The LAMMPS executable (--lmp, else $SEAICE_LMP, else lmp_seaice on PATH) and the
+    -var arguments that load $SEAICE_PLUGIN (as the example decks expect)."""
+    exe = lmp or os.environ.get("SEAICE_LMP") or shutil.which("lmp_seaice")
+    if not exe:
+        raise ValueError("no LAMMPS: give --lmp PATH, set SEAICE_LMP, or put lmp_seaice on PATH")
+    plugin = os.environ.get("SEAICE_PLUGIN")
+    return [exe] + (["-var", "plugin", "yes", "-var", "so", plugin] if plugin else [])
+
+
+def case_command(case, deck, lmp_cmd, np):
+    """The command line of one case (under mpirun when np > 1)."""
+    mpi = []
+    if np > 1:
+        mpi = ["mpirun", "-np", str(np), "--oversubscribe"]
+        if os.geteuid() == 0:
+            mpi.append("--allow-run-as-root")
+    cmd = mpi + lmp_cmd[:1] + ["-in", deck, "-log", "log.lammps"] + lmp_cmd[1:]
+    for k, v in case["vars"].items():
+        cmd += ["-var", k, _text(v)]
+    return cmd
+
+
+def read_done(folder):
+    """The done.json of a case folder, or None."""
+    try:
+        with open(os.path.join(folder, "done.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def parse_figures(text):
+    """Figures printed by an analyze command: a JSON object, or 'key = value' lines."""
+    try:
+        data = json.loads(text)
+        if isinstance(data, dict):
+            return {k: v for k, v in data.items() if not isinstance(v, (dict, list))}
+    except ValueError:
+        pass
+    out = {}
+    for line in text.splitlines():
+        if "=" in line:
+            k, v = (s.strip() for s in line.split("=", 1))
+            try:
+                out[k] = float(v)
+            except ValueError:
+                out[k] = v
+    if not out:
+        raise ValueError("printed neither JSON nor 'key = value' lines")
+    return out
+
+
+def lammps_wall_time(log):
+    """Seconds of LAMMPS's 'Total wall time: H:MM:SS' line, or None."""
+    m = re.search(r"Total wall time: (\d+):(\d+):(\d+)", log)
+    return int(m[1]) * 3600 + int(m[2]) * 60 + int(m[3]) if m else None
+
+
+def _tail(folder, n=10):
+    for name in ("log.lammps", "stderr.txt", "stdout.txt"):
+        try:
+            with open(os.path.join(folder, name), errors="replace") as f:
+                lines = f.read().splitlines()
+        except OSError:
+            continue
+        if lines:
+            return f"{name}:\n" + "\n".join("    " + l for l in lines[-n:])
+    return "(no output)"
+
+
+def _clock(s):
+    s = int(round(s))
+    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}"
+
+
+class Sweep:
+    """Runs the cases of a grid file; see run()."""
+
+    def __init__(self, grid_path, out=None, csv_path=None, jobs=None, np=None, lmp=None,
+                 retry_failed=False, stream=sys.stderr):
+        self.grid_path = os.path.abspath(grid_path)
+        self.dir = os.path.dirname(self.grid_path)
+        self.g = load_grid(grid_path)
+        stem = os.path.splitext(os.path.basename(grid_path))[0]
+        self.out = os.path.abspath(out or os.path.join(self.dir, stem + ".runs"))
+        self.csv = os.path.abspath(csv_path or os.path.join(self.dir, "results.csv"))
+        self.jobs = max(1, jobs or self.g["jobs"])
+        self.np = np or self.g["np"]
+        self.lmp = lmp
+        self.retry_failed = retry_failed
+        self.stream = stream
+        self.cases = expand(self.g)
+        self.files = [self.g["deck"]] + list(self.g["copy"])
+        for f in self.files:
+            if not os.path.isfile(os.path.join(self.dir, f)):
+                raise ValueError(f"{grid_path}: no file '{f}' beside the grid file")
+
+    def folder(self, case):
+        return os.path.join(self.out, case["name"])
+
+    def todo(self):
+        """Cases to run: no done.json, or done with other parameters, or failed (with
+        retry_failed)."""
+        out = []
+        for c in self.cases:
+            d = read_done(self.folder(c))
+            if (d is None or d.get("vars") != c["vars"]
+                    or (self.retry_failed and d.get("status") != "ok")):
+                out.append(c)
+        return out
+
+    def commands(self):
+        lmp_cmd = lammps_command(self.lmp)
+        return [(c, case_command(c, os.path.basename(self.g["deck"]), lmp_cmd, self.np))
+                for c in self.todo()]
+
+    def _start(self, case, cmd):
+        folder = self.folder(case)
+        os.makedirs(folder, exist_ok=True)
+        for name in ("done.json", "log.lammps"):
+            if os.path.exists(os.path.join(folder, name)):
+                os.remove(os.path.join(folder, name))
+        for f in self.files:
+            shutil.copy2(os.path.join(self.dir, f), folder)
+        with open(os.path.join(folder, "stdout.txt"), "w") as so, \
+                open(os.path.join(folder, "stderr.txt"), "w") as se:
+            return subprocess.Popen(cmd, cwd=folder, stdout=so, stderr=se,
+                                    stdin=subprocess.DEVNULL, start_new_session=True,
+                                    env=self._env())
+
+    def _env(self):
+        env = dict(os.environ)
+        env["PATH"] = TOOLS_BIN + os.pathsep + env.get("PATH", "")
+        return env
+
+    def _finish(self, case, rc, usage, wall):
+        """Status, figures and times of a finished run; writes done.json."""
+        folder = self.folder(case)
+        try:
+            with open(os.path.join(folder, "log.lammps"), errors="replace") as f:
+                log = f.read()
+        except OSError:
+            log = ""
+        status, figures = "ok", {}
+        if rc != 0:
+            status = f"exit {rc}"
+        elif re.search(r"^ERROR", log, re.M):
+            status = "ERROR in log"
+        elif self.g.get("analyze"):
+            a = subprocess.run(self.g["analyze"], shell=True, cwd=folder, capture_output=True,
+                               text=True, env=self._env())
+            with open(os.path.join(folder, "analyze.txt"), "w") as f:
+                f.write(a.stdout + a.stderr)
+            try:
+                if a.returncode != 0:
+                    raise ValueError((a.stderr.strip().splitlines() or [f"exit {a.returncode}"])[-1])
+                figures = parse_figures(a.stdout)
+            except ValueError as e:
+                status = f"analyze failed: {e}"
+        done = dict(name=case["name"], vars=case["vars"], status=status,
+                    cpu_s=usage.ru_utime + usage.ru_stime, wall_s=wall,
+                    lammps_wall_s=lammps_wall_time(log), figures=figures)
+        with open(os.path.join(folder, "done.json.tmp"), "w") as f:
+            json.dump(done, f, indent=1)
+        os.replace(os.path.join(folder, "done.json.tmp"), os.path.join(folder, "done.json"))
+        return done
+
+    def _progress(self, ndone, nfailed, nrunning, nleft, t0, final=False):
+        elapsed = time.monotonic() - t0
+        finished = ndone + nfailed
+        eta = f"{_clock(elapsed / finished * (nrunning + nleft))}" if finished else "?"
+        line = (f"sweep: {ndone} done, {nrunning} running, {nfailed} failed, {nleft} left; "
+                f"elapsed {_clock(elapsed)}, left ~{eta}")
+        tty = self.stream.isatty()
+        self.stream.write(("\r" + line + ("\n" if final else "")) if tty else line + "\n")
+        self.stream.flush()
+
+    def run(self):
+        """Run every case still to do, `jobs` at a time; write the CSV; return the list of
+        done.json dicts of the failed cases (all cases of the grid, not only this run's)."""
+        todo = self.commands()
+        skipped = len(self.cases) - len(todo)
+        if skipped:
+            self.stream.write(f"sweep: {skipped} of {len(self.cases)} cases already done\n")
+        running, ndone, nfailed, t0 = {}, 0, 0, time.monotonic()
+        try:
+            while todo or running:
+                while todo and len(running) < self.jobs:
+                    case, cmd = todo.pop(0)
+                    proc = self._start(case, cmd)
+                    running[proc.pid] = (case, time.monotonic(), proc)
+                    self._progress(ndone, nfailed, len(running), len(todo), t0)
+                pid, status_code, usage = os.wait4(-1, 0)
+                if pid not in running:
+                    continue
+                case, start, proc = running.pop(pid)
+                proc.returncode = os.waitstatus_to_exitcode(status_code)  # reaped here
+                done = self._finish(case, proc.returncode, usage, time.monotonic() - start)
+                ndone, nfailed = (ndone + 1, nfailed) if done["status"] == "ok" else \
+                    (ndone, nfailed + 1)
+                self._progress(ndone, nfailed, len(running), len(todo), t0,
+                               final=not (todo or running))
+        except KeyboardInterrupt:
+            for pid in running:  # the runs' own process groups (start_new_session)
+                try:
+                    os.killpg(pid, 15)
+                    os.waitpid(pid, 0)
+                except OSError:
+                    pass
+            self.stream.write("\nsweep: interrupted; the unfinished cases rerun next time\n")
+            self.write_csv()
+            raise
+        self.write_csv()
+        failed = [d for d in (read_done(self.folder(c)) for c in self.cases)
+                  if d and d["status"] != "ok"]
+        for d in failed:
+            self.stream.write(f"FAILED {d['name']}: {d['status']}\n"
+                              f"  {_tail(self.folder(d))}\n")
+        if failed:
+            self.stream.write(f"sweep: {len(failed)} case(s) failed; --retry-failed reruns "
+                              "them\n")
+        return failed
+
+    def write_csv(self):
+        """results.csv from the done.json of every case of the grid."""
+        rows = [d for d in (read_done(self.folder(c)) for c in self.cases) if d]
+        params = list(dict.fromkeys(k for d in rows for k in d["vars"]))
+        figures = list(dict.fromkeys(k for d in rows for k in d["figures"]))
+        cols = ["case"] + params + ["status", "cpu_s", "wall_s", "lammps_wall_s"] + figures
+        with open(self.csv, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(cols)
+            for d in rows:
+                w.writerow([d["name"]] + [d["vars"].get(k, "") for k in params] +
+                           [d["status"], f"{d['cpu_s']:.3f}", f"{d['wall_s']:.3f}",
+                            "" if d["lammps_wall_s"] is None else d["lammps_wall_s"]] +
+                           [d["figures"].get(k, "") for k in figures])
+        self.stream.write(f"sweep: wrote {self.csv} ({len(rows)} of {len(self.cases)} "
+                          "cases)\n")
+
+
+def dry_run(sweep, stream=sys.stdout):
+    """Print the folder and command line of every case still to do."""
+    for case, cmd in sweep.commands():
+        stream.write(f"{sweep.folder(case)}: {shlex.join(cmd)}\n")

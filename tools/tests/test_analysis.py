@@ -1,0 +1,161 @@
+"""Readers, stress-record figures, t quantiles and power-law fits."""
+
+import contextlib
+import io
+import json
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from seaice import analysis, lammpsio
+from seaice.__main__ import main
+
+LOG = """LAMMPS (29 Sep 2021 - Update 2)
+units si
+Step Temp E_pair
+       0            0            0
+WARNING: something (src/x.cpp:1)
+     100          1.5         -2.5
+Loop time of 0.1 on 1 procs for 100 steps with 10 atoms
+
+   Step         v_strain       v_stress
+       100   0          0
+       200   0.1        5
+       300   0.2        1
+Loop time of 0.1 on 1 procs for 200 steps with 10 atoms
+Total wall time: 0:00:01
+"""
+
+
+class TestReaders(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.tmp.name, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_avetime(self):
+        p = self.write("s.txt", "# Time-averaged data for fix out\n# TimeStep v_a c_b[2]\n"
+                                "0 1 2\n10 3 4.5\n")
+        t = lammpsio.read_table(p)
+        self.assertEqual(list(t), ["TimeStep", "v_a", "c_b[2]"])
+        np.testing.assert_array_equal(t["c_b[2]"], [2, 4.5])
+        np.testing.assert_array_equal(lammpsio.column(t, "2"), [1, 3])
+        with self.assertRaisesRegex(ValueError, "no column 'v_x'.*TimeStep, v_a, c_b"):
+            lammpsio.column(t, "v_x", p)
+
+    def test_log(self):
+        p = self.write("log.lammps", LOG)
+        t = lammpsio.read_table(p)
+        self.assertEqual(list(t), ["Step", "v_strain", "v_stress"])
+        np.testing.assert_array_equal(t["v_stress"], [0, 5, 1])
+        first = lammpsio.read_log(p, 0)
+        np.testing.assert_array_equal(first["Step"], [0, 100])  # warning line skipped
+        with self.assertRaisesRegex(ValueError, "different columns"):
+            lammpsio.read_log(p, "all")
+        with self.assertRaisesRegex(ValueError, "2 thermo block"):
+            lammpsio.read_log(p, 5)
+
+
+class TestFigures(unittest.TestCase):
+    def test_peak_and_level(self):
+        x = np.linspace(0, 10, 1001)
+        y = np.where(x < 4, 3 * x, 2.0)
+        y[x > 6] = 1.0  # median after the drop: more samples at 1 than at 2
+        self.assertEqual(analysis.peak(x, y), (3 * x[399], x[399]))
+        level, start = analysis.post_failure_level(x, y)  # drop below 0.5 peak at x = 4
+        self.assertAlmostEqual(start, 4.0)
+        self.assertEqual(level, 1.0)
+        level, start = analysis.post_failure_level(x, y, offset=2.5)
+        self.assertGreaterEqual(start, x[399] + 2.5)
+        self.assertEqual(level, 1.0)
+        r = analysis.ridging(x, y)
+        self.assertAlmostEqual(r["drop_ratio"], 3 * x[399])
+        self.assertTrue(math.isnan(analysis.ridging(x, x)["level"]))  # never drops
+
+    def test_t_quantiles(self):
+        for dof, t in ((1, 12.706), (2, 4.303), (3, 3.182), (5, 2.571), (10, 2.228)):
+            self.assertAlmostEqual(analysis.t_quantile(0.975, dof), t, places=3)
+        self.assertAlmostEqual(analysis.t_quantile(0.95, 1), 6.314, places=3)
+        self.assertAlmostEqual(analysis.t_quantile(0.025, 4), -2.776, places=3)
+        self.assertAlmostEqual(analysis.t_cdf(0.0, 7), 0.5, places=12)
+        # 1 dof is the Cauchy distribution: cdf = 1/2 + atan(t)/pi
+        self.assertAlmostEqual(analysis.t_cdf(3.0, 1), 0.5 + math.atan(3.0) / math.pi, 12)
+
+    def test_exact_powerlaw(self):
+        x = np.array([0.25, 0.5, 1.0, 2.0, 4.0])
+        f = analysis.powerlaw_fit(x, 3.5 * x**1.5)
+        self.assertAlmostEqual(f["b"], 1.5, places=12)
+        self.assertAlmostEqual(f["a"], 3.5, places=12)
+        self.assertAlmostEqual(f["b_hi"] - f["b_lo"], 0.0, places=10)
+        self.assertAlmostEqual(f["r2"], 1.0, places=12)
+
+    def test_noisy_powerlaw_ci_covers_truth(self):
+        rng = np.random.default_rng(7)
+        x = np.geomspace(0.1, 10, 12)
+        covered = 0
+        for _ in range(200):
+            y = 2.0 * x**0.75 * np.exp(rng.normal(0, 0.1, len(x)))
+            f = analysis.powerlaw_fit(x, y)
+            covered += f["b_lo"] <= 0.75 <= f["b_hi"]
+        self.assertGreater(covered, 180)  # 95% nominal: 190 expected, sd about 3
+        self.assertLess(covered, 200)
+
+    def test_fit_errors(self):
+        with self.assertRaisesRegex(ValueError, "x > 0"):
+            analysis.powerlaw_fit([0, 1, 2], [1, 2, 3])
+        with self.assertRaisesRegex(ValueError, "3 points"):
+            analysis.powerlaw_fit([1, 2], [1, 2])
+
+
+class TestCommands(unittest.TestCase):
+    def run_main(self, argv):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            rc = main(argv)
+        return rc, out.getvalue()
+
+    def test_analyze_and_fit(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stress = os.path.join(tmp, "stress.txt")
+            with open(stress, "w") as f:
+                f.write("# TimeStep v_strain v_stress\n")
+                for i, s in enumerate(np.linspace(0, 1, 101)):
+                    f.write(f"{i} {s} {100 * s if s <= 0.2 else 5.0}\n")
+            rc, out = self.run_main(["analyze", "ridging", stress, "--x", "v_strain",
+                                     "--y", "v_stress", "--json"])
+            self.assertEqual(rc, 0)
+            fig = json.loads(out)
+            self.assertAlmostEqual(fig["peak"], 20.0)
+            self.assertAlmostEqual(fig["x_peak"], 0.2)
+            self.assertEqual(fig["level"], 5.0)
+            self.assertAlmostEqual(fig["drop_ratio"], 4.0)
+            csv = os.path.join(tmp, "results.csv")
+            with open(csv, "w") as f:
+                f.write("case,hmin,status,peak\n")
+                f.writelines(f"c{h},{h},ok,{7 * h**1.5}\n" for h in (0.25, 0.5, 1, 2))
+                f.write("bad,4,exit 1,\n")  # a failed case: no figure, skipped
+            rc, out = self.run_main(["fit", "powerlaw", csv, "--x", "hmin", "--y", "peak",
+                                     "--json"])
+            fit = json.loads(out)
+            self.assertAlmostEqual(fit["b"], 1.5, places=10)
+            self.assertEqual(fit["n"], 4)
+            with contextlib.redirect_stderr(io.StringIO()) as err:
+                rc, out = self.run_main(["fit", "powerlaw", csv, "--x", "h", "--y", "peak"])
+            self.assertEqual(rc, 1)
+            self.assertIn("columns: case, hmin, status, peak", err.getvalue())
+
+
+if __name__ == "__main__":
+    unittest.main()
