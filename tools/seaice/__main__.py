@@ -89,6 +89,20 @@ def _cmd_sweep(a):
         return 130
 
 
+def _cmd_plot_stress(a):
+    from . import plot
+    plot.stress(a.file, a.output, a.x, a.y, a.label, a.xlabel, a.ylabel, a.logy, a.run, a.title)
+    print(f"wrote {a.output}")
+    return 0
+
+
+def _cmd_plot_fit(a):
+    from . import plot
+    f = plot.fit(a.csv, a.output, a.x, a.y, a.xlabel, a.ylabel, a.confidence, a.title)
+    print(f"b = {f['b']:.6g} ({f['b_lo']:.6g} .. {f['b_hi']:.6g}); wrote {a.output}")
+    return 0
+
+
 def _parser():
     fmt = argparse.RawDescriptionHelpFormatter
     p = argparse.ArgumentParser(prog="seaice", formatter_class=fmt, description=(
@@ -222,6 +236,42 @@ def _parser():
     pw.add_argument("--confidence", type=float, default=0.95, help="of the interval (0.95)")
     pw.add_argument("--json", action="store_true", help="print JSON")
     pw.set_defaults(func=_cmd_fit_powerlaw)
+    pl = sub.add_parser("plot", help="plot stress records and fits (PNG, PDF, SVG)"
+                        ).add_subparsers(dest="what", required=True, metavar="WHAT")
+    ps = pl.add_parser("stress", formatter_class=fmt, help="y against x from LAMMPS output",
+                       description=(
+        "Plot a stress (or force) record against strain, shortening or time from one or more\n"
+        "fix ave/time files or log.lammps files, one curve per file.  " + columns + "\n\n"
+        "example: seaice plot stress a/stress.txt b/stress.txt --x v_strain --y v_stress \\\n"
+        "             --label 'h = 0.5 m' --label 'h = 1 m' --xlabel 'strain (-)' \\\n"
+        "             --ylabel 'stress (Pa)' --logy -o stress.png"))
+    ps.add_argument("file", nargs="+", metavar="FILE", help="fix ave/time output or log.lammps")
+    ps.add_argument("-o", "--output", required=True, help="image to write (.png, .pdf, .svg)")
+    ps.add_argument("--x", help="column on the x axis (default: the first)")
+    ps.add_argument("--y", help="column on the y axis (default: the second)")
+    ps.add_argument("--label", action="append", help="legend entry of each FILE, in order")
+    ps.add_argument("--xlabel", help="x axis label with its unit (default: the column name)")
+    ps.add_argument("--ylabel", help="y axis label with its unit (default: the column name)")
+    ps.add_argument("--logy", action="store_true", help="logarithmic y axis")
+    ps.add_argument("--run", default=-1, help="thermo block of a log (as for analyze)")
+    ps.add_argument("--title", help="title above the plot")
+    ps.set_defaults(func=_cmd_plot_stress)
+    pf = pl.add_parser("fit", formatter_class=fmt, help="points and fitted power law, log-log",
+                       description=(
+        "Plot two columns of a table (a sweep's results.csv) on log-log axes with the power\n"
+        "law y = a x^b fitted to them (as 'seaice fit powerlaw'); the legend gives b and its\n"
+        "confidence interval.\n\n"
+        "example: seaice plot fit results.csv --x hmin --y peak --xlabel 'h_min (m)' \\\n"
+        "             --ylabel 'peak stress (Pa)' -o peak.png"))
+    pf.add_argument("csv", metavar="CSV", help="table with a header row")
+    pf.add_argument("-o", "--output", required=True, help="image to write")
+    pf.add_argument("--x", required=True, help="column of x (> 0)")
+    pf.add_argument("--y", required=True, help="column of y (> 0)")
+    pf.add_argument("--xlabel", help="x axis label with its unit (default: the column name)")
+    pf.add_argument("--ylabel", help="y axis label with its unit (default: the column name)")
+    pf.add_argument("--confidence", type=float, default=0.95, help="of the interval (0.95)")
+    pf.add_argument("--title", help="title above the plot")
+    pf.set_defaults(func=_cmd_plot_fit)
     return p
 
 

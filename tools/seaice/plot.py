@@ -1,0 +1,60 @@
+"""Figures with matplotlib (Agg): stress records and power-law fits."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from . import analysis, lammpsio  # noqa: E402
+
+
+def stress(files, output, x=None, y=None, labels=None, xlabel=None, ylabel=None, logy=False,
+           run=-1, title=None):
+    """y against x from fix ave/time files or logs (columns as lammpsio.column takes them;
+    default the first and second), one curve per file, labelled by `labels` or file names."""
+    labels = list(labels or [])
+    if labels and len(labels) != len(files):
+        raise ValueError(f"{len(labels)} labels for {len(files)} files")
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, path in enumerate(files):
+        t = lammpsio.read_table(path, run)
+        xs, ys = x or list(t)[0], y or list(t)[min(1, len(t) - 1)]
+        ax.plot(lammpsio.column(t, xs, path), lammpsio.column(t, ys, path),
+                label=labels[k] if labels else path)
+    if logy:
+        ax.set_yscale("log")
+    ax.set_xlabel(xlabel or xs)
+    ax.set_ylabel(ylabel or ys)
+    if title:
+        ax.set_title(title)
+    if len(files) > 1 or labels:
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(output, dpi=150)
+    plt.close(fig)
+
+
+def fit(table, output, x, y, xlabel=None, ylabel=None, confidence=0.95, title=None):
+    """Points y(x) of a table (a sweep's results.csv) and the power law fitted to them
+    (analysis.powerlaw_fit), log-log, with the exponent and its interval in the legend."""
+    t = lammpsio.read_table(table)
+    xs, ys = lammpsio.column(t, x, table), lammpsio.column(t, y, table)
+    f = analysis.powerlaw_fit(xs, ys, confidence)
+    fig, ax = plt.subplots(figsize=(5.4, 4.2))
+    ax.loglog(xs, ys, "o", label="runs")
+    good = np.isfinite(xs) & np.isfinite(ys)
+    line = np.geomspace(np.min(xs[good]), np.max(xs[good]), 100)
+    pct = round(100 * confidence)
+    ax.loglog(line, f["a"] * line ** f["b"], "-",
+              label=f"{f['a']:.3g} x$^{{{f['b']:.3f}}}$, b in [{f['b_lo']:.3f}, "
+                    f"{f['b_hi']:.3f}] ({pct}%)")
+    ax.set_xlabel(xlabel or x)
+    ax.set_ylabel(ylabel or y)
+    if title:
+        ax.set_title(title)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(output, dpi=150)
+    plt.close(fig)
+    return f
