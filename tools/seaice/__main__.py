@@ -47,8 +47,7 @@ def _cmd_analyze_ridging(a):
     out = {}
     for path in a.file:
         t = lammpsio.read_table(path, a.run)
-        x = lammpsio.column(t, a.x or list(t)[0], path)
-        y = lammpsio.column(t, a.y or list(t)[1 if len(t) > 1 else 0], path)
+        _, x, _, y = lammpsio.xy(t, a.x, a.y, path)
         out[path] = analysis.ridging(x, y, a.fraction, a.offset)
     if len(out) == 1:
         _print_figures(out[a.file[0]], a.json)
@@ -154,9 +153,10 @@ def _parser():
     sw = sub.add_parser("sweep", formatter_class=fmt, help="run a parameter sweep of LAMMPS runs",
                         description=(
         "Run a LAMMPS deck once per case of a grid file (TOML), K runs at a time, each in its\n"
-        "own folder GRIDDIR/GRIDNAME.runs/<case>/ named from its parameters ('hmin=0.5_dt=1e-05'),\n"
-        "as  [mpirun -np N] LMP -in DECK -log log.lammps -var NAME VALUE ...  (stdout.txt,\n"
-        "stderr.txt beside).  A case is done when its folder has done.json (parameters,\n"
+        "own folder GRIDDIR/GRIDNAME.runs/<case>/, named from its parameters\n"
+        "('hmin=0.5_dt=1e-05'), as\n"
+        "    [mpirun -np N] LMP -in DECK -log log.lammps -var NAME VALUE ...\n"
+        "with stdout.txt and stderr.txt beside.  A case is done when its folder has done.json (parameters,\n"
         "status, figures, cpu_s = user+sys CPU seconds of its processes, wall_s, and\n"
         "lammps_wall_s = LAMMPS's 'Total wall time'); a rerun skips done cases, so an\n"
         "interrupted sweep resumes.  A case fails on a nonzero exit, an ERROR line in its log,\n"
@@ -208,7 +208,8 @@ def _parser():
         "  x_level     the x where that part starts\n"
         "  drop_ratio  peak / level\n"
         "level, x_level and drop_ratio are nan when the record never drops that far.\n" +
-        columns + "\n\nexample: seaice analyze ridging stress.txt --x v_strain --y v_stress --json"))
+        columns + "\n\n"
+        "example: seaice analyze ridging stress.txt --x v_strain --y v_stress --json"))
     r.add_argument("file", nargs="+", metavar="FILE", help="fix ave/time output or log.lammps")
     r.add_argument("--x", help="column of x, e.g. strain or time (default: the first)")
     r.add_argument("--y", help="column of the stress or force (default: the second)")

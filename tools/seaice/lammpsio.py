@@ -59,9 +59,9 @@ def read_log(path, run=-1):
     else:
         try:
             names, rows = blocks[int(run)]
-        except IndexError:
-            raise ValueError(f"{path}: run {run} asked, the log has {len(blocks)} thermo "
-                             "block(s)") from None
+        except (IndexError, ValueError):
+            raise ValueError(f"{path}: run '{run}' asked: give 0 .. {len(blocks) - 1}, -1 (the "
+                             "last) or 'all'") from None
     data = np.array(rows, dtype=float).reshape(-1, len(names))
     return {n: data[:, k] for k, n in enumerate(names)}
 
@@ -103,3 +103,12 @@ def column(table, name, path="the table"):
     if name not in table:
         raise ValueError(f"no column '{name}' in {path}; columns: {', '.join(table)}")
     return table[name]
+
+
+def xy(table, x=None, y=None, path="the table"):
+    """Columns x and y of a table (names or 1-based numbers; default the first and the
+    second column).  Returns (x name, x values, y name, y values)."""
+    names = list(table)
+    x = x or names[0]
+    y = y or names[min(1, len(names) - 1)]
+    return x, column(table, x, path), y, column(table, y, path)

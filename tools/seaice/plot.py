@@ -19,9 +19,8 @@ def stress(files, output, x=None, y=None, labels=None, xlabel=None, ylabel=None,
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for k, path in enumerate(files):
         t = lammpsio.read_table(path, run)
-        xs, ys = x or list(t)[0], y or list(t)[min(1, len(t) - 1)]
-        ax.plot(lammpsio.column(t, xs, path), lammpsio.column(t, ys, path),
-                label=labels[k] if labels else path)
+        xs, xv, ys, yv = lammpsio.xy(t, x, y, path)
+        ax.plot(xv, yv, label=labels[k] if labels else path)
     if logy:
         ax.set_yscale("log")
     ax.set_xlabel(xlabel or xs)

@@ -224,7 +224,8 @@ class Sweep:
                 f.write(a.stdout + a.stderr)
             try:
                 if a.returncode != 0:
-                    raise ValueError((a.stderr.strip().splitlines() or [f"exit {a.returncode}"])[-1])
+                    last = a.stderr.strip().splitlines() or [f"exit {a.returncode}"]
+                    raise ValueError(last[-1])
                 figures = parse_figures(a.stdout)
             except ValueError as e:
                 status = f"analyze failed: {e}"

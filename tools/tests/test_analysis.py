@@ -52,6 +52,9 @@ class TestReaders(unittest.TestCase):
         self.assertEqual(list(t), ["TimeStep", "v_a", "c_b[2]"])
         np.testing.assert_array_equal(t["c_b[2]"], [2, 4.5])
         np.testing.assert_array_equal(lammpsio.column(t, "2"), [1, 3])
+        xname, x, yname, y = lammpsio.xy(t)  # default: the first two columns
+        self.assertEqual((xname, yname), ("TimeStep", "v_a"))
+        np.testing.assert_array_equal(y, [1, 3])
         with self.assertRaisesRegex(ValueError, "no column 'v_x'.*TimeStep, v_a, c_b"):
             lammpsio.column(t, "v_x", p)
 
@@ -64,7 +67,7 @@ class TestReaders(unittest.TestCase):
         np.testing.assert_array_equal(first["Step"], [0, 100])  # warning line skipped
         with self.assertRaisesRegex(ValueError, "different columns"):
             lammpsio.read_log(p, "all")
-        with self.assertRaisesRegex(ValueError, "2 thermo block"):
+        with self.assertRaisesRegex(ValueError, "give 0 .. 1"):
             lammpsio.read_log(p, 5)
 
 

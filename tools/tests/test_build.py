@@ -164,7 +164,7 @@ class TestFiles(unittest.TestCase):
         self.assertTrue(np.all(a[:, 6] == 917))
 
     def test_include_file(self):
-        s = self.build_cli()
+        self.build_cli()
         inc = pathlib.Path(self.data + ".in").read_text()
         self.assertIn("set group all density/disc 917", inc)
         self.assertIn("group floe2 molecule 2", inc)
