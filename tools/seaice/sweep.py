@@ -74,6 +74,8 @@ def lammps_command(lmp=None):
     exe = lmp or os.environ.get("SEAICE_LMP") or shutil.which("lmp_seaice")
     if not exe:
         raise ValueError("no LAMMPS: give --lmp PATH, set SEAICE_LMP, or put lmp_seaice on PATH")
+    if not shutil.which(exe):
+        raise ValueError(f"LAMMPS executable '{exe}' not found or not executable")
     plugin = os.environ.get("SEAICE_PLUGIN")
     return [exe] + (["-var", "plugin", "yes", "-var", "so", plugin] if plugin else [])
 
@@ -82,6 +84,8 @@ def case_command(case, deck, lmp_cmd, np):
     """The command line of one case (under mpirun when np > 1)."""
     mpi = []
     if np > 1:
+        if not shutil.which("mpirun"):
+            raise ValueError(f"np = {np} needs mpirun, which is not on PATH")
         mpi = ["mpirun", "-np", str(np), "--oversubscribe"]
         if os.geteuid() == 0:
             mpi.append("--allow-run-as-root")

@@ -1,5 +1,7 @@
 """Floe builder: lattice, thickness, Archimedes, bond counts, files LAMMPS reads."""
 
+import contextlib
+import io
 import math
 import os
 import pathlib
@@ -142,11 +144,9 @@ class TestFiles(unittest.TestCase):
         self.tmp.cleanup()
 
     def build_cli(self):
-        with open(os.devnull, "w") as null:
-            import contextlib
-            with contextlib.redirect_stdout(null):
-                rc = main(["build", "floes", "--floe", "-4,3.9,0.6", "--floe", "0.1,3.9,0.4",
-                           "--diameter", "0.2", "-o", self.data])
+        with contextlib.redirect_stdout(io.StringIO()):
+            rc = main(["build", "floes", "--floe", "-4,3.9,0.6", "--floe", "0.1,3.9,0.4",
+                       "--diameter", "0.2", "-o", self.data])
         self.assertEqual(rc, 0)
         return build.side_floes([(-4, 3.9, 0.6), (0.1, 3.9, 0.4)], diameter=0.2)
 
@@ -173,6 +173,15 @@ class TestFiles(unittest.TestCase):
         ids = re.search(r"group edge_left id (.*)", inc).group(1).split()
         self.assertEqual(len(ids), 3)  # one per row, not contiguous
         self.assertEqual(build._group_lines("g", [1, 2, 3, 7, 9, 10]), ["group g id 1:3 7 9:10"])
+
+    def test_cli_errors(self):
+        err = io.StringIO()
+        with contextlib.redirect_stderr(err):
+            rc = main(["build", "floes", "--floe", "-4,3.9", "--diameter", "0.2",
+                       "-o", self.data])
+        self.assertEqual(rc, 1)
+        self.assertIn("--floe X0,LENGTH,H: expected 3 comma-separated numbers, got '-4,3.9'",
+                      err.getvalue())
 
     @unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
     def test_lammps_reads_it(self):

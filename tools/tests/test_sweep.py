@@ -14,11 +14,11 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from seaice import sweep
 
 # a stand-in for lmp: writes log.lammps and stress.txt (peak 1e5 hmin^1.5) from its -var
-# arguments, sleeps `sleep` seconds burning CPU, fails when hmin equals $FAKE_FAIL, and
-# appends 'start NAME TIME' and 'end NAME TIME' to $FAKE_RECORD
+# arguments, burns `sleep` CPU seconds (and `child` more in a child process), fails when
+# hmin equals $FAKE_FAIL, and appends 'start NAME TIME' and 'end NAME TIME' to $FAKE_RECORD
 FAKE = textwrap.dedent("""\
     #!/usr/bin/python3
-    import os, sys, time
+    import os, subprocess, sys, time
     args = sys.argv[1:]
     v = {args[i + 1]: args[i + 2] for i in range(len(args) - 2) if args[i] == "-var"}
     name = os.path.basename(os.getcwd())
@@ -26,9 +26,10 @@ FAKE = textwrap.dedent("""\
         with open(os.environ["FAKE_RECORD"], "a") as f:
             f.write(f"{what} {name} {time.time()!r} {' '.join(args)}\\n")
     record("start")
-    t0 = time.process_time()
-    while time.process_time() - t0 < float(v.get("sleep", "0.3")):
-        pass
+    burn = "import time\\nt0 = time.process_time()\\nwhile time.process_time() - t0 < {}: pass"
+    if "child" in v:  # a child process burning CPU, as mpirun's ranks do
+        subprocess.run([sys.executable, "-c", burn.format(v["child"])])
+    exec(burn.format(v.get("sleep", "0.3")))
     log = open(args[args.index("-log") + 1], "w")
     log.write("LAMMPS (fake)\\n")
     if v.get("hmin") == os.environ.get("FAKE_FAIL"):
@@ -85,6 +86,7 @@ class TestSweep(unittest.TestCase):
             hmin = 2.0
             dt = 1e-5
             sleep = 0.1
+            child = 0.5
             """)
 
     def run_sweep(self, path, **kw):
@@ -107,7 +109,7 @@ class TestSweep(unittest.TestCase):
         self.assertEqual(cases[0]["vars"], {"short": 1, "hmin": 0.25, "dt": 1e-5})
         self.assertEqual({(c["vars"]["hmin"], c["vars"]["dt"]) for c in cases[:6]},
                          {(h, d) for h in (0.25, 0.5, 1.0) for d in (1e-5, 2e-5)})
-        self.assertEqual(cases[6]["name"], "hmin=2.0_dt=1e-05_sleep=0.1")
+        self.assertEqual(cases[6]["name"], "hmin=2.0_dt=1e-05_sleep=0.1_child=0.5")
         cmd = sweep.case_command(cases[0], "in.fake", ["lmp", "-var", "plugin", "yes"], 2)
         self.assertEqual(cmd[:4], ["mpirun", "-np", "2", "--oversubscribe"])
         i = cmd.index("lmp")
@@ -141,6 +143,10 @@ class TestSweep(unittest.TestCase):
         self.assertAlmostEqual(done["figures"]["level"], 0.2e5 * 0.5**1.5)
         self.assertGreater(done["cpu_s"], 0.2)   # the fake burns 0.3 s of CPU
         self.assertEqual(done["lammps_wall_s"], 1)
+        # the CPU time of a case includes its child processes: 0.1 s + 0.5 s in a child
+        with open(os.path.join(self.tmp, "g.runs", "hmin=2.0_dt=1e-05_sleep=0.1_child=0.5",
+                               "done.json")) as f:
+            self.assertGreater(json.load(f)["cpu_s"], 0.55)
         with open(os.path.join(self.tmp, "results.csv")) as f:
             rows = list(csv.DictReader(f))
         self.assertEqual(len(rows), 7)
