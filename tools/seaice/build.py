@@ -210,6 +210,10 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
         xs.append(x), ys.append(y), rs.append(r), fl.append(np.full(n * m, k))
         bonds.append(pairs + count)
         count += n * m
+    spans = sorted((f["xlo"], f["xhi"], k) for k, f in enumerate(info, start=1))
+    for (_, hi, a), (lo, _, b) in zip(spans, spans[1:]):
+        if lo < hi:
+            raise ValueError(f"floes {a} and {b} overlap ({lo:g} < {hi:g} m): move their X0")
     x, y, r = np.concatenate(xs), np.concatenate(ys), np.concatenate(rs)
     if box is None:
         box = (float(np.min(x - r)) - 2 * d, float(np.max(x + r)) + 2 * d,

@@ -124,6 +124,8 @@ class TestFloe(unittest.TestCase):
             build.side_floes([(0, 1, 1)], diameter=0.2, rho_ice=1100)
         with self.assertRaisesRegex(ValueError, "either"):
             build.side_floes([(0, 1, 1)])
+        with self.assertRaisesRegex(ValueError, "floes 1 and 2 overlap"):
+            build.side_floes([(0, 4, 1), (3.5, 4, 1)], diameter=0.2)
         with self.assertRaisesRegex(ValueError, "outside the box"):
             build.side_floes([(0, 1, 1)], diameter=0.2, box=(0.5, 2, -1, 1))
 
