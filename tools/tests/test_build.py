@@ -186,7 +186,7 @@ class TestFiles(unittest.TestCase):
                       err.getvalue())
 
     @unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
-    def test_lammps_reads_it(self):
+    def test_lammps_reads_and_floats_it(self):
         s = self.build_cli()
         deck = os.path.join(self.tmp.name, "in.read")
         with open(deck, "w") as f:
@@ -202,7 +202,10 @@ bond_style zero
 bond_coeff 1
 print "NLEFT $(count(edge_left)) NRIGHT $(count(edge_right))"
 print "MASS1 $(mass(floe1)) M1 ${m1}"
+fix g all gravity 9.81 vector 0 -1 0
+fix water all buoyancy/drag side rho_water ${rho_water}
 run 0
+print "FY1 $(fcm(floe1,y)) FY2 $(fcm(floe2,y))"
 """)
         cmd = [os.environ["SEAICE_LMP"], "-in", "in.read", "-log", "log.lammps"]
         if os.environ.get("SEAICE_PLUGIN"):
@@ -217,6 +220,10 @@ run 0
         self.assertEqual((int(m.group(1)), int(m.group(2))), (3, 2))
         m = re.search(r"MASS1 ([-+.e0-9]+) M1", log)
         self.assertAlmostEqual(float(m.group(1)) / s.floes[0]["mass"], 1.0, places=5)
+        # the SEAICE buoyancy of each floe balances its weight where the builder put it
+        m = re.search(r"FY1 ([-+.e0-9]+) FY2 ([-+.e0-9]+)", log)
+        for k in (0, 1):
+            self.assertLess(abs(float(m.group(k + 1))), 1e-6 * 9.81 * s.floes[k]["mass"])
 
 
 if __name__ == "__main__":
