@@ -251,6 +251,17 @@ class Sweep:
         self.stream.write(("\r" + line + ("\n" if final else "")) if tty else line + "\n")
         self.stream.flush()
 
+    @staticmethod
+    def _reap(running):
+        """Wait for one of the running cases (only those: other children of this process
+        stay alone); returns its pid, wait status and resource usage (of its process tree)."""
+        while True:
+            for pid in running:
+                got, status_code, usage = os.wait4(pid, os.WNOHANG)
+                if got:
+                    return pid, status_code, usage
+            time.sleep(0.05)
+
     def run(self):
         """Run every case still to do, `jobs` at a time; write the CSV; return the list of
         done.json dicts of the failed cases (all cases of the grid, not only this run's)."""
@@ -266,9 +277,7 @@ class Sweep:
                     proc = self._start(case, cmd)
                     running[proc.pid] = (case, time.monotonic(), proc)
                     self._progress(ndone, nfailed, len(running), len(todo), t0)
-                pid, status_code, usage = os.wait4(-1, 0)
-                if pid not in running:
-                    continue
+                pid, status_code, usage = self._reap(running)
                 case, start, proc = running.pop(pid)
                 proc.returncode = os.waitstatus_to_exitcode(status_code)  # reaped here
                 done = self._finish(case, proc.returncode, usage, time.monotonic() - start)
