@@ -173,14 +173,17 @@ class Sweep:
     def folder(self, case):
         return os.path.join(self.out, case["name"])
 
+    def done(self, case):
+        """The case's done.json, or None when it has none or one of other parameters."""
+        d = read_done(self.folder(case))
+        return d if d and d.get("vars") == case["vars"] else None
+
     def todo(self):
-        """Cases to run: no done.json, or done with other parameters, or failed (with
-        retry_failed)."""
+        """Cases to run: not done, or failed (with retry_failed)."""
         out = []
         for c in self.cases:
-            d = read_done(self.folder(c))
-            if (d is None or d.get("vars") != c["vars"]
-                    or (self.retry_failed and d.get("status") != "ok")):
+            d = self.done(c)
+            if d is None or (self.retry_failed and d["status"] != "ok"):
                 out.append(c)
         return out
 
@@ -296,8 +299,7 @@ class Sweep:
             self.write_csv()
             raise
         self.write_csv()
-        failed = [d for d in (read_done(self.folder(c)) for c in self.cases)
-                  if d and d["status"] != "ok"]
+        failed = [d for d in map(self.done, self.cases) if d and d["status"] != "ok"]
         for d in failed:
             self.stream.write(f"FAILED {d['name']}: {d['status']}\n"
                               f"  {_tail(self.folder(d))}\n")
@@ -308,7 +310,7 @@ class Sweep:
 
     def write_csv(self):
         """results.csv from the done.json of every case of the grid."""
-        rows = [d for d in (read_done(self.folder(c)) for c in self.cases) if d]
+        rows = [d for d in map(self.done, self.cases) if d]
         params = list(dict.fromkeys(k for d in rows for k in d["vars"]))
         figures = list(dict.fromkeys(k for d in rows for k in d["figures"]))
         cols = ["case"] + params + ["status", "cpu_s", "wall_s", "lammps_wall_s"] + figures

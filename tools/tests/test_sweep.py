@@ -163,6 +163,16 @@ class TestSweep(unittest.TestCase):
         starts = self.records("start")
         self.assertEqual(len(starts), 8)
         self.assertEqual(starts[-1][1], "hmin=0.5_dt=2e-05")
+        # a changed common value makes every case stale: the CSV lists none until they rerun
+        with open(path) as f:
+            text = f.read()
+        with open(path, "w") as f:
+            f.write(text.replace("short = 1", "short = 0"))
+        s = sweep.Sweep(path, lmp=self.lmp, stream=io.StringIO())
+        self.assertEqual(len(s.todo()), 7)
+        s.write_csv()
+        with open(os.path.join(self.tmp, "results.csv")) as f:
+            self.assertEqual(list(csv.DictReader(f)), [])
 
     def test_failing_case(self):
         os.environ["FAKE_FAIL"] = "0.5"
