@@ -106,7 +106,16 @@ def _parser():
     fmt = argparse.RawDescriptionHelpFormatter
     p = argparse.ArgumentParser(prog="seaice", formatter_class=fmt, description=(
         "SEAICE tools: build side-view floe scenes for LAMMPS, run parameter sweeps,\n"
-        "analyse stress records and plot them.  'seaice COMMAND --help' for each."))
+        "analyse stress records and plot them.  'seaice COMMAND WHAT --help' for each."),
+        epilog=(
+        "typical use:\n"
+        "  seaice build floes --floe -20,19.5,1 --floe 0.5,19.5,0.5 --diameter 0.25 -o s.data\n"
+        "  seaice sweep thickness.toml -j 2              # -> results.csv\n"
+        "  seaice analyze ridging stress.txt --x v_strain --y v_stress\n"
+        "  seaice fit powerlaw results.csv --x hmin --y peak\n"
+        "  seaice plot stress a/stress.txt b/stress.txt --x v_strain --y v_stress -o s.png\n"
+        "  seaice plot fit results.csv --x hmin --y peak -o peak.png\n"
+        "More in tools/README.md."))
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     b = sub.add_parser("build", help="write LAMMPS input scenes").add_subparsers(
