@@ -15,8 +15,9 @@ bash tools/setup.sh --debs --headers || { echo "SEAICE test: set-up failed" >&2;
 run_target() { # target builddir
   local target=$1 dir=$2
   echo "=== SEAICE: LAMMPS target '$target' ($dir) ==="
-  cmake -S . -B "$dir" -DSEAICE_LAMMPS="$target" -DSEAICE_WERROR=ON > "$dir.cmake.log" 2>&1 \
-    || { cat "$dir.cmake.log"; return 1; }
+  mkdir -p "$dir"
+  cmake -S . -B "$dir" -DSEAICE_LAMMPS="$target" -DSEAICE_WERROR=ON > "$dir/configure.log" 2>&1 \
+    || { cat "$dir/configure.log"; return 1; }
   cmake --build "$dir" -j"$jobs" || return 1
   (cd "$dir" && ctest --output-on-failure -j"$jobs")
 }
