@@ -20,7 +20,11 @@ def _numbers(text, count, what):
 
 def _cmd_build_floes(a):
     from . import build
-    floes = [_numbers(f, 3, "--floe X0,LENGTH,H") for f in a.floe]
+    floes = []
+    for f in a.floe:  # X0 may be +G: G beyond the right end of the previous floe
+        after = f.startswith("+")
+        x0, length, h = _numbers(f[1:] if after else f, 3, "--floe X0,LENGTH,H")
+        floes.append((f"+{x0!r}" if after else x0, length, h))
     scene = build.side_floes(floes, diameter=a.diameter, rows=a.rows, rho_ice=a.rho_ice,
                              rho_water=a.rho_water, poly=a.poly, seed=a.seed,
                              box=_numbers(a.box, 4, "--box") if a.box else None,
@@ -138,7 +142,8 @@ def _parser():
         "example: seaice build floes --floe -20,19.5,1.0 --floe 0.5,19.5,0.5 \\\n"
         "             --diameter 0.25 -o two_floes.data"))
     f.add_argument("--floe", action="append", required=True, metavar="X0,LENGTH,H",
-                   help="a floe: x of its left end, its length and thickness (m); repeat")
+                   help="a floe: x of its left end, its length and thickness (m); repeat. "
+                        "X0 = +G places it G beyond the right end of the floe before")
     g = f.add_mutually_exclusive_group(required=True)
     g.add_argument("--diameter", type=float, metavar="D", help="particle diameter (m)")
     g.add_argument("--rows", type=int, metavar="N",

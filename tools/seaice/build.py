@@ -166,6 +166,7 @@ def hex_floe(n, m, d):
 def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0, poly=0.0,
                seed=None, box=None, ylim=(-10.0, 10.0), single_type=False):
     """Build a scene of floes given as (x0, length, h) tuples (m): left end, length, thickness.
+    x0 may be a string '+G': the floe starts G beyond the right end of the floe before it.
 
     Give `diameter` d (m), or `rows`: the number of rows across the thinnest floe, which sets
     d = hmin / (1 + (rows-1) sin60).  Each floe's rows follow from d and its h
@@ -178,7 +179,10 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
         raise ValueError("no floes given")
     if (diameter is None) == (rows is None):
         raise ValueError("give either a diameter or a number of rows")
-    for x0, length, h in floes:
+    for k, (x0, length, h) in enumerate(floes):
+        if isinstance(x0, str) and (k == 0 or not x0.startswith("+") or float(x0[1:]) < 0):
+            raise ValueError(f"floe {k + 1}: x0 '{x0}' must be a number, or +G (G >= 0) for a "
+                             "floe after the first")
         if length <= 0 or h <= 0:
             raise ValueError(f"floe at x0 = {x0}: length and thickness must be > 0")
     if rows is not None:
@@ -202,6 +206,8 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
         if poly > 0:
             r = rng.uniform(d / 2 * (1 - poly), d / 2 * (1 + poly), n * m)
         y = y + floating_offset(y, r, rho_ice, rho_water)
+        if isinstance(x0, str):
+            x0 = info[-1]["xhi"] + float(x0[1:])
         x = x + x0
         info.append(dict(rows=n, cols=m, h=thickness_of_rows(n, d), particles=n * m,
                          mass=rho_ice * float(np.sum(np.pi * r * r)),

@@ -76,6 +76,15 @@ class TestFloe(unittest.TestCase):
                     for f in s.floes)
         self.assertEqual(len(s.bonds), total)
 
+    def test_floe_after_previous(self):
+        """x0 = '+G' puts a floe's left end G beyond the right end of the floe before it"""
+        s = build.side_floes([(0, 4.1, 1.0), ("+0.05", 3, 0.5)], diameter=0.2)
+        self.assertAlmostEqual(s.floes[1]["xlo"] - s.floes[0]["xhi"], 0.05, places=12)
+        with self.assertRaisesRegex(ValueError, "floe 1"):
+            build.side_floes([("+0.1", 4, 1.0)], diameter=0.2)
+        with self.assertRaisesRegex(ValueError, "G >= 0"):
+            build.side_floes([(0, 4, 1.0), ("+-0.1", 4, 1.0)], diameter=0.2)
+
     def test_archimedes(self):
         rho_i, rho_w = 917.0, 1025.0
         for poly in (0.0, 0.2):
