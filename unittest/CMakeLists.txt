@@ -41,38 +41,56 @@ seaice_test(test_pair_ridge)
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
 set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyancy/drag")
 
-# every example deck runs; where the scene has a plot.py, its --check compares the run with
-# the closed form
+# every example deck runs (its short CI variant: -var short 1); where the scene has a plot.py,
+# its --check tests the physics the run shows.  Decks with a short variant also run on 2 ranks
+# (in a folder of their own) and are checked the same way.
 find_program(SEAICE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
+set(SEAICE_DECK_VARS -var short 1 -var seaice ${CMAKE_SOURCE_DIR}/tools/bin/seaice)
+if(SEAICE_LAMMPS STREQUAL "current")
+  set(SEAICE_DECK_LMP ${SEAICE_LAMMPS_BIN})
+  list(APPEND SEAICE_DECK_VARS -var plugin yes -var so $<TARGET_FILE:seaiceplugin>)
+else()
+  set(SEAICE_DECK_LMP $<TARGET_FILE:lmp_seaice>)
+endif()
 foreach(deck ${SEAICE_EXAMPLES})
   get_filename_component(dir ${deck} DIRECTORY)
   get_filename_component(scene ${dir} NAME)
   get_filename_component(deckname ${deck} NAME)
-  set(name example_${scene}_${deckname})
-  # run in a copy of the scene's folder, as a user would (decks include each other)
-  set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
+  file(STRINGS ${deck} has_short REGEX "^variable +short +index")
+  set(ranks 1)
+  if(has_short)
+    list(APPEND ranks 2)
+  endif()
   file(GLOB scene_decks ${dir}/in.*)
-  file(COPY ${scene_decks} DESTINATION ${work})
-  if(SEAICE_LAMMPS STREQUAL "current")
-    add_test(NAME ${name} COMMAND ${SEAICE_LAMMPS_BIN} -in ${deckname} -log none
-                                  -var plugin yes -var so $<TARGET_FILE:seaiceplugin>
+  foreach(np ${ranks})
+    set(name example_${scene}_${deckname})
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
+    set(cmd ${SEAICE_DECK_LMP})
+    if(np GREATER 1)
+      set(name ${name}_mpi${np})
+      set(work ${work}_mpi${np})
+      set(cmd ${SEAICE_MPIRUN} -np ${np} ${SEAICE_DECK_LMP})
+    endif()
+    # run in a copy of the scene's folder, as a user would (decks include each other)
+    file(COPY ${scene_decks} DESTINATION ${work})
+    add_test(NAME ${name} COMMAND ${cmd} -in ${deckname} -log log.lammps ${SEAICE_DECK_VARS}
              WORKING_DIRECTORY ${work})
-  else()
-    add_test(NAME ${name} COMMAND lmp_seaice -in ${deckname} -log none WORKING_DIRECTORY ${work})
-  endif()
-  # the decks of one scene share its folder: one at a time
-  set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name}
-                                          RESOURCE_LOCK example_${scene})
-  if(SEAICE_LAMMPS_ENV)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SEAICE_LAMMPS_ENV}")
-  endif()
-  if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
-    add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check
-             WORKING_DIRECTORY ${work})
-    set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name}
-                                                  RESOURCE_LOCK example_${scene})
-  endif()
+    # the decks of one scene share its folder: one at a time
+    set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name}
+                                            RESOURCE_LOCK example_${scene}_${np})
+    set(env "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    if(SEAICE_LAMMPS_ENV)
+      set(env "${env};${SEAICE_LAMMPS_ENV}")
+    endif()
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
+    if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
+      add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check
+               WORKING_DIRECTORY ${work})
+      set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name}
+                                                    RESOURCE_LOCK example_${scene}_${np})
+    endif()
+  endforeach()
 endforeach()
 
 # the Python tools (tools/seaice): their unit tests, with the floe builder's data file read by

@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""Two floes pushed together (side view): stress on the driven edge against shortening, broken
+bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
+
+  python3 plot.py [RUN_DIR] [--check]
+
+RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
+--check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
+unless the run shows what the experiment is about (tolerances below, printed with the
+figures): an elastic rise, a peak, a post-failure drop of more than 100x, and the first broken
+bond away from the outer edges.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from seaice import analysis, lammpsio, snapshot  # noqa: E402
+
+MIN_DROP = 100.0        # peak / median post-failure stress
+EDGE_CLEARANCE = 1.0    # m: the first broken bond lies at least this far from the outer edges
+LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
+
+
+def include_vars(path):
+    """equal-style variables (numbers) of the builder's include file"""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+                out[w[1]] = float(w[3])
+    return out
+
+
+def broken_bonds(path):
+    """(time, x, y) of every broken bond in the dump local file, in the order they broke"""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: NUMBER OF ENTRIES"):
+                n = int(next(f))
+                while not next(f).startswith("ITEM: ENTRIES"):
+                    pass
+                rows += [[float(v) for v in next(f).split()[2:5]] for _ in range(n)]
+    return sorted(rows)
+
+
+def figures(run="."):
+    t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
+    sh, stress = t["v_shortening"], t["v_stress"]
+    fig = analysis.ridging(sh, stress)
+    scene = include_vars(os.path.join(run, "floes.in"))
+    n = int(scene["nfloes"])
+    left, right = scene["xlo1"], scene[f"xhi{n}"]
+    brk = broken_bonds(os.path.join(run, "broken.dump"))
+    fig["nbroken"] = len(brk)
+    if brk:
+        x0 = brk[0][1]
+        fig["first_break_x"] = x0
+        fig["first_break_edge_distance"] = min(x0 - left, right - sh[-1] - x0)
+    # elastic rise: linear in shortening between 20% and 60% of the peak (before the peak)
+    ip = int(analysis.np.argmax(stress))
+    rise = (stress[:ip] > 0.2 * fig["peak"]) & (stress[:ip] < 0.6 * fig["peak"])
+    if rise.sum() > 3:
+        a = analysis.np.polyfit(sh[:ip][rise], stress[:ip][rise], 1)
+        resid = stress[:ip][rise] - analysis.np.polyval(a, sh[:ip][rise])
+        fig["rise_r2"] = 1.0 - resid.var() / stress[:ip][rise].var()
+        fig["rise_slope"] = a[0]
+    return fig, t, brk
+
+
+def check(fig):
+    ok = True
+    tests = [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
+              f"{fig.get('rise_r2', float('nan')):.4f} >= {LINEAR_R2}"),
+             ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
+              f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP}, level {fig['level']:.3g} Pa > 0"),
+             ("bonds broke", fig["nbroken"] > 0, f"{fig['nbroken']} broken"),
+             ("first break away from the edges",
+              fig.get("first_break_edge_distance", -1.0) >= EDGE_CLEARANCE,
+              f"{fig.get('first_break_edge_distance', float('nan')):.3g} m >= {EDGE_CLEARANCE} m")]
+    for name, good, detail in tests:
+        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
+        ok = ok and good
+    return ok
+
+
+def main():
+    args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    run = args[0] if args else "."
+    fig, t, brk = figures(run)
+    print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items() if isinstance(v, float)))
+    if "--check" in sys.argv:
+        sys.exit(0 if check(fig) else 1)
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    sh, stress = t["v_shortening"], t["v_stress"]
+    f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    a1.plot(sh, stress / 1e3, "k-", lw=1)
+    a1.axhline(fig["level"] / 1e3, color="tab:red", ls="--", lw=0.8,
+               label=f"post-failure median {fig['level'] / 1e3:.3g} kPa")
+    a1.plot([fig["x_peak"]], [fig["peak"] / 1e3], "o", color="tab:blue",
+            label=f"peak {fig['peak'] / 1e3:.4g} kPa")
+    a1.set_xlabel("shortening (m)")
+    a1.set_ylabel("stress on the driven edge (kPa)")
+    a1.legend(fontsize=8)
+    a2.semilogy(sh, analysis.np.maximum(abs(stress), 1.0), "k-", lw=0.8, label="|stress|")
+    a2b = a2.twinx()
+    a2b.plot(sh, t["v_nbroken"], color="tab:orange", lw=1)
+    a2b.set_ylabel("broken bonds", color="tab:orange")
+    a2.set_xlabel("shortening (m)")
+    a2.set_ylabel("|stress| (Pa)")
+    f.suptitle(f"two floes: drop {fig['drop_ratio']:.3g}x after the peak")
+    f.tight_layout()
+    f.savefig("two_floe.png", dpi=120)
+
+    frames = snapshot.read_dump(os.path.join(run, "snap.dump"))
+    nb = [fr[1]["f_SEAICE_BEAM_STATE"] for fr in frames]
+    intact = [i for i in range(len(frames)) if nb[i].sum() >= nb[0].sum()]
+    # the stages: half the peak shortening, the last intact frame, the first broken, the end
+    times = t["TimeStep"]
+    steps = [fr[0] for fr in frames]
+    ip = int(analysis.np.argmax(stress))
+    half = int(analysis.np.argmin(abs(sh[:ip + 1] - 0.5 * sh[ip]))) if ip else 0
+    elastic = int(analysis.np.argmin([abs(s - times[half]) for s in steps]))
+    picks = sorted({elastic, intact[-1], min(intact[-1] + 1, len(frames) - 1), len(frames) - 1})
+    stage = {elastic: "elastic", intact[-1]: "last intact", len(frames) - 1: "end"}
+    titles = [f"{stage.get(k, 'failing')}: shortening {analysis.np.interp(steps[k], times, sh):.3f} m, "
+              f"{int(nb[0].sum() - nb[k].sum()) // 2} bonds broken" for k in picks]
+    snapshot.panel(frames, picks, "two_floe_snapshots.png", titles=titles)
+    print("wrote two_floe.png and two_floe_snapshots.png")
+
+
+if __name__ == "__main__":
+    main()

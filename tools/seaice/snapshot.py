@@ -1,0 +1,69 @@
+"""Snapshots of side-view floes from a LAMMPS `dump custom` file: particles drawn as disks of
+their true size, coloured by a per-atom value (e.g. intact bonds per particle), with the sea
+level, on axes in metres."""
+
+import numpy as np
+
+
+def read_dump(path):
+    """All frames of a `dump custom` text file: a list of (step, {column: array})."""
+    frames = []
+    with open(path) as f:
+        step, natoms = None, 0
+        for line in f:
+            if line.startswith("ITEM: TIMESTEP"):
+                step = int(next(f))
+            elif line.startswith("ITEM: NUMBER OF ATOMS"):
+                natoms = int(next(f))
+            elif line.startswith("ITEM: ATOMS"):
+                cols = line.split()[2:]
+                rows = [next(f) for _ in range(natoms)]
+                data = np.loadtxt(rows, ndmin=2) if rows else np.zeros((0, len(cols)))
+                frames.append((step, {c: data[:, k] for k, c in enumerate(cols)}))
+    if not frames:
+        raise ValueError(f"{path}: no dump frames")
+    return frames
+
+
+def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cmap="viridis"):
+    """Draw one frame's particles on ax; returns the collection (for a colour bar)."""
+    from matplotlib.collections import EllipseCollection
+
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    disks = EllipseCollection(2 * r, 2 * r, np.zeros_like(r), units="xy",
+                              offsets=np.column_stack([x, y]), offset_transform=ax.transData,
+                              cmap=cmap)
+    if color in frame:
+        disks.set_array(frame[color])
+        disks.set_clim(*clim)
+    ax.add_collection(disks)
+    ax.axhline(sea_level, color="m", lw=0.8)
+    ax.set_aspect("equal")
+    return disks
+
+
+def panel(frames, picks, output, titles=None, xlim=None, ylim=None, color="f_SEAICE_BEAM_STATE",
+          clabel="intact bonds per particle", clim=(0, 6)):
+    """A column of snapshots (frames[k] for k in picks) written to output (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    allx = np.concatenate([frames[k][1]["x"] for k in picks])
+    ally = np.concatenate([frames[k][1]["y"] for k in picks])
+    xlim = xlim or (allx.min() - 0.5, allx.max() + 0.5)
+    ylim = ylim or (ally.min() - 0.5, ally.max() + 0.5)
+    height = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0]) * 10.0
+    fig, axes = plt.subplots(len(picks), 1, figsize=(10, max(1.2, height) * len(picks) + 0.8),
+                             sharex=True, squeeze=False)
+    for n, (ax, k) in enumerate(zip(axes[:, 0], picks)):
+        disks = draw(ax, frames[k][1], color=color, clim=clim)
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
+        ax.set_ylabel("y (m)")
+        ax.set_title(titles[n] if titles else f"step {frames[k][0]}", fontsize=9)
+    axes[-1, 0].set_xlabel("x (m)")
+    fig.colorbar(disks, ax=axes[:, 0].tolist(), label=clabel, shrink=0.8)
+    fig.savefig(output, dpi=120)
+    plt.close(fig)
