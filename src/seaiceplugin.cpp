@@ -26,7 +26,11 @@ template <class T> void *plugin_fix(void *lmp, int narg, char **arg)
 {
   return new T((LAMMPS *)lmp, narg, arg);
 }
-// pair and bond styles take the one-argument factory, fixes the three-argument one
+template <class T> void *plugin_compute(void *lmp, int narg, char **arg)
+{
+  return new T((LAMMPS *)lmp, narg, arg);
+}
+// pair and bond styles take the one-argument factory, fixes and computes the three-argument one
 template <class T> void set_pair(lammpsplugin_t &p)
 {
   p.creator.v1 = (lammpsplugin_factory1 *)&plugin_pair<T>;
@@ -38,6 +42,10 @@ template <class T> void set_bond(lammpsplugin_t &p)
 template <class T> void set_fix(lammpsplugin_t &p)
 {
   p.creator.v2 = (lammpsplugin_factory2 *)&plugin_fix<T>;
+}
+template <class T> void set_compute(lammpsplugin_t &p)
+{
+  p.creator.v2 = (lammpsplugin_factory2 *)&plugin_compute<T>;
 }
 }    // namespace
 

@@ -428,25 +428,41 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
 }
 
 /* ----------------------------------------------------------------------
-   breaking criteria (N > 0 in tension, c = rbar the outer fibre)
+   breaking criteria (N > 0 in tension, c = rbar the outer fibre) as a utilisation: the
+   largest of the applicable criteria's ratios of load to strength, 1 at failure.  breaks()
+   is utilisation >= 1; it passes decide = true, which only skips the 3d plastic bisection
+   where the interaction curve (above m + n = 1) shows the ratio is below 1 (fmax: a NaN
+   criterion is passed over, as the comparisons of the criteria one by one do)
 ------------------------------------------------------------------------- */
+
+double BondSeaiceBeam::utilisation(int type, const Beam &bm) const
+{
+  return utilisation(type, bm, false);
+}
 
 bool BondSeaiceBeam::breaks(int type, const Beam &bm) const
 {
-  if (mode[type] == NEVER) return false;
+  return utilisation(type, bm, true) >= 1.0;
+}
+
+double BondSeaiceBeam::utilisation(int type, const Beam &bm, bool decide) const
+{
+  if (mode[type] == NEVER) return 0.0;
   const double c = bm.rbar, n = bm.axial, m = bm.moment;
   const bool dim2 = (domain->dimension == 2);
 
   // shear: |V|/A (+ |T| c / J in 3d)
   double tau = bm.shear / bm.area;
   if (!dim2) tau += bm.twist * c / bm.polar;
-  if (tau >= tau_c[type]) return true;
+  double util = tau / tau_c[type];
+  if (decide && util >= 1.0) return util;
 
   if (mode[type] == ELASTIC) {
     // the first fibre yields in tension, or (with sigma_c) in compression
-    if (n / bm.area + m * c / bm.inertia >= sigma_t[type]) return true;
-    if (sigma_c[type] > 0.0 && -n / bm.area + m * c / bm.inertia >= sigma_c[type]) return true;
-    return false;
+    util = std::fmax(util, (n / bm.area + m * c / bm.inertia) / sigma_t[type]);
+    if (sigma_c[type] > 0.0)
+      util = std::fmax(util, (-n / bm.area + m * c / bm.inertia) / sigma_c[type]);
+    return util;
   }
 
   // fully plastic section: axial force - bending moment interaction
@@ -455,17 +471,40 @@ bool BondSeaiceBeam::breaks(int type, const Beam &bm) const
   const double mp = dim2 ? sy * width * c * c : 4.0 / 3.0 * sy * c * c * c;
   const double nn = (n >= 0.0 || sigma_c[type] > 0.0) ? std::fabs(n) / np : 0.0;
   const double mm = m / mp;
-  if (nn >= 1.0 || mm >= 1.0) return true;
-  if (dim2) return mm + nn * nn >= 1.0;    // rectangle: M/Mp + (N/Np)^2 = 1
+  util = std::fmax(util, std::fmax(nn, mm));
+  if (nn >= 1.0 || (decide && mm >= 1.0)) return util;
+  if (dim2) return std::fmax(util, mm + nn * nn);    // rectangle: M/Mp + (N/Np)^2 = 1
   // circle: n = (2/pi)(phi + sin phi cos phi), m = cos^3 phi; the curve lies above m + n = 1
-  if (mm + nn < 1.0) return false;
+  if (decide && mm + nn < 1.0) return util;
   double lo = 0.0, hi = 0.5 * MY_PI;
   for (int it = 0; it < 60; it++) {
     const double mid = 0.5 * (lo + hi);
     ((2.0 / MY_PI) * (mid + sin(mid) * cos(mid)) < nn ? lo : hi) = mid;
   }
   const double cphi = cos(0.5 * (lo + hi));
-  return mm >= cphi * cphi * cphi;
+  return std::fmax(util, mm / (cphi * cphi * cphi));
+}
+
+/* ----------------------------------------------------------------------
+   the elastic loads of bond slot m of local atom i, as single() gives them
+------------------------------------------------------------------------- */
+
+bool BondSeaiceBeam::loads(int i, int m, Beam &bm, double &util)
+{
+  util = 0.0;
+  if (!state || !state->ref || i < 0 || i >= atom->nlocal || m < 0 || m >= atom->num_bond[i])
+    return false;
+  const int type = atom->bond_type[i][m];
+  const tagint jtag = atom->bond_atom[i][m];
+  const double *ref = &state->ref[i][Ref::NREF * m];
+  if (type <= 0 || ref[Ref::TAG] != (double)jtag) return false;
+  int j = atom->map(jtag);
+  if (j < 0) return false;
+  j = domain->closest_image(i, j);
+  const bool swap = atom->tag[i] > jtag;
+  beam(swap ? j : i, swap ? i : j, type, ref, false, bm);
+  util = utilisation(type, bm);
+  return true;
 }
 
 /* ---------------------------------------------------------------------- */

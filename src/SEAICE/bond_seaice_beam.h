@@ -41,6 +41,12 @@ class BondSeaiceBeam : public Bond {
     double energy, axial, moment, shear, twist;    // elastic energy; N, max |M|, |V|, |T|
   };
 
+  // the elastic loads (no dampers, as single()) of bond slot m of local atom i and its
+  // utilisation; false if the bond has no reference yet or its partner is not present here
+  bool loads(int i, int m, Beam &bm, double &util);
+  // utilisation of the breaking criterion of a bond of this type: 1 at failure, 0 for never
+  double utilisation(int type, const Beam &bm) const;
+
  private:
   double width;    // out-of-plane width of a 2d bond (m)
   int window;      // store/local: steps per output window of broken bonds
@@ -53,6 +59,7 @@ class BondSeaiceBeam : public Bond {
   void make_reference(int, int, double *);
   void beam(int, int, int, const double *, bool, Beam &);
   bool breaks(int, const Beam &) const;
+  double utilisation(int, const Beam &, bool) const;
 };
 
 }    // namespace LAMMPS_NS

@@ -25,6 +25,10 @@ template <class T> Fix *make_fix(LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);
 }
+template <class T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
 template <class T> void add_pair(LAMMPS *lmp, const char *name)
 {
   (*lmp->force->pair_map)[name] = &make_pair<T>;
@@ -36,6 +40,10 @@ template <class T> void add_bond(LAMMPS *lmp, const char *name)
 template <class T> void add_fix(LAMMPS *lmp, const char *name)
 {
   (*lmp->modify->fix_map)[name] = &make_fix<T>;
+}
+template <class T> void add_compute(LAMMPS *lmp, const char *name)
+{
+  (*lmp->modify->compute_map)[name] = &make_compute<T>;
 }
 }    // namespace
 

@@ -9,12 +9,13 @@
 // through their FixStyle/PairStyle/BondStyle macros instead.
 //
 // SEAICE_STYLES(X) calls X(kind, name, class, description) once per style, kind one of
-// pair, bond, fix.
+// pair, bond, fix, compute.
 
 #ifndef LMP_SEAICE_STYLES_H
 #define LMP_SEAICE_STYLES_H
 
 #include "bond_seaice_beam.h"
+#include "compute_seaice_beam_local.h"
 #include "fix_buoyancy_drag.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
@@ -30,13 +31,15 @@
   X(pair, "ridge", PairRidge,                                                                      \
     "fracture-toughness ridging of plan-view floes: elastic, then Coulomb sliding")                \
   X(fix, "SEAICE_BEAM_STATE", FixSeaiceBeamState,                                                  \
-    "internal: particle orientations and bond references of seaice_beam")
+    "internal: particle orientations and bond references of seaice_beam")                          \
+  X(compute, "seaice/beam/local", ComputeSeaiceBeamLocal,                                          \
+    "per-bond loads of seaice_beam bonds and their utilisation of the breaking criterion")
 
 namespace LAMMPS_NS {
 class LAMMPS;
 namespace Seaice {
 
-  // put every SEAICE style into lmp's pair, bond and fix maps (as 'plugin load' does)
+  // put every SEAICE style into lmp's pair, bond, fix and compute maps (as 'plugin load' does)
   void register_styles(LAMMPS *lmp);
 
   // the package version, for the launcher's banner and the plugin's records
