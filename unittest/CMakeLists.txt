@@ -34,6 +34,7 @@ endfunction()
 
 seaice_test(test_bond_seaice_beam)
 seaice_test(test_compute_seaice_beam_local)
+seaice_test(test_compute_seaice_ridge)
 seaice_test(test_fix_buoyancy_drag)
 seaice_test(test_pair_floe_coulomb)
 seaice_test(test_pair_ridge)

@@ -16,6 +16,7 @@
 
 #include "bond_seaice_beam.h"
 #include "compute_seaice_beam_local.h"
+#include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
@@ -33,7 +34,9 @@
   X(fix, "SEAICE_BEAM_STATE", FixSeaiceBeamState,                                                  \
     "internal: particle orientations and bond references of seaice_beam")                          \
   X(compute, "seaice/beam/local", ComputeSeaiceBeamLocal,                                          \
-    "per-bond loads of seaice_beam bonds and their utilisation of the breaking criterion")
+    "per-bond loads of seaice_beam bonds and their utilisation of the breaking criterion")         \
+  X(compute, "seaice/ridge", ComputeSeaiceRidge,                                                   \
+    "ridge sail height, keel depth and the blocks (bonded pieces) of a side-view scene")
 
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,171 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   compute seaice/ridge: the sail height and keel depth of a side-view
+   ridge and the number and sizes of the blocks it is built of (the pieces
+   of the group connected through intact bonds).
+------------------------------------------------------------------------- */
+
+#include "compute_seaice_ridge.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), level(0.0), vert(domain->dimension == 2 ? 1 : 2)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key != "level" && key != "vertical")
+      error->all(FLERR, "Illegal compute seaice/ridge keyword '" + key +
+                            "': must be level or vertical");
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Illegal compute seaice/ridge " + key + ": needs a value");
+    const std::string val = arg[iarg + 1];
+    if (key == "level") {
+      level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else {
+      if (val == "y")
+        vert = 1;
+      else if (val == "z")
+        vert = 2;
+      else
+        error->all(FLERR, "Illegal compute seaice/ridge vertical '" + val + "': must be y or z");
+      if (vert == 2 && domain->dimension == 2)
+        error->all(FLERR, "Illegal compute seaice/ridge vertical z: a 2d run is vertical in y");
+    }
+    iarg += 2;
+  }
+  if (!atom->radius_flag)
+    error->all(FLERR, "Compute seaice/ridge requires an atom style with a radius "
+                      "(e.g. atom_style hybrid sphere bond)");
+  vector_flag = 1;
+  size_vector = 5;
+  extvector = 0;
+  vector = values;
+  for (double &v : values) v = 0.0;
+}
+
+void ComputeSeaiceRidge::init()
+{
+  if (atom->molecular == Atom::TEMPLATE)
+    error->all(FLERR, "Compute seaice/ridge does not support molecule templates "
+                      "(atom_style template)");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSeaiceRidge::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  // [1] highest top above, [2] deepest bottom below the sea level (0 if none)
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    local[0] = std::max(local[0], x[i][vert] + radius[i] - level);
+    local[1] = std::max(local[1], level - (x[i][vert] - radius[i]));
+  }
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MAX, world);
+  values[0] = all[0];
+  values[1] = all[1];
+  blocks(&values[2]);
+}
+
+/* ----------------------------------------------------------------------
+   blocks: the group's atoms and its intact bonds (both atoms in the group) are gathered on
+   rank 0 as tags and joined by union-find over the tags' ranks in the sorted list of tags
+------------------------------------------------------------------------- */
+
+void ComputeSeaiceRidge::blocks(double *out)
+{
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<tagint> mine, pairs;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    mine.push_back(tag[i]);
+    if (atom->molecular != Atom::MOLECULAR || !atom->num_bond) continue;
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (atom->bond_type[i][m] <= 0) continue;
+      pairs.push_back(tag[i]);
+      pairs.push_back(atom->bond_atom[i][m]);
+    }
+  }
+
+  const int nprocs = comm->nprocs;
+  auto gather = [&](const std::vector<tagint> &v, std::vector<tagint> &all) {
+    int n = v.size();
+    std::vector<int> counts(nprocs), displs(nprocs, 0);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+    if (comm->me == 0) {
+      for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+      all.resize(displs[nprocs - 1] + counts[nprocs - 1]);
+    }
+    MPI_Gatherv(v.data(), n, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                MPI_LMP_TAGINT, 0, world);
+  };
+  std::vector<tagint> tags, bonds;
+  gather(mine, tags);
+  gather(pairs, bonds);
+
+  double result[3] = {0.0, 0.0, 0.0};
+  if (comm->me == 0 && !tags.empty()) {
+    std::sort(tags.begin(), tags.end());
+    const int n = tags.size();
+    std::vector<int> parent(n), size(n, 1);
+    std::iota(parent.begin(), parent.end(), 0);
+    auto find = [&](int a) {
+      while (parent[a] != a) {
+        parent[a] = parent[parent[a]];
+        a = parent[a];
+      }
+      return a;
+    };
+    auto index = [&](tagint t) {
+      auto it = std::lower_bound(tags.begin(), tags.end(), t);
+      return (it != tags.end() && *it == t) ? int(it - tags.begin()) : -1;
+    };
+    for (size_t k = 0; 2 * k < bonds.size(); k++) {
+      const int a = index(bonds[2 * k]), b = index(bonds[2 * k + 1]);
+      if (a < 0 || b < 0) continue;    // the partner is outside the group
+      int ra = find(a), rb = find(b);
+      if (ra == rb) continue;
+      if (size[ra] < size[rb]) std::swap(ra, rb);
+      parent[rb] = ra;
+      size[ra] += size[rb];
+    }
+    int nblocks = 0, largest = 0, multi = 0;
+    for (int a = 0; a < n; a++)
+      if (parent[a] == a) {
+        nblocks++;
+        largest = std::max(largest, size[a]);
+        if (size[a] >= 2) multi++;
+      }
+    result[0] = nblocks;
+    result[1] = largest;
+    result[2] = multi;
+  }
+  MPI_Bcast(result, 3, MPI_DOUBLE, 0, world);
+  for (int k = 0; k < 3; k++) out[k] = result[k];
+}

@@ -1,0 +1,37 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(seaice/ridge,ComputeSeaiceRidge);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_SEAICE_RIDGE_H
+#define LMP_COMPUTE_SEAICE_RIDGE_H
+
+#include "compute.h"
+
+namespace LAMMPS_NS {
+
+// a side-view ridge: sail height, keel depth, and the blocks (pieces of the group connected
+// through intact bonds)
+class ComputeSeaiceRidge : public Compute {
+ public:
+  ComputeSeaiceRidge(class LAMMPS *, int, char **);
+  void init() override;
+  void compute_vector() override;
+
+ private:
+  double level;    // sea level (m)
+  int vert;        // vertical axis: 1 (y) or 2 (z)
+  double values[5];
+  void blocks(double *);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
