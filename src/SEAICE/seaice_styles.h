@@ -16,6 +16,7 @@
 
 #include "bond_seaice_beam.h"
 #include "compute_seaice_beam_local.h"
+#include "compute_seaice_buckling.h"
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
 #include "pair_floe_coulomb.h"
@@ -36,7 +37,9 @@
   X(compute, "seaice/beam/local", ComputeSeaiceBeamLocal,                                          \
     "per-bond loads of seaice_beam bonds and their utilisation of the breaking criterion")         \
   X(compute, "seaice/ridge", ComputeSeaiceRidge,                                                   \
-    "ridge sail height, keel depth and the blocks (bonded pieces) of a side-view scene")
+    "ridge sail height, keel depth and the blocks (bonded pieces) of a side-view scene")           \
+  X(compute, "seaice/buckling", ComputeSeaiceBuckling,                                             \
+    "dominant wavelength and amplitude of the deflection of a floating sheet (FFTW)")
 
 namespace LAMMPS_NS {
 class LAMMPS;
