@@ -282,8 +282,7 @@ TEST_F(BeamLocal, ErrorOtherBondStyle)
 TEST_F(BeamLocal, ErrorNoBonds)
 {
   deck("units si\natom_style sphere\nregion box block 0 4 0 4 0 4\ncreate_box 1 box\n");
-  EXPECT_LMP_ERROR("needs an atom style with bonds",
-                   deck("compute bl all seaice/beam/local util"));
+  EXPECT_LMP_ERROR("needs an atom style with bonds", deck("compute bl all seaice/beam/local util"));
 }
 
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks
@@ -328,8 +327,8 @@ TEST(BeamLocalMPI, TwoRanksGiveTheSameRows)
   MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   std::vector<double> all(me == 0 ? displs[nprocs - 1] + counts[nprocs - 1] : 0);
-  MPI_Gatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, MPI_COMM_WORLD);
+  MPI_Gatherv(flat.data(), n, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, 0,
+              MPI_COMM_WORLD);
   const int n0 = mine.size();
   int nmin = 0;
   MPI_Allreduce(&n0, &nmin, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);

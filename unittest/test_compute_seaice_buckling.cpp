@@ -30,25 +30,25 @@ std::string num(double x)
 std::string sheet(int dim, int n, const std::string &options = "", double y0 = 0.0)
 {
   std::string d = "units si\natom_style sphere\natom_modify map array\n";
-  d += (dim == 2) ? "dimension 2\nboundary f f p\nregion box block -1 " + num(n + 1) +
-                        " -10 10 -0.5 0.5\n"
-                  : "boundary f f f\nregion box block -1 " + num(n + 1) + " -2 2 -10 10\n";
+  d += (dim == 2)
+           ? "dimension 2\nboundary f f p\nregion box block -1 " + num(n + 1) + " -10 10 -0.5 0.5\n"
+           : "boundary f f f\nregion box block -1 " + num(n + 1) + " -2 2 -10 10\n";
   d += "create_box 1 box\n";
   for (int i = 0; i < n; i++)
     d += "create_atoms 1 single " + num(i + 0.5) +
          (dim == 2 ? " " + num(y0) + " 0\n" : " 0 " + num(y0) + "\n");
   d += "set group all diameter 0.5\n";
-  d += "compute b all seaice/buckling " + std::to_string(n) + " 0 " + num(n) + " " + options +
-       "\n";
+  d += "compute b all seaice/buckling " + std::to_string(n) + " 0 " + num(n) + " " + options + "\n";
   return d;
 }
 
 // displace the sheet vertically by A sin(2 pi x / lambda + phase)
 std::string wave(int dim, double a, double lambda, double phase = 0.0)
 {
-  const std::string dv = "variable dv atom " + num(a) + "*sin(2*PI*x/" + num(lambda) + "+" +
-                         num(phase) + ")\n";
-  return dv + (dim == 2 ? "displace_atoms all move 0 v_dv 0\n" : "displace_atoms all move 0 0 v_dv\n");
+  const std::string dv =
+      "variable dv atom " + num(a) + "*sin(2*PI*x/" + num(lambda) + "+" + num(phase) + ")\n";
+  return dv +
+         (dim == 2 ? "displace_atoms all move 0 v_dv 0\n" : "displace_atoms all move 0 0 v_dv\n");
 }
 
 struct Result {
@@ -119,7 +119,8 @@ TEST_F(Buckling, DeflectionIsRelativeToTheProfileWhenMade)
   EXPECT_NEAR(r.wavelength / lambda, 1.0, 0.01);
   EXPECT_NEAR(r.amplitude / a, 1.0, 0.02);
   // moving the whole sheet up and tilting it changes nothing
-  deck("displace_atoms all move 0 0.7 0\nvariable t2 atom 0.05*x\ndisplace_atoms all move 0 v_t2 0\n");
+  deck("displace_atoms all move 0 0.7 0\nvariable t2 atom 0.05*x\ndisplace_atoms all move 0 v_t2 "
+       "0\n");
   auto r2 = buckling(lmp);
   EXPECT_NEAR(r2.amplitude, r.amplitude, 1e-10);
   EXPECT_EQ(r2.wavelength, r.wavelength);
@@ -136,7 +137,8 @@ TEST_F(Buckling, ZeroDeflectionGivesZeroAmplitude)
 TEST_F(Buckling, EmptyBinsAreInterpolated)
 {
   // particles of every 4th bin removed after the reference: the wave is still found
-  deck(sheet(2, 100) + wave(2, 0.1, 12.5) + "variable gone atom (floor(x)%4)==1\n"
+  deck(sheet(2, 100) + wave(2, 0.1, 12.5) +
+       "variable gone atom (floor(x)%4)==1\n"
        "group gone variable gone\ndelete_atoms group gone\n");
   ASSERT_EQ(lmp->atom->natoms, 75);
   auto r = buckling(lmp);
@@ -159,8 +161,7 @@ TEST_F(Buckling, Errors)
                    deck("compute c all seaice/buckling 8 0 10 vertical z"));
   EXPECT_LMP_ERROR("pad: needs a value", deck("compute c all seaice/buckling 8 0 10 pad"));
   EXPECT_LMP_ERROR("needs N xlo xhi", deck("compute c all seaice/buckling 8 0"));
-  EXPECT_LMP_ERROR("fewer than 2 of the 8 bins",
-                   deck("compute c all seaice/buckling 8 50 60"));
+  EXPECT_LMP_ERROR("fewer than 2 of the 8 bins", deck("compute c all seaice/buckling 8 50 60"));
 }
 
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks

@@ -35,7 +35,8 @@ std::string scene(int dim)
        "neighbor 0.2 bin\n"
        "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
   auto at = [&](double x, double v) {
-    return "create_atoms 1 single " + num(x) + (dim == 2 ? " " + num(v) + " 0\n" : " 0 " + num(v) + "\n");
+    return "create_atoms 1 single " + num(x) +
+           (dim == 2 ? " " + num(v) + " 0\n" : " 0 " + num(v) + "\n");
   };
   for (int i = 0; i < 5; i++) d += at(i, 0);
   for (int i = 0; i < 3; i++) d += at(10 + i, 0);
@@ -67,8 +68,8 @@ TEST_F(Ridge, TwoChainsAndALoneParticleAreThreeBlocks)
     ASSERT_EQ(lmp->atom->nbonds, 6);
     auto v = ridge(lmp);
     EXPECT_EQ(v[2], 3.0) << "dim " << dim;    // blocks
-    EXPECT_EQ(v[3], 5.0);                      // atoms in the largest
-    EXPECT_EQ(v[4], 2.0);                      // blocks of 2 atoms or more
+    EXPECT_EQ(v[3], 5.0);                     // atoms in the largest
+    EXPECT_EQ(v[4], 2.0);                     // blocks of 2 atoms or more
   }
 }
 
@@ -146,8 +147,7 @@ TEST_F(Ridge, Errors)
   deck(scene(2));
   EXPECT_LMP_ERROR("keyword 'height'", deck("compute r all seaice/ridge height 1"));
   EXPECT_LMP_ERROR("level: needs a value", deck("compute r all seaice/ridge level"));
-  EXPECT_LMP_ERROR("vertical 'x': must be y or z",
-                   deck("compute r all seaice/ridge vertical x"));
+  EXPECT_LMP_ERROR("vertical 'x': must be y or z", deck("compute r all seaice/ridge vertical x"));
   EXPECT_LMP_ERROR("vertical z: a 2d run is vertical in y",
                    deck("compute r all seaice/ridge vertical z"));
   EXPECT_LMP_ERROR("Expected floating point", deck("compute r all seaice/ridge level sea"));

@@ -29,9 +29,9 @@ using Ref = FixSeaiceBeamState;
 
 /* ---------------------------------------------------------------------- */
 
-ComputeSeaiceBeamLocal::ComputeSeaiceBeamLocal(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vlocal(nullptr), alocal(nullptr), beam(nullptr),
-    state(nullptr)
+ComputeSeaiceBeamLocal::ComputeSeaiceBeamLocal(LAMMPS *lmp, int narg, char **arg)
+    : Compute(lmp, narg, arg), nmax(0), vlocal(nullptr), alocal(nullptr), beam(nullptr),
+      state(nullptr)
 {
   const char *names[] = {"id1",   "id2",    "type",  "l0",    "length", "strain",
                          "axial", "moment", "shear", "twist", "util"};
@@ -139,5 +139,5 @@ void ComputeSeaiceBeamLocal::compute_local()
 
 double ComputeSeaiceBeamLocal::memory_usage()
 {
-  return (double) nmax * which.size() * sizeof(double);
+  return (double)nmax * which.size() * sizeof(double);
 }

@@ -25,9 +25,9 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nbin(0), pad(8), nfft(0), vert(domain->dimension == 2 ? 1 : 2),
-    xlo(0.0), xhi(0.0), dx(0.0), spectrum(nullptr), in(nullptr), out(nullptr), plan(nullptr)
+ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg)
+    : Compute(lmp, narg, arg), nbin(0), pad(8), nfft(0), vert(domain->dimension == 2 ? 1 : 2),
+      xlo(0.0), xhi(0.0), dx(0.0), spectrum(nullptr), in(nullptr), out(nullptr), plan(nullptr)
 {
   if (narg < 6)
     error->all(FLERR, "Illegal compute seaice/buckling command: needs N xlo xhi "
@@ -45,8 +45,8 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg) 
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key != "pad" && key != "vertical")
-      error->all(FLERR, "Illegal compute seaice/buckling keyword '" + key +
-                            "': must be pad or vertical");
+      error->all(FLERR,
+                 "Illegal compute seaice/buckling keyword '" + key + "': must be pad or vertical");
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal compute seaice/buckling " + key + ": needs a value");
     const std::string val = arg[iarg + 1];
@@ -60,8 +60,7 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg) 
       else if (val == "z")
         vert = 2;
       else
-        error->all(FLERR,
-                   "Illegal compute seaice/buckling vertical '" + val + "': must be y or z");
+        error->all(FLERR, "Illegal compute seaice/buckling vertical '" + val + "': must be y or z");
       if (vert == 2 && domain->dimension == 2)
         error->all(FLERR, "Illegal compute seaice/buckling vertical z: a 2d run is vertical in y");
     }
@@ -92,7 +91,7 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg) 
   // one plan, made now; FFTW_ESTIMATE: the same algorithm on every rank and every run
   in = fftw_alloc_real(nfft);
   out = fftw_alloc_complex(nfft / 2 + 1);
-  plan = fftw_plan_dft_r2c_1d(nfft, in, (fftw_complex *) out, FFTW_ESTIMATE);
+  plan = fftw_plan_dft_r2c_1d(nfft, in, (fftw_complex *)out, FFTW_ESTIMATE);
   if (!in || !out || !plan) error->all(FLERR, "Compute seaice/buckling: FFTW plan failed");
 
   // the reference profile: the group's mean vertical position per bin now
@@ -101,13 +100,13 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg) 
   for (double r : reference) filled += std::isnan(r) ? 0 : 1;
   if (filled < 2)
     error->all(FLERR, "Compute seaice/buckling: fewer than 2 of the " + std::to_string(nbin) +
-                          " bins between xlo and xhi hold atoms of group " +
-                          std::string(arg[1]) + " when the compute is made");
+                          " bins between xlo and xhi hold atoms of group " + std::string(arg[1]) +
+                          " when the compute is made");
 }
 
 ComputeSeaiceBuckling::~ComputeSeaiceBuckling()
 {
-  if (plan) fftw_destroy_plan((fftw_plan) plan);
+  if (plan) fftw_destroy_plan((fftw_plan)plan);
   fftw_free(in);
   fftw_free(out);
   memory->destroy(spectrum);
@@ -134,8 +133,8 @@ void ComputeSeaiceBuckling::bin_means(std::vector<double> &mean)
   MPI_Allreduce(local.data(), all.data(), 2 * nbin, MPI_DOUBLE, MPI_SUM, world);
   mean.resize(nbin);
   for (int b = 0; b < nbin; b++)
-    mean[b] = (all[2 * b] > 0.0) ? all[2 * b + 1] / all[2 * b]
-                                 : std::numeric_limits<double>::quiet_NaN();
+    mean[b] =
+        (all[2 * b] > 0.0) ? all[2 * b + 1] / all[2 * b] : std::numeric_limits<double>::quiet_NaN();
 }
 
 /* ----------------------------------------------------------------------
@@ -183,8 +182,8 @@ void ComputeSeaiceBuckling::evaluate()
   values[2] = sqrt(sum2 / nbin);
 
   for (int b = 0; b < nfft; b++) in[b] = (b < nbin) ? profile[b] : 0.0;
-  fftw_execute((fftw_plan) plan);
-  const fftw_complex *c = (const fftw_complex *) out;
+  fftw_execute((fftw_plan)plan);
+  const fftw_complex *c = (const fftw_complex *)out;
   int peak = 1;
   double best = -1.0;
   for (int k = 1; k <= nfft / 2; k++) {
@@ -213,5 +212,5 @@ void ComputeSeaiceBuckling::compute_array()
 
 double ComputeSeaiceBuckling::memory_usage()
 {
-  return (double) (2 * size_array_rows + 4 * nbin + 2 * nfft) * sizeof(double);
+  return (double)(2 * size_array_rows + 4 * nbin + 2 * nfft) * sizeof(double);
 }

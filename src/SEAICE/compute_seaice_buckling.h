@@ -35,8 +35,8 @@ class ComputeSeaiceBuckling : public Compute {
   std::vector<double> reference;    // mean vertical position per bin when made (NaN: empty)
   std::vector<double> profile;      // detrended deflection per bin
   double values[3];
-  double **spectrum;                // nfft/2 rows: wavelength, amplitude
-  double *in;                       // FFTW buffers and plan
+  double **spectrum;    // nfft/2 rows: wavelength, amplitude
+  double *in;           // FFTW buffers and plan
   void *out, *plan;
 
   void bin_means(std::vector<double> &);

@@ -25,15 +25,15 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), level(0.0), vert(domain->dimension == 2 ? 1 : 2)
+ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
+    : Compute(lmp, narg, arg), level(0.0), vert(domain->dimension == 2 ? 1 : 2)
 {
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key != "level" && key != "vertical")
-      error->all(FLERR, "Illegal compute seaice/ridge keyword '" + key +
-                            "': must be level or vertical");
+      error->all(FLERR,
+                 "Illegal compute seaice/ridge keyword '" + key + "': must be level or vertical");
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal compute seaice/ridge " + key + ": needs a value");
     const std::string val = arg[iarg + 1];
