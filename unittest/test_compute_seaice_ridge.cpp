@@ -128,6 +128,20 @@ TEST_F(Ridge, OnlyBondsInsideTheGroupJoin)
   EXPECT_EQ(v[4], 3.0);
 }
 
+TEST_F(Ridge, SparseTagsAreCompressed)
+{
+  // 300 more particles; the group holds the chains and tag 309 only: its tags span far more
+  // than its size (binary search instead of the table)
+  deck(scene(2) +
+       "region far block -1 23 -9 -8 -0.1 0.1\ncreate_atoms 1 random 300 4 far\n"
+       "set group all diameter 1.0\ngroup sparse id 1:8 309\ncompute r sparse seaice/ridge\n");
+  ASSERT_EQ(lmp->atom->natoms, 309);
+  auto v = ridge(lmp);
+  EXPECT_EQ(v[2], 3.0);
+  EXPECT_EQ(v[3], 5.0);
+  EXPECT_EQ(v[4], 2.0);
+}
+
 TEST_F(Ridge, NoBondsEveryParticleIsABlock)
 {
   deck("units si\ndimension 2\natom_style sphere\nboundary f f p\n"

@@ -142,7 +142,15 @@ void ComputeSeaiceRidge::blocks(double *out)
       }
       return a;
     };
+    // tags to ranks: a table when the tags are dense (the usual case), else binary search
+    const tagint t0 = tags.front(), span = tags.back() - t0 + 1;
+    std::vector<int> table;
+    if (span <= 4 * (tagint)n + 64) {
+      table.assign(span, -1);
+      for (int a = 0; a < n; a++) table[tags[a] - t0] = a;
+    }
     auto index = [&](tagint t) {
+      if (!table.empty()) return (t >= t0 && t - t0 < span) ? table[t - t0] : -1;
       auto it = std::lower_bound(tags.begin(), tags.end(), t);
       return (it != tags.end() && *it == t) ? int(it - tags.begin()) : -1;
     };
