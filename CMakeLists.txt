@@ -57,6 +57,12 @@ add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)
 target_compile_options(lmp_seaice PRIVATE ${SEAICE_WARNINGS})
 
+# bench/diag_cost.cpp: the cost of the side-view diagnostics (not a test)
+add_executable(seaice_diag_cost bench/diag_cost.cpp)
+target_link_libraries(seaice_diag_cost PRIVATE seaice_styles)
+target_compile_options(seaice_diag_cost PRIVATE ${SEAICE_WARNINGS})
+target_compile_definitions(seaice_diag_cost PRIVATE SEAICE_BENCH_DIR="${CMAKE_SOURCE_DIR}/bench")
+
 if(SEAICE_LAMMPS STREQUAL "current")
   add_library(seaiceplugin MODULE src/seaiceplugin.cpp)
   target_link_libraries(seaiceplugin PRIVATE seaice_styles)
