@@ -128,8 +128,13 @@ TEST_F(Buckling, DeflectionIsRelativeToTheProfileWhenMade)
 
 TEST_F(Buckling, ZeroDeflectionGivesZeroAmplitude)
 {
-  deck(sheet(2, 50) + "displace_atoms all move 0 0.4 0\n");
+  deck(sheet(2, 50));
   auto r = buckling(lmp);
+  EXPECT_EQ(r.amplitude, 0.0);    // exactly flat: no wavelength either
+  EXPECT_EQ(r.wavelength, 0.0);
+  EXPECT_EQ(r.rms, 0.0);
+  deck("displace_atoms all move 0 0.4 0\n");    // lifted as a whole
+  r = buckling(lmp);
   EXPECT_NEAR(r.amplitude, 0.0, 1e-14);
   EXPECT_NEAR(r.rms, 0.0, 1e-14);
 }

@@ -173,6 +173,18 @@ TEST_F(Ridge, ErrorWithoutRadius)
   EXPECT_LMP_ERROR("requires an atom style with a radius", deck("compute r all seaice/ridge"));
 }
 
+TEST_F(Ridge, ErrorWithMoleculeTemplates)
+{
+  FILE *fp = fopen("ridge_test.mol", "w");
+  ASSERT_NE(fp, nullptr);
+  fputs("# two atoms\n\n2 atoms\n\nCoords\n\n1 0 0 0\n2 1 0 0\n\nTypes\n\n1 1\n2 1\n", fp);
+  fclose(fp);
+  deck("units si\nmolecule m ridge_test.mol\natom_style template m\n"
+       "region box block 0 4 0 4 0 4\ncreate_box 1 box\n");
+  remove("ridge_test.mol");
+  EXPECT_LMP_ERROR("does not support molecule templates", deck("compute r all seaice/ridge"));
+}
+
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks
 
 TEST(RidgeMPI, TwoRanksGiveTheSameBlocks)

@@ -66,9 +66,6 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg)
     }
     iarg += 2;
   }
-  if (domain->box_exist == 0)
-    error->all(FLERR, "Compute seaice/buckling: the reference profile is taken when the compute "
-                      "is made: define it after the atoms");
   dx = (xhi - xlo) / nbin;
   nfft = pad * nbin;
 
@@ -194,7 +191,8 @@ void ComputeSeaiceBuckling::evaluate()
       peak = k;
     }
   }
-  values[0] = nfft * dx / peak;
+  // a flat profile has no dominant wavelength: 0
+  values[0] = (best > 0.0) ? nfft * dx / peak : 0.0;
   values[1] = best;
 }
 

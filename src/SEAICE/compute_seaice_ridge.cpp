@@ -51,6 +51,9 @@ ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
     }
     iarg += 2;
   }
+  if (atom->molecular == Atom::TEMPLATE)
+    error->all(FLERR, "Compute seaice/ridge does not support molecule templates "
+                      "(atom_style template)");
   if (!atom->radius_flag)
     error->all(FLERR, "Compute seaice/ridge requires an atom style with a radius "
                       "(e.g. atom_style hybrid sphere bond)");
@@ -59,13 +62,6 @@ ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
   extvector = 0;
   vector = values;
   for (double &v : values) v = 0.0;
-}
-
-void ComputeSeaiceRidge::init()
-{
-  if (atom->molecular == Atom::TEMPLATE)
-    error->all(FLERR, "Compute seaice/ridge does not support molecule templates "
-                      "(atom_style template)");
 }
 
 /* ---------------------------------------------------------------------- */

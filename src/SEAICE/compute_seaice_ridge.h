@@ -21,7 +21,7 @@ namespace LAMMPS_NS {
 class ComputeSeaiceRidge : public Compute {
  public:
   ComputeSeaiceRidge(class LAMMPS *, int, char **);
-  void init() override;
+  void init() override {}
   void compute_vector() override;
 
  private:
