@@ -2,35 +2,30 @@
 """Two floes pushed together (side view): stress on the driven edge against shortening, broken
 bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
 
-  python3 plot.py [RUN_DIR] [--check]
+  python3 plot.py [RUN_DIR] [--check | --json]
 
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
 unless the run shows what the experiment is about (tolerances below, printed with the
 figures): an elastic rise, a peak, a post-failure drop of more than 100x, and the first broken
-bond away from the outer edges.
+bond away from the outer edges.  With --json: prints the run's figures as JSON (what the
+sweeps' analyze step records): peak stress (Pa) and the shortening there (m), the post-failure
+level and drop ratio, the peak force per metre (N/m), the failure strain (peak shortening over
+the length of the two floes), the K_Ic the peak implies (F_peak / h_min^1.5), broken bonds and
+where the first broke.
 """
-import math
+import json
 import os
 import sys
 
+import numpy as np
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, lammpsio, snapshot  # noqa: E402
+from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 
 MIN_DROP = 100.0        # peak / median post-failure stress
 EDGE_CLEARANCE = 1.0    # m: the first broken bond lies at least this far from the outer edges
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
-
-
-def include_vars(path):
-    """equal-style variables (numbers) of the builder's include file"""
-    out = {}
-    with open(path) as f:
-        for line in f:
-            w = line.split()
-            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
-                out[w[1]] = float(w[3])
-    return out
 
 
 def broken_bonds(path):
@@ -50,23 +45,21 @@ def figures(run="."):
     t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
     sh, stress = t["v_shortening"], t["v_stress"]
     fig = analysis.ridging(sh, stress)
-    scene = include_vars(os.path.join(run, "floes.in"))
+    scene = build.read_include(os.path.join(run, "floes.in"))
     n = int(scene["nfloes"])
     left, right = scene["xlo1"], scene[f"xhi{n}"]
     brk = broken_bonds(os.path.join(run, "broken.dump"))
+    fig["hmin"] = scene["hmin"]
+    fig["force_peak"] = fig["peak"] * scene["hmin"]
+    fig["strain_peak"] = fig["x_peak"] / (right - left)
+    fig["K_implied"] = fig["force_peak"] / scene["hmin"] ** 1.5
     fig["nbroken"] = len(brk)
     if brk:
         x0 = brk[0][1]
         fig["first_break_x"] = x0
         fig["first_break_edge_distance"] = min(x0 - left, right - sh[-1] - x0)
     # elastic rise: linear in shortening between 20% and 60% of the peak (before the peak)
-    ip = int(analysis.np.argmax(stress))
-    rise = (stress[:ip] > 0.2 * fig["peak"]) & (stress[:ip] < 0.6 * fig["peak"])
-    if rise.sum() > 3:
-        a = analysis.np.polyfit(sh[:ip][rise], stress[:ip][rise], 1)
-        resid = stress[:ip][rise] - analysis.np.polyval(a, sh[:ip][rise])
-        fig["rise_r2"] = 1.0 - resid.var() / stress[:ip][rise].var()
-        fig["rise_slope"] = a[0]
+    fig["rise_slope"], fig["rise_r2"] = analysis.elastic_rise(sh, stress)
     return fig, t, brk
 
 
@@ -90,6 +83,9 @@ def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     run = args[0] if args else "."
     fig, t, brk = figures(run)
+    if "--json" in sys.argv:
+        print(json.dumps(fig))
+        return
     print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items() if isinstance(v, float)))
     if "--check" in sys.argv:
         sys.exit(0 if check(fig) else 1)
@@ -109,7 +105,7 @@ def main():
     a1.set_xlabel("shortening (m)")
     a1.set_ylabel("stress on the driven edge (kPa)")
     a1.legend(fontsize=8)
-    a2.semilogy(sh, analysis.np.maximum(abs(stress), 1.0), "k-", lw=0.8, label="|stress|")
+    a2.semilogy(sh, np.maximum(abs(stress), 1.0), "k-", lw=0.8, label="|stress|")
     a2b = a2.twinx()
     a2b.plot(sh, t["v_nbroken"], color="tab:orange", lw=1)
     a2b.set_ylabel("broken bonds", color="tab:orange")
@@ -125,12 +121,12 @@ def main():
     # the stages: half the peak shortening, the last intact frame, the first broken, the end
     times = t["TimeStep"]
     steps = [fr[0] for fr in frames]
-    ip = int(analysis.np.argmax(stress))
-    half = int(analysis.np.argmin(abs(sh[:ip + 1] - 0.5 * sh[ip]))) if ip else 0
-    elastic = int(analysis.np.argmin([abs(s - times[half]) for s in steps]))
+    ip = int(np.argmax(stress))
+    half = int(np.argmin(abs(sh[:ip + 1] - 0.5 * sh[ip]))) if ip else 0
+    elastic = int(np.argmin([abs(s - times[half]) for s in steps]))
     picks = sorted({elastic, intact[-1], min(intact[-1] + 1, len(frames) - 1), len(frames) - 1})
     stage = {elastic: "elastic", intact[-1]: "last intact", len(frames) - 1: "end"}
-    titles = [f"{stage.get(k, 'failing')}: shortening {analysis.np.interp(steps[k], times, sh):.3f} m, "
+    titles = [f"{stage.get(k, 'failing')}: shortening {np.interp(steps[k], times, sh):.3f} m, "
               f"{int(nb[0].sum() - nb[k].sum()) // 2} bonds broken" for k in picks]
     snapshot.panel(frames, picks, "two_floe_snapshots.png", titles=titles)
     print("wrote two_floe.png and two_floe_snapshots.png")

@@ -92,3 +92,16 @@ def powerlaw_fit(x, y, confidence=0.95):
     half = t_quantile((1 + confidence) / 2, n - 2) * math.sqrt(ssr / (n - 2) / sxx)
     return dict(a=math.exp(loga), b=b, b_lo=b - half, b_hi=b + half,
                 r2=1.0 - ssr / sst if sst > 0 else 1.0, n=n)
+
+
+def elastic_rise(x, y, lo=0.2, hi=0.6):
+    """Straight-line fit of y(x) before the peak, over the samples where lo * peak < y < hi *
+    peak: returns (slope, r^2), or (nan, nan) with fewer than 4 such samples."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    i = int(np.argmax(y))
+    sel = (y[:i] > lo * y[i]) & (y[:i] < hi * y[i])
+    if sel.sum() < 4:
+        return math.nan, math.nan
+    a = np.polyfit(x[:i][sel], y[:i][sel], 1)
+    resid = y[:i][sel] - np.polyval(a, x[:i][sel])
+    return float(a[0]), float(1.0 - resid.var() / y[:i][sel].var())

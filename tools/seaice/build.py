@@ -231,3 +231,15 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
     floe = np.concatenate(fl)
     return Scene(x, y, r, floe, np.concatenate(bonds), info, d, rho_ice, rho_water, box,
                  types=np.ones_like(floe) if single_type else None)
+
+
+def read_include(path):
+    """The numbers an include file written by Scene.write_include defines (equal-style
+    variables), as a dict: hmin, h1, xlo1, ..."""
+    out = {}
+    with open(path) as f:
+        for line in f:
+            w = line.split()
+            if len(w) == 4 and w[0] == "variable" and w[2] == "equal":
+                out[w[1]] = float(w[3])
+    return out

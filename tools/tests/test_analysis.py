@@ -162,3 +162,23 @@ class TestCommands(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TestElasticRise(unittest.TestCase):
+    def test_line_before_the_peak(self):
+        """a straight rise of slope 3 to a peak, then a drop: slope 3, r^2 = 1"""
+        x = np.linspace(0, 2, 201)
+        y = np.where(x < 1, 3 * x, 0.01)
+        slope, r2 = analysis.elastic_rise(x, y)
+        self.assertAlmostEqual(slope, 3.0, places=10)
+        self.assertAlmostEqual(r2, 1.0, places=10)
+
+    def test_curved_rise_has_lower_r2(self):
+        """a rise that bends over into a plateau (before a late peak) is not a straight line"""
+        x = np.linspace(0, 1, 101)
+        y = np.where(x < 0.35, x, 0.35 + 0.05 * (x - 0.35)) + (x > 0.99)
+        slope, r2 = analysis.elastic_rise(x, y)
+        self.assertLess(r2, 0.9)
+
+    def test_too_few_samples(self):
+        self.assertTrue(math.isnan(analysis.elastic_rise([0, 1, 2], [0, 1, 0])[0]))

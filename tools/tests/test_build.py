@@ -184,6 +184,9 @@ class TestFiles(unittest.TestCase):
         ids = re.search(r"group edge_left id (.*)", inc).group(1).split()
         self.assertEqual(len(ids), 3)  # one per row, not contiguous
         self.assertEqual(build._group_lines("g", [1, 2, 3, 7, 9, 10]), ["group g id 1:3 7 9:10"])
+        back = build.read_include(self.data + ".in")
+        self.assertEqual(back["h1"], h1)
+        self.assertEqual(back["nfloes"], 2)
 
     def test_cli_errors(self):
         err = io.StringIO()
