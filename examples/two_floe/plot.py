@@ -3,6 +3,8 @@
 bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
 
   python3 plot.py [RUN_DIR] [--check | --json]
+  python3 plot.py --thickness CSV [CSV ...]      thickness.png: peak force against h_min with
+                                                 power-law fits (one per CSV and rows)
 
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
@@ -79,7 +81,48 @@ def check(fig):
     return ok
 
 
+def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
+    """peak force per metre against h_min from sweep tables, fitted per (table, rows), beside
+    K_Ic h^1.5 (Hopkins's K_Ic) and the floating-plate buckling force 2 sqrt(rho_w g E h^3/12)"""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    hs = np.geomspace(0.2, 2.5, 50)
+    ax.loglog(hs, kic * hs ** 1.5, "k--", lw=0.8, label=f"K_Ic h$^{{1.5}}$, K_Ic = {kic:.4g}")
+    ax.loglog(hs, 2 * np.sqrt(rho_w * 9.81 * E * hs ** 3 / 12), "k:", lw=0.8,
+              label="floating-plate buckling, E = 1e8 Pa")
+    fits = []
+    for csv in csvs:
+        t = lammpsio.read_csv(csv)
+        ok = t["status"] == "ok"
+        nrows = t["rows"] if "rows" in t else np.full(len(ok), 3.0)
+        for nr in sorted(set(nrows[ok])):
+            sel = ok & (nrows == nr)
+            h, f = t["hmin"][sel], t["force_peak"][sel]
+            fit = analysis.powerlaw_fit(h, f)
+            name = f"{os.path.basename(csv)[:-4]}, {nr:.0f} rows"
+            line = ax.loglog(h, f, "o")[0]
+            ax.loglog(hs, fit["a"] * hs ** fit["b"], "-", color=line.get_color(),
+                      label=f"{name}: b = {fit['b']:.2f} [{fit['b_lo']:.2f}, {fit['b_hi']:.2f}]")
+            fits.append((name, fit))
+    ax.set_xlabel("thinner floe's thickness h$_{min}$ (m)")
+    ax.set_ylabel("peak force on the driven edge (N per m)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("thickness.png", dpi=130)
+    for name, fit in fits:
+        print(f"{name}: F = {fit['a']:.4g} h^{fit['b']:.3f} (95% CI {fit['b_lo']:.3f} .. "
+              f"{fit['b_hi']:.3f}), r^2 = {fit['r2']:.4f}")
+    print("wrote thickness.png")
+
+
 def main():
+    if "--thickness" in sys.argv:
+        plot_thickness([a for a in sys.argv[sys.argv.index("--thickness") + 1:]])
+        return
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     run = args[0] if args else "."
     fig, t, brk = figures(run)
