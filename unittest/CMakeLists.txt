@@ -49,7 +49,8 @@ set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyanc
 # (in a folder of their own) and are checked the same way.
 find_program(SEAICE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
-set(SEAICE_DECK_VARS -var short 1 -var seaice ${CMAKE_SOURCE_DIR}/tools/bin/seaice)
+set(SEAICE_DECK_VARS -var short 1 -var seaice ${CMAKE_SOURCE_DIR}/tools/bin/seaice
+                     -var examples ${CMAKE_SOURCE_DIR}/examples)
 if(SEAICE_LAMMPS STREQUAL "current")
   set(SEAICE_DECK_LMP ${SEAICE_LAMMPS_BIN})
   list(APPEND SEAICE_DECK_VARS -var plugin yes -var so $<TARGET_FILE:seaiceplugin>)

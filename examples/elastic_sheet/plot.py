@@ -25,10 +25,13 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from seaice import analysis, build, lammpsio  # noqa: E402
 
 RHO_W, G = 1025.0, 9.81
-# --check (the CI run): the peak within this factor band of the floating-plate stress with the
-# packing's own E_eff, and the wavelength within this band of the solution's (see README)
-STRESS_BAND = (0.7, 1.6)
-WAVELENGTH_BAND = (0.6, 1.2)
+# --check (the CI run, h = 0.5 m at 0.1 m/s): the peak within this band of the floating-plate
+# stress with the packing's own E_eff, the wavelength within this band of the solution's.  The
+# sweep (README) measured 1.16-1.77 (0.1 m/s) and 1.01-1.27 (0.025 m/s) for the stress, the
+# overshoot of a load passing the buckling load faster than the buckle grows, and 0.78-1.14 for
+# the wavelength at h = 0.25-2 m (the FFT resolves it to about 3%: 4 wavelengths, 64 bins, 8x padding)
+STRESS_BAND = (1.0, 1.7)
+WAVELENGTH_BAND = (0.9, 1.2)
 
 
 def theory(E, h):

@@ -65,6 +65,18 @@ def figures(run="."):
     return fig, t, brk
 
 
+def ridging_law(sh, fig, scene, mu=0.4, g=9.81):
+    """The stress pair_style ridge's law gives for this pair, against shortening: elastic at the
+    run's own slope up to N_max = K_Ic h_min^1.5 / A (A = h_min x 1 m, K_Ic the run's implied
+    value), reached at the run's peak shortening, then Coulomb sliding on the overridden area,
+    mu (rho_w - rho_i) g (h_1 + h_2) A_h / A, with A_h the overlap length since failure (x 1 m).
+    The post-failure part is the prediction: it has no parameter taken from the run."""
+    peak, slope, s_fail = fig["peak"], fig["rise_slope"], fig["x_peak"]
+    post = mu * (scene["rho_water"] - scene["rho_ice"]) * g * (scene["h1"] + scene["h2"]) \
+        * np.maximum(sh - s_fail, 0.0) / scene["hmin"]
+    return np.where(sh < s_fail, np.maximum(peak + slope * (sh - s_fail), 0.0), post)
+
+
 def check(fig):
     ok = True
     tests = [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
@@ -139,7 +151,9 @@ def main():
     import matplotlib.pyplot as plt
 
     sh, stress = t["v_shortening"], t["v_stress"]
+    law = ridging_law(sh, fig, build.read_include(os.path.join(run, "floes.in")))
     f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    a1.plot(sh, law / 1e3, "--", color="tab:green", lw=1, label="ridging law (pair_style ridge)")
     a1.plot(sh, stress / 1e3, "k-", lw=1)
     a1.axhline(fig["level"] / 1e3, color="tab:red", ls="--", lw=0.8,
                label=f"post-failure median {fig['level'] / 1e3:.3g} kPa")
@@ -149,6 +163,8 @@ def main():
     a1.set_ylabel("stress on the driven edge (kPa)")
     a1.legend(fontsize=8)
     a2.semilogy(sh, np.maximum(abs(stress), 1.0), "k-", lw=0.8, label="|stress|")
+    a2.semilogy(sh, np.maximum(law, 1.0), "--", color="tab:green", lw=1, label="ridging law")
+    a2.legend(fontsize=8, loc="lower right")
     a2b = a2.twinx()
     a2b.plot(sh, t["v_nbroken"], color="tab:orange", lw=1)
     a2b.set_ylabel("broken bonds", color="tab:orange")
