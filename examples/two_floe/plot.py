@@ -3,6 +3,11 @@
 bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
 
   python3 plot.py [RUN_DIR] [--check | --json]
+  python3 plot.py --errors CSV KEY [CSV KEY ...]  error_runtime.png and a table: the peak, the
+                                                 post-failure level and the failure strain of
+                                                 each case against the table's reference (the
+                                                 smallest KEY for dtfrac, the largest for
+                                                 rows), against CPU time
   python3 plot.py --thickness CSV [CSV ...]      thickness.png: peak force against h_min with
                                                  power-law fits (one per CSV and rows)
 
@@ -131,7 +136,54 @@ def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
     print("wrote thickness.png")
 
 
+def plot_errors(pairs):
+    """relative errors of each sweep's cases against its reference case, against CPU time"""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), sharex=True)
+    names = (("peak", "peak stress"), ("level", "post-failure level"),
+             ("strain_peak", "failure strain"))
+    print("| sweep | value | CPU (s) | peak (kPa) | error | level (Pa) | error | "
+          "failure strain | error |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for csv, key in pairs:
+        t = lammpsio.read_csv(csv)
+        ok = t["status"] == "ok"
+        vals = t[key][ok]
+        ref = int(np.argmin(vals) if key == "dtfrac" else np.argmax(vals))
+        order = np.argsort(vals)
+        cpu = t["cpu_s"][ok]
+        for ax, (col, label) in zip(axes, names):
+            err = np.abs(t[col][ok] / t[col][ok][ref] - 1.0)
+            others = [i for i in order if i != ref]
+            ax.loglog(cpu[others], np.maximum(err[others], 1e-4), "o-", label=f"{key}")
+            for i in others:
+                ax.annotate(f"{vals[i]:g}", (cpu[i], max(err[i], 1e-4)), fontsize=7)
+            ax.set_title(label, fontsize=9)
+            ax.set_xlabel("CPU time (s)")
+        for i in order:
+            e = [abs(t[c][ok][i] / t[c][ok][ref] - 1.0) for c, _ in names]
+            tag = " (reference)" if i == ref else ""
+            print(f"| {os.path.basename(csv)[:-4]} | {key} = {vals[i]:g}{tag} | {cpu[i]:.0f} | "
+                  f"{t['peak'][ok][i] / 1e3:.1f} | {e[0]:.1%} | {t['level'][ok][i]:.0f} | "
+                  f"{e[1]:.0%} | {t['strain_peak'][ok][i]:.5f} | {e[2]:.1%} |")
+    for ax in axes:
+        ax.axhline(0.02, color="k", ls=":", lw=0.8)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel("relative error against the reference")
+    fig.tight_layout()
+    fig.savefig("error_runtime.png", dpi=120)
+    print("wrote error_runtime.png")
+
+
 def main():
+    if "--errors" in sys.argv:
+        rest = sys.argv[sys.argv.index("--errors") + 1:]
+        plot_errors(list(zip(rest[::2], rest[1::2])))
+        return
     if "--thickness" in sys.argv:
         plot_thickness([a for a in sys.argv[sys.argv.index("--thickness") + 1:]])
         return
