@@ -33,6 +33,12 @@ from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 MIN_DROP = 100.0        # peak / median post-failure stress
 EDGE_CLEARANCE = 1.0    # m: the first broken bond lies at least this far from the outer edges
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
+# refreezing (in.refreeze, run in refreeze/): the same peak within 5%, and a post-failure level
+# at least 2x the plain run's (measured on the short variant: peaks 0.570 against 0.564 MPa,
+# levels 1253 against 103 Pa; on 20 m floes 915 against 308 Pa, where the scatter of the plain
+# level over timesteps is 147-427 Pa)
+REFREEZE_PEAK = 0.05
+REFREEZE_LEVEL = 2.0
 
 
 def broken_bonds(path):
@@ -82,9 +88,18 @@ def ridging_law(sh, fig, scene, mu=0.4, g=9.81):
     return np.where(sh < s_fail, np.maximum(peak + slope * (sh - s_fail), 0.0), post)
 
 
-def check(fig):
+def check(fig, run="."):
     ok = True
-    tests = [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
+    tests = []
+    if os.path.exists(os.path.join(run, "refreeze", "stress.txt")) and \
+            os.path.exists(os.path.join(run, "stress.txt")):
+        fr = figures(os.path.join(run, "refreeze"))[0]
+        tests += [("refreezing keeps the peak", abs(fr["peak"] / fig["peak"] - 1) < REFREEZE_PEAK,
+                   f"{fr['peak']:.4g} against {fig['peak']:.4g} Pa, within {REFREEZE_PEAK:.0%}"),
+                  ("refreezing raises the post-failure level",
+                   fr["level"] >= REFREEZE_LEVEL * fig["level"],
+                   f"{fr['level']:.4g} >= {REFREEZE_LEVEL} x {fig['level']:.4g} Pa")]
+    tests += [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
               f"{fig.get('rise_r2', float('nan')):.4f} >= {LINEAR_R2}"),
              ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
               f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP}, level {fig['level']:.3g} Pa > 0"),
@@ -189,13 +204,16 @@ def main():
         return
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     run = args[0] if args else "."
+    if not os.path.exists(os.path.join(run, "stress.txt")) and \
+            os.path.exists(os.path.join(run, "refreeze", "stress.txt")):
+        run = os.path.join(run, "refreeze")  # in.refreeze ran here, in.two_floe not yet
     fig, t, brk = figures(run)
     if "--json" in sys.argv:
         print(json.dumps(fig))
         return
     print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items() if isinstance(v, float)))
     if "--check" in sys.argv:
-        sys.exit(0 if check(fig) else 1)
+        sys.exit(0 if check(fig, run) else 1)
 
     import matplotlib
 
