@@ -399,6 +399,104 @@ TEST_F(FloeCoulomb, MixingOfUnlikeTypes)
   EXPECT_NEAR(eval("pe"), 0.5 * 1.5e5 * 0.01, 1e-6);
 }
 
+// Two unlike disks (types 1 and 2, d = 1 m, 0.1 m overlap along x, no integrator: the
+// positions stay, the velocities stay) and the closed form of the 2d contact with the mixed
+// (or the explicit pair_coeff 1 2) coefficients: F_n = E w delta + 2 zeta_n sqrt(m k_n) u_n,
+// F_t = 2 zeta_t sqrt(m k_t) u_t (spring 0 at setup), mu F_n while sliding, and the spring's growth
+// k_t u_t dt per step, with k_n = E w, k_t = k_n 2(1-nu)/(2-nu), m = m1 m2/(m1+m2)
+struct Coeffs {
+  double e, nu, mu, zn, zt;
+};
+
+class FloeCoulombMixing : public FloeCoulomb {
+ protected:
+  const double overlap = 0.1, dt = 1e-3;
+  double meff = 0.0;
+  void two_disks(const std::string &coeffs, double un, double ut)
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck("units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nneighbor 0.5 bin\n"
+         "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 2 box\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 2 single " +
+         num(1.0 - overlap) +
+         " 0 0\nset group all diameter 1.0\n"
+         "set atom 1 mass 700\nset atom 2 mass 1500\n"
+         "set atom 2 vx " +
+         num(-un) + "\nset atom 2 vy " + num(ut) + "\npair_style floe_coulomb\n" + coeffs +
+         "timestep " + num(dt) + "\nrun 0\n");
+    meff = 700.0 * 1500.0 / 2200.0;
+  }
+  double kn(const Coeffs &c) { return c.e; }
+  double kt(const Coeffs &c) { return c.e * 2 * (1 - c.nu) / (2 - c.nu); }
+  // the contact at setup: normal force with its damper, tangential damper, Coulomb cap
+  void expect_setup(const Coeffs &c, double un, double ut, const char *what)
+  {
+    const double fn = kn(c) * overlap + 2 * c.zn * std::sqrt(meff * kn(c)) * un;
+    const double ft = std::min(2 * c.zt * std::sqrt(meff * kt(c)) * ut, c.mu * fn);
+    EXPECT_NEAR(-eval("fx[1]") / fn, 1.0, 1e-12) << what;
+    EXPECT_NEAR(eval("fy[1]") / ft, 1.0, 1e-12) << what;
+  }
+  // sliding: the spring grown past the cap (100 steps at u_t = 1 m/s), F_t = mu F_n.  (At
+  // setup the spring is 0, and a damper force alone above the cap gives no tangential force:
+  // gran/hooke/history's arithmetic.)
+  void expect_sliding(const Coeffs &c, double un, const char *what)
+  {
+    deck("run 100\n");
+    const double fn = kn(c) * overlap + 2 * c.zn * std::sqrt(meff * kn(c)) * un;
+    EXPECT_NEAR(-eval("fx[1]") / fn, 1.0, 1e-12) << what;
+    EXPECT_NEAR(eval("fy[1]") / fn, c.mu, 1e-12) << what;
+  }
+  // the tangential spring: over n steps it grows by k_t u_t n dt (below the Coulomb cap)
+  void expect_spring(const Coeffs &c, double ut, const char *what)
+  {
+    deck("run 100\n");
+    const double f1 = eval("fy[1]");
+    deck("run 100\n");
+    EXPECT_NEAR((eval("fy[1]") - f1) / (kt(c) * ut * 100 * dt), 1.0, 1e-9) << what;
+  }
+};
+
+const std::string unlike = "pair_coeff 1 1 1e5 0.1 0.3 0.1 0.05\n"
+                           "pair_coeff 2 2 4e5 0.4 0.6 0.5 0.25\n";
+// the documented rule: E, nu harmonic means, mu the smaller, zeta_n, zeta_t arithmetic means
+const Coeffs mixed = {2 * 1e5 * 4e5 / 5e5, 2 * 0.1 * 0.4 / 0.5, 0.3, 0.3, 0.15};
+
+TEST_F(FloeCoulombMixing, MixedDampersAndStiffness)
+{
+  two_disks(unlike, 0.05, 0.01);
+  expect_setup(mixed, 0.05, 0.01, "mixed");
+}
+
+TEST_F(FloeCoulombMixing, MixedPoissonRatioInTheTangentialSpring)
+{
+  two_disks(unlike, 0.0, 0.001);
+  expect_setup(mixed, 0.0, 0.001, "mixed, setup");
+  expect_spring(mixed, 0.001, "mixed");
+}
+
+TEST_F(FloeCoulombMixing, MixedFrictionIsTheSmaller)
+{
+  two_disks(unlike, 0.05, 1.0);
+  expect_sliding(mixed, 0.05, "mixed");
+}
+
+TEST_F(FloeCoulombMixing, ExplicitPairCoeffOverridesTheMixing)
+{
+  const Coeffs own = {2e5, 0.3, 0.5, 0.2, 0.1};
+  const std::string coeffs = unlike + "pair_coeff 1 2 2e5 0.3 0.5 0.2 0.1\n";
+  two_disks(coeffs, 0.05, 0.01);
+  expect_setup(own, 0.05, 0.01, "pair_coeff 1 2");
+  two_disks(coeffs, 0.0, 0.001);
+  expect_spring(own, 0.001, "pair_coeff 1 2");
+  two_disks(coeffs, 0.05, 1.0);
+  expect_sliding(own, 0.05, "pair_coeff 1 2");
+  // zeta_t defaults to zeta_n in an explicit pair_coeff too
+  two_disks(unlike + "pair_coeff 1 2 2e5 0.3 0.5 0.2\n", 0.05, 0.01);
+  expect_setup({2e5, 0.3, 0.5, 0.2, 0.2}, 0.05, 0.01, "pair_coeff 1 2 without zeta_t");
+}
+
 TEST_F(FloeCoulomb, FrictionlessContactIsNormalOnly)
 {
   // mu = 0: disks sliding and spinning past each other feel only the normal force

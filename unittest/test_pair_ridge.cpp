@@ -184,7 +184,8 @@ TEST_F(Ridge, OverlapAreaCases)
 
 TEST_F(Ridge, PaperParametersDropByMoreThanTwoOrders)
 {
-  // h = 1 m, r = 50 m floes: F_max / F_post ~ 1.6e4 (physics.md section 4 table)
+  // h = 1 m, r = 50 m floes: F_max / F_post = K_Ic h^1.5 / (mu (rho_w - rho_i) g 2h A_h) with
+  // A_h = 0.154 m^2 at failure: 1.27e4 for rho_i = 916 (1.6e4 for 934; doc/pair_ridge.rst)
   const double r = 50.0, h = 1.0, kn = E * h, fmax = KIC;
   const double overlap = 1.0001 * fmax / kn;
   deck(two_floes(2 * r - overlap, 0.0, r, r, h, h));
@@ -216,6 +217,132 @@ TEST_F(Ridge, SlidingAfterFailureStaysAtTheLimitAndGrowsWithArea)
     EXPECT_LT(fy(2), 0.0);
   }
   EXPECT_GT(eval("c_rp[2]"), 0.0);    // post-failure dissipation tallied
+}
+
+// ---------------------------------------------------------------- mixing of unlike types
+
+// Two unlike floes (types 1 and 2, r = 1 m, h = 0.5 and 0.8 m, along x; no integrator: the
+// positions and the velocities stay) against the closed form with the mixed (or the explicit
+// pair_coeff 1 2) coefficients.  Before failure: F_n = E h_min delta + 2 zeta_n sqrt(m k_n) u_n,
+// F_t = 2 zeta_t sqrt(m k_t) u_t at setup (spring 0), mu F_n while sliding, the spring's growth
+// k_t u_t dt per step, with k_n = E h_min, k_t = k_n 2(1-nu)/(2-nu), m = m1 m2/(m1+m2); failure
+// at K_Ic h_min^1.5; after failure mu (rho_w - rho_i) g (h1 + h2) A_h.
+struct RidgeCoeffs {
+  double e, nu, mu, kic, zn, zt;
+};
+
+class RidgeMixing : public Ridge {
+ protected:
+  const double r = 1.0, h1 = 0.5, h2 = 0.8, hmin = 0.5, dt = 1e-3;
+  const double m1 = RHO_I * PI * r * r * h1, m2 = RHO_I * PI * r * r * h2;
+  const double meff = m1 * m2 / (m1 + m2);
+  void two(const std::string &coeffs, double overlap, double un, double ut)
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(two_floes(2 * r - overlap, 0.0, r, r, h1, h2, "pair_style ridge\n", coeffs));
+    deck("set atom 2 vx " + num(-un) + "\nset atom 2 vy " + num(ut) + "\ntimestep " + num(dt) +
+         "\nrun 0\n");
+  }
+  double kn(const RidgeCoeffs &c) { return c.e * hmin; }
+  double kt(const RidgeCoeffs &c) { return kn(c) * 2 * (1 - c.nu) / (2 - c.nu); }
+  void expect_setup(const RidgeCoeffs &c, double overlap, double un, double ut, const char *what)
+  {
+    const double fn = kn(c) * overlap + 2 * c.zn * std::sqrt(meff * kn(c)) * un;
+    const double ft = std::min(2 * c.zt * std::sqrt(meff * kt(c)) * ut, c.mu * fn);
+    EXPECT_NEAR(-fx(1) / fn, 1.0, 1e-12) << what;
+    EXPECT_NEAR(fy(1) / ft, 1.0, 1e-12) << what;
+  }
+  // sliding before failure: the spring grown past the cap (100 steps at 1 m/s), F_t = mu F_n
+  void expect_sliding(const RidgeCoeffs &c, double overlap, double un, const char *what)
+  {
+    deck("run 100\n");
+    EXPECT_EQ(nfailed(), 0.0) << what;
+    const double fn = kn(c) * overlap + 2 * c.zn * std::sqrt(meff * kn(c)) * un;
+    EXPECT_NEAR(-fx(1) / fn, 1.0, 1e-12) << what;
+    EXPECT_NEAR(fy(1) / fn, c.mu, 1e-12) << what;
+  }
+  void expect_spring(const RidgeCoeffs &c, double ut, const char *what)
+  {
+    deck("run 100\n");
+    const double f1 = fy(1);
+    deck("run 100\n");
+    EXPECT_EQ(nfailed(), 0.0) << what;
+    EXPECT_NEAR((fy(1) - f1) / (kt(c) * ut * 100 * dt), 1.0, 1e-9) << what;
+  }
+  // a static overlap just below and just above the failure force of the pair's K_Ic, then
+  // the residual strength on the overlap area
+  void expect_failure(const std::string &coeffs, const RidgeCoeffs &c, const char *what)
+  {
+    const double fmax = c.kic * std::pow(hmin, 1.5);
+    for (double factor : {1.0 - 1e-6, 1.0 + 1e-6}) {
+      const double overlap = factor * fmax / kn(c);
+      two(coeffs, overlap, 0.0, 0.0);
+      deck("run 1\n");
+      EXPECT_EQ(nfailed(), factor > 1.0 ? 1.0 : 0.0) << what << ", F / F_max = " << factor;
+      if (factor > 1.0) {
+        const double fpost =
+            c.mu * (RHO_W - RHO_I) * G * (h1 + h2) * lens(r, r, 2 * r - overlap);
+        EXPECT_NEAR(std::hypot(fx(1), fy(1)) / fpost, 1.0, 1e-9) << what;
+      } else {
+        EXPECT_NEAR(-fx(1) / fmax, factor, 1e-9) << what;
+      }
+    }
+  }
+};
+
+const std::string unlike_floes = "pair_coeff 1 1 2e7 0.1 0.3 1e6 0.1 0.05\n"
+                                 "pair_coeff 2 2 8e7 0.4 0.6 2e6 0.5 0.25\n";
+// the documented rule: E, nu harmonic means, mu and K_Ic the smaller, zeta_n, zeta_t
+// arithmetic means
+const RidgeCoeffs mixed_floes = {2 * 2e7 * 8e7 / 1e8, 2 * 0.1 * 0.4 / 0.5, 0.3, 1e6, 0.3, 0.15};
+
+TEST_F(RidgeMixing, MixedDampersAndStiffness)
+{
+  two(unlike_floes, 1e-3, 0.01, 0.01);
+  expect_setup(mixed_floes, 1e-3, 0.01, 0.01, "mixed");
+}
+
+TEST_F(RidgeMixing, MixedPoissonRatioInTheTangentialSpring)
+{
+  two(unlike_floes, 1e-3, 0.0, 0.001);
+  expect_spring(mixed_floes, 0.001, "mixed");
+}
+
+TEST_F(RidgeMixing, MixedFrictionIsTheSmaller)
+{
+  two(unlike_floes, 1e-3, 0.01, 1.0);
+  expect_sliding(mixed_floes, 1e-3, 0.01, "mixed");
+}
+
+TEST_F(RidgeMixing, MixedToughnessIsTheSmaller)
+{
+  // zeta 0 in the failure test (a static overlap: no damper force anyway)
+  expect_failure("pair_coeff 1 1 2e7 0.1 0.3 1e6\npair_coeff 2 2 8e7 0.4 0.6 2e6\n",
+                 mixed_floes, "mixed");
+  // the toughness alone: E, nu, mu alike
+  expect_failure("pair_coeff 1 1 2e7 0.2 0.4 2e6\npair_coeff 2 2 2e7 0.2 0.4 1e6\n",
+                 {2e7, 0.2, 0.4, 1e6, 0.0, 0.0}, "K_Ic only");
+  // K_Ic = 0 on one side disables failure for the pair
+  two("pair_coeff 1 1 2e7 0.2 0.4 0\npair_coeff 2 2 2e7 0.2 0.4 1e6\n",
+      2.0 * 1e6 * std::pow(hmin, 1.5) / (2e7 * hmin), 0.0, 0.0);
+  deck("run 1\n");
+  EXPECT_EQ(nfailed(), 0.0);
+}
+
+TEST_F(RidgeMixing, ExplicitPairCoeffOverridesTheMixing)
+{
+  const RidgeCoeffs own = {5e7, 0.3, 0.5, 1.5e6, 0.2, 0.1};
+  const std::string coeffs = unlike_floes + "pair_coeff 1 2 5e7 0.3 0.5 1.5e6 0.2 0.1\n";
+  two(coeffs, 1e-3, 0.01, 0.01);
+  expect_setup(own, 1e-3, 0.01, 0.01, "pair_coeff 1 2");
+  two(coeffs, 1e-3, 0.0, 0.001);
+  expect_spring(own, 0.001, "pair_coeff 1 2");
+  two(coeffs, 1e-3, 0.01, 1.0);
+  expect_sliding(own, 1e-3, 0.01, "pair_coeff 1 2");
+  expect_failure("pair_coeff 1 1 2e7 0.1 0.3 1e6\npair_coeff 2 2 8e7 0.4 0.6 2e6\n"
+                 "pair_coeff 1 2 5e7 0.3 0.5 1.5e6\n",
+                 {5e7, 0.3, 0.5, 1.5e6, 0.0, 0.0}, "pair_coeff 1 2");
 }
 
 // ---------------------------------------------------------------- separation
