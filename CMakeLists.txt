@@ -46,12 +46,23 @@ if(SEAICE_WERROR)
   list(APPEND SEAICE_WARNINGS -Werror)
 endif()
 
+# Messages of error->all(FLERR, ...) and error->warning(FLERR, ...) name the source file from
+# the first "src/" of __FILE__ on: compiled from an absolute path with a "src" folder above the
+# checkout (/home/me/src/seaice/src/SEAICE/x.cpp, or a checkout named src) they would read
+# src/seaice/src/SEAICE/x.cpp.  Map the source directory away, so that __FILE__ is
+# src/SEAICE/x.cpp wherever the tree lies, as LAMMPS's own files print src/x.cpp.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=" SEAICE_HAVE_MACRO_PREFIX_MAP)
+
 file(GLOB SEAICE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/SEAICE/*.cpp)
 add_library(seaice_styles OBJECT ${SEAICE_SOURCES})
 target_include_directories(seaice_styles PUBLIC ${CMAKE_SOURCE_DIR}/src/SEAICE)
 target_include_directories(seaice_styles SYSTEM PUBLIC ${SEAICE_LAMMPS_HEADERS})
 target_link_libraries(seaice_styles PUBLIC LAMMPS::lammps MPI::MPI_CXX ${SEAICE_FFTW3})
 target_compile_options(seaice_styles PRIVATE ${SEAICE_WARNINGS})
+if(SEAICE_HAVE_MACRO_PREFIX_MAP)
+  target_compile_options(seaice_styles PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
+endif()
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)
