@@ -19,6 +19,8 @@
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "seaice_beam_state.h"
@@ -29,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -61,7 +64,8 @@ inline void rotate_t(const double *r, const double *v, double *out)    // out = 
 /* ---------------------------------------------------------------------- */
 
 BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
-    : Bond(lmp), width(1.0), window(0), youngs(nullptr), poisson(nullptr), lambda(nullptr),
+    : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
+      any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr), poisson(nullptr), lambda(nullptr),
       zeta(nullptr), sigma_t(nullptr), tau_c(nullptr), sigma_c(nullptr), mode(nullptr),
       maxlength(nullptr), state(nullptr)
 {
@@ -212,6 +216,20 @@ void BondSeaiceBeam::init_style()
     state = (FixSeaiceBeamState *)modify->fix[ifix];
   state->window = window;
 
+  // what the kernel needs: dampers, breaking criteria (per type: the pre-check thresholds,
+  // half of the smallest strength, below which no criterion can be met)
+  any_damped = any_breaking = false;
+  smin_half.assign(atom->nbondtypes + 1, 0.0);
+  tauc_half.assign(atom->nbondtypes + 1, 0.0);
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    if (zeta[t] > 0.0) any_damped = true;
+    if (mode[t] == NEVER) continue;
+    any_breaking = true;
+    smin_half[t] = 0.5 * (sigma_c[t] > 0.0 ? std::min(sigma_t[t], sigma_c[t]) : sigma_t[t]);
+    tauc_half[t] = 0.5 * tau_c[t];
+  }
+  items_n = -1;    // the per-bond constants are made again in the next setup
+
   // longest bond of each type (the reference length, or the current one): for the
   // communication cutoff that LAMMPS derives from equilibrium_distance()
   std::vector<double> local(atom->nbondtypes + 1, 0.0);
@@ -275,6 +293,20 @@ void BondSeaiceBeam::make_reference(int a, int b, double *ref)
     for (double &c : p) c /= n;
   }
   ref[Ref::LENGTH] = len;
+  if (domain->dimension == 2) {
+    // R^T v for a turn about z by (cos, sin)
+    const double *ca = state->cs[a], *cb = state->cs[b];
+    ref[Ref::TA] = ca[0] * e[0] + ca[1] * e[1];
+    ref[Ref::TA + 1] = -ca[1] * e[0] + ca[0] * e[1];
+    ref[Ref::SA] = ca[0] * p[0] + ca[1] * p[1];
+    ref[Ref::SA + 1] = -ca[1] * p[0] + ca[0] * p[1];
+    ref[Ref::TB] = cb[0] * e[0] + cb[1] * e[1];
+    ref[Ref::TB + 1] = -cb[1] * e[0] + cb[0] * e[1];
+    ref[Ref::SB] = cb[0] * p[0] + cb[1] * p[1];
+    ref[Ref::SB + 1] = -cb[1] * p[0] + cb[0] * p[1];
+    ref[Ref::TA + 2] = ref[Ref::SA + 2] = ref[Ref::TB + 2] = ref[Ref::SB + 2] = 0.0;
+    return;
+  }
   rotate_t(state->rot[a], e, &ref[Ref::TA]);
   rotate_t(state->rot[a], p, &ref[Ref::SA]);
   rotate_t(state->rot[b], e, &ref[Ref::TB]);
@@ -285,20 +317,180 @@ void BondSeaiceBeam::make_reference(int a, int b, double *ref)
    forces of the beam from a to b: elastic from the total deformation, plus the dampers
    when damped.  U = 1/2 ka (L-L0)^2 + kb [(4+phi)/2 (|psi_a|^2 + |psi_b|^2)
    + (2-phi) psi_a.psi_b] + 1/2 ktw tau^2 with psi = e x t (end rotations relative to the
-   chord e) and tau = e.(s_a x s_b) (twist); forces and torques are its exact gradients
+   chord e) and tau = e.(s_a x s_b) (twist); forces and torques are its exact gradients.
+   One kernel for compute() and single(), specialised for 2d or 3d, with or without the
+   dampers, the loads for the breaking criteria and the energy; the constants of the bond
+   (c1 = kb (4+phi), c2 = kb (2-phi), dampers 2 zeta sqrt(m k)) come from section().
+   2d: the orientations are turns about z, (cos, sin); dir = t_a, t_b in the body frames
+   (x, y).  3d: rotation matrices; dir = t_a, s_a, t_b, s_b.
 ------------------------------------------------------------------------- */
 
-void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped, Beam &bm)
+namespace {
+struct Out {
+  double fa[3], ta[3], tb[3];
+  double energy, axial, moment, shear2, twist;
+};
+
+template <int DIM, int DAMP, int LOADS, int ENERGY, class K>
+inline void beam_kernel(const K &k, const double *dir, const double *xa, const double *xb,
+                        const double *ra, const double *rb, const double *va, const double *vb,
+                        const double *wa, const double *wb, Out &o)
 {
-  double **x = atom->x;
+  if (DIM == 2) {
+    const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
+    const double len = sqrt(dx * dx + dy * dy), il = 1.0 / len;
+    const double ex = dx * il, ey = dy * il;
+    const double tax = ra[0] * dir[0] - ra[1] * dir[1], tay = ra[1] * dir[0] + ra[0] * dir[1];
+    const double tbx = rb[0] * dir[2] - rb[1] * dir[3], tby = rb[1] * dir[2] + rb[0] * dir[3];
+    const double psia = ex * tay - ey * tax, psib = ex * tby - ey * tbx;    // (e x t).z
+    double ga = k.c1 * psia + k.c2 * psib, gb = k.c1 * psib + k.c2 * psia;
+    const double stretch = len - k.l0;
+    double axial = k.ka * stretch;
+    if (ENERGY)
+      o.energy = 0.5 * k.ka * stretch * stretch +
+          0.5 * (k.c1 * (psia * psia + psib * psib) + 2.0 * k.c2 * psia * psib);
+    if (LOADS) {
+      o.axial = axial;
+      o.moment = std::max(std::fabs(ga), std::fabs(gb));
+      o.twist = 0.0;
+    }
+    if (DAMP) {
+      // rates of psi: edot x t + e x (omega x t); the chord's own turn (about z, like psi)
+      // drops out of the objective rate in 2d
+      const double vrx = vb[0] - va[0], vry = vb[1] - va[1];
+      const double ldot = vrx * ex + vry * ey;
+      const double edx = (vrx - ldot * ex) * il, edy = (vry - ldot * ey) * il;
+      const double dpsia = edx * tay - edy * tax + wa[2] * (ex * tax + ey * tay);
+      const double dpsib = edx * tby - edy * tbx + wb[2] * (ex * tbx + ey * tby);
+      ga += k.cbx * dpsia;
+      gb += k.cbx * dpsib;
+      axial += k.cax * ldot;
+    }
+    // gradient: (I - e e^T) G / L + N e with G = t_a x g_a + t_b x g_b (g along z)
+    const double gex = tay * ga + tby * gb, gey = -(tax * ga + tbx * gb);
+    const double gee = gex * ex + gey * ey;
+    const double px = (gex - gee * ex) * il, py = (gey - gee * ey) * il;
+    if (LOADS) o.shear2 = px * px + py * py;
+    o.fa[0] = px + axial * ex;
+    o.fa[1] = py + axial * ey;
+    o.fa[2] = 0.0;
+    // torques -t x (g x e): about z, -g (t.e)
+    o.ta[0] = o.ta[1] = o.tb[0] = o.tb[1] = 0.0;
+    o.ta[2] = -ga * (tax * ex + tay * ey);
+    o.tb[2] = -gb * (tbx * ex + tby * ey);
+    return;
+  }
+
+  const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
+  const double len = sqrt(dot(d, d)), il = 1.0 / len;
+  const double e[3] = {d[0] * il, d[1] * il, d[2] * il};
+  double ta[3], tb[3], sa[3], sb[3];
+  rotate(ra, dir, ta);
+  rotate(ra, dir + 3, sa);
+  rotate(rb, dir + 6, tb);
+  rotate(rb, dir + 9, sb);
+  double psia[3], psib[3], sab[3];
+  cross(e, ta, psia);
+  cross(e, tb, psib);
+  cross(sa, sb, sab);
+  const double tau = dot(e, sab);
+  double ga[3], gb[3];
+  for (int c = 0; c < 3; c++) {
+    ga[c] = k.c1 * psia[c] + k.c2 * psib[c];
+    gb[c] = k.c1 * psib[c] + k.c2 * psia[c];
+  }
+  const double stretch = len - k.l0;
+  double axial = k.ka * stretch, twist = k.ktw * tau;
+  if (ENERGY)
+    o.energy = 0.5 * k.ka * stretch * stretch +
+        0.5 * (k.c1 * (dot(psia, psia) + dot(psib, psib)) + 2.0 * k.c2 * dot(psia, psib)) +
+        0.5 * k.ktw * tau * tau;
+  if (LOADS) {
+    o.axial = axial;
+    o.moment = sqrt(std::max(dot(ga, ga), dot(gb, gb)));
+    o.twist = std::fabs(twist);
+  }
+  double ua[3], ub[3], w1[3];    // s_a x (s_b x e), s_b x (e x s_a): twist gradients
+  cross(sb, e, w1);
+  cross(sa, w1, ua);
+  cross(e, sa, w1);
+  cross(sb, w1, ub);
+  if (DAMP) {
+    const double vr[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
+    const double ldot = dot(vr, e);
+    double edot[3];
+    for (int c = 0; c < 3; c++) edot[c] = (vr[c] - ldot * e[c]) * il;
+    double w2[3], w3[3], dpsia[3], dpsib[3];
+    cross(edot, ta, dpsia);
+    cross(wa, ta, w2);
+    cross(e, w2, w3);
+    for (int c = 0; c < 3; c++) dpsia[c] += w3[c];
+    cross(edot, tb, dpsib);
+    cross(wb, tb, w2);
+    cross(e, w2, w3);
+    for (int c = 0; c < 3; c++) dpsib[c] += w3[c];
+    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
+    // about e), so that a rigidly turning beam is not damped
+    double spin[3];
+    cross(e, edot, spin);
+    const double about = 0.5 * (dot(wa, e) + dot(wb, e));
+    for (int c = 0; c < 3; c++) spin[c] += about * e[c];
+    cross(spin, psia, w3);
+    for (int c = 0; c < 3; c++) dpsia[c] -= w3[c];
+    cross(spin, psib, w3);
+    for (int c = 0; c < 3; c++) dpsib[c] -= w3[c];
+    for (int c = 0; c < 3; c++) {
+      ga[c] += k.cbx * dpsia[c];
+      gb[c] += k.cbx * dpsib[c];
+    }
+    axial += k.cax * ldot;
+    twist += k.ctx * (dot(edot, sab) + dot(wa, ua) + dot(wb, ub));
+  }
+
+  // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
+  double ge[3];
+  cross(ta, ga, ge);
+  cross(tb, gb, w1);
+  for (int c = 0; c < 3; c++) ge[c] += w1[c] + twist * sab[c];
+  const double gee = dot(ge, e);
+  double shear2 = 0.0;
+  for (int c = 0; c < 3; c++) {
+    const double perp = (ge[c] - gee * e[c]) * il;
+    shear2 += perp * perp;
+    o.fa[c] = perp + axial * e[c];    // force on a is +dU/dd, on b -dU/dd
+  }
+  if (LOADS) o.shear2 = shear2;
+
+  // torques: -t x (g x e), and the twist
+  double w2[3];
+  cross(ga, e, w1);
+  cross(ta, w1, w2);
+  for (int c = 0; c < 3; c++) o.ta[c] = -w2[c] - twist * ua[c];
+  cross(gb, e, w1);
+  cross(tb, w1, w2);
+  for (int c = 0; c < 3; c++) o.tb[c] = -w2[c] - twist * ub[c];
+}
+
+// the rotation matrix of a turn about z by (cos, sin)
+inline void planar_rot(const double *cs, double *r)
+{
+  r[0] = cs[0];
+  r[1] = -cs[1];
+  r[3] = cs[1];
+  r[4] = cs[0];
+  r[2] = r[5] = r[6] = r[7] = 0.0;
+  r[8] = 1.0;
+}
+}    // namespace
+
+// section and stiffness of the bond between a and b of length l0
+void BondSeaiceBeam::section(int a, int b, int type, double l0, Beam &bm) const
+{
   const double ra = atom->radius[a], rb = atom->radius[b];
   const double e_mod = youngs[type], g_mod = e_mod / (2.0 * (1.0 + poisson[type]));
-  const double l0 = ref[Ref::LENGTH];
-  const bool dim2 = (domain->dimension == 2);
-
-  // section: a rectangle 2 rbar x width (2d) or a circle of radius rbar (3d)
+  // a rectangle 2 rbar x width (2d) or a circle of radius rbar (3d)
   bm.rbar = lambda[type] * std::min(ra, rb);
-  if (dim2) {
+  if (domain->dimension == 2) {
     bm.area = 2.0 * bm.rbar * width;
     bm.inertia = 2.0 / 3.0 * width * bm.rbar * bm.rbar * bm.rbar;
     bm.polar = 0.0;
@@ -313,118 +505,133 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
   bm.phi = 12.0 * e_mod * bm.inertia / (bm.kappa * g_mod * bm.area * l0 * l0);
   bm.kb = e_mod * bm.inertia / (l0 * (1.0 + bm.phi));
   bm.ktw = g_mod * bm.polar / l0;
+}
 
-  double d[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-  const double len = sqrt(dot(d, d));
-  const double e[3] = {d[0] / len, d[1] / len, d[2] / len};
-  double ta[3], tb[3], sa[3], sb[3];
-  rotate(state->rot[a], &ref[Ref::TA], ta);
-  rotate(state->rot[b], &ref[Ref::TB], tb);
-  double psia[3], psib[3];
-  cross(e, ta, psia);
-  cross(e, tb, psib);
-  double tau = 0.0, sab[3] = {0.0, 0.0, 0.0};
-  if (!dim2) {
-    rotate(state->rot[a], &ref[Ref::SA], sa);
-    rotate(state->rot[b], &ref[Ref::SB], sb);
-    cross(sa, sb, sab);
-    tau = dot(e, sab);
+// the constants of bond list entry n (and its reference, if the bond is new)
+void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
+{
+  int **bondlist = neighbor->bondlist;
+  tagint *tag = atom->tag;
+  it.owner = bondlist[n][0];
+  it.partner = bondlist[n][1];
+  it.a = -1;
+  const int type = bondlist[n][2];
+  if (type <= 0) return;
+  double *ref = state->reference(it.owner, tag[it.partner]);
+  if (!ref) return;
+  const bool swap = tag[it.owner] > tag[it.partner];
+  const int a = swap ? it.partner : it.owner, b = swap ? it.owner : it.partner;
+  if (ref[Ref::TAG] != (double)tag[it.partner]) {    // a new bond: its state now
+    make_reference(a, b, ref);
+    ref[Ref::TAG] = (double)tag[it.partner];
   }
-
-  const double c1 = bm.kb * (4.0 + bm.phi), c2 = bm.kb * (2.0 - bm.phi);
-  double ga[3], gb[3];
-  for (int k = 0; k < 3; k++) {
-    ga[k] = c1 * psia[k] + c2 * psib[k];
-    gb[k] = c1 * psib[k] + c2 * psia[k];
-  }
-  double axial = bm.ka * (len - l0), twist = bm.ktw * tau;
-  bm.energy = 0.5 * bm.ka * (len - l0) * (len - l0) +
-              0.5 * (c1 * (dot(psia, psia) + dot(psib, psib)) + 2.0 * c2 * dot(psia, psib)) +
-              0.5 * bm.ktw * tau * tau;
-  bm.axial = axial;
-  bm.moment = sqrt(std::max(dot(ga, ga), dot(gb, gb)));
-  bm.twist = std::fabs(twist);
-
-  if (damped && zeta[type] > 0.0) {
+  it.a = a;
+  it.b = b;
+  Beam bm;
+  it.l0 = ref[Ref::LENGTH];
+  section(a, b, type, it.l0, bm);
+  it.ka = bm.ka;
+  it.c1 = bm.kb * (4.0 + bm.phi);
+  it.c2 = bm.kb * (2.0 - bm.phi);
+  it.ktw = bm.ktw;
+  it.cax = it.cbx = it.ctx = 0.0;
+  const bool dim2 = (domain->dimension == 2);
+  if (zeta[type] > 0.0) {
     // dampers on the rates of the same deformations, 2 zeta sqrt(m k) per channel
-    double **v = atom->v, **omega = atom->omega;
     const double ma = atom->rmass[a], mb = atom->rmass[b];
+    const double ra = atom->radius[a], rb = atom->radius[b];
     const double icoef = dim2 ? 0.5 : 0.4;
     const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
     const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
-    double vr[3] = {v[b][0] - v[a][0], v[b][1] - v[a][1], v[b][2] - v[a][2]};
-    const double ldot = dot(vr, e);
-    double edot[3];
-    for (int k = 0; k < 3; k++) edot[k] = (vr[k] - ldot * e[k]) / len;
-    double w1[3], w2[3], dpsia[3], dpsib[3];
-    cross(edot, ta, dpsia);
-    cross(omega[a], ta, w1);
-    cross(e, w1, w2);
-    for (int k = 0; k < 3; k++) dpsia[k] += w2[k];
-    cross(edot, tb, dpsib);
-    cross(omega[b], tb, w1);
-    cross(e, w1, w2);
-    for (int k = 0; k < 3; k++) dpsib[k] += w2[k];
-    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
-    // about e), so that a rigidly turning beam is not damped
-    double spin[3], w3[3];
-    cross(e, edot, spin);
-    const double about = 0.5 * (dot(omega[a], e) + dot(omega[b], e));
-    for (int k = 0; k < 3; k++) spin[k] += about * e[k];
-    cross(spin, psia, w3);
-    for (int k = 0; k < 3; k++) dpsia[k] -= w3[k];
-    cross(spin, psib, w3);
-    for (int k = 0; k < 3; k++) dpsib[k] -= w3[k];
-    const double cb = z2 * sqrt(ieff * c1);
-    for (int k = 0; k < 3; k++) {
-      ga[k] += cb * dpsia[k];
-      gb[k] += cb * dpsib[k];
-    }
-    axial += z2 * sqrt(meff * bm.ka) * ldot;
-    if (!dim2) {
-      double u1[3], u2[3];
-      cross(sb, e, u1);
-      cross(sa, u1, u2);    // s_a x (s_b x e)
-      double tdot = dot(edot, sab) + dot(omega[a], u2);
-      cross(e, sa, u1);
-      cross(sb, u1, u2);    // s_b x (e x s_a)
-      tdot += dot(omega[b], u2);
-      twist += z2 * sqrt(ieff * bm.ktw) * tdot;
-    }
+    it.cax = z2 * sqrt(meff * it.ka);
+    it.cbx = z2 * sqrt(ieff * it.c1);
+    it.ctx = z2 * sqrt(ieff * it.ktw);
   }
+  it.inva = 1.0 / bm.area;
+  it.ci = bm.rbar / bm.inertia;
+  it.cj = dim2 ? 0.0 : bm.rbar / bm.polar;
+  if (dim2) {
+    dir[0] = ref[Ref::TA];
+    dir[1] = ref[Ref::TA + 1];
+    dir[2] = ref[Ref::TB];
+    dir[3] = ref[Ref::TB + 1];
+  } else
+    for (int k = 0; k < 12; k++) dir[k] = ref[Ref::TA + k];
+}
 
-  // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
-  double ge[3], w1[3];
-  cross(ta, ga, ge);
-  cross(tb, gb, w1);
-  for (int k = 0; k < 3; k++) ge[k] += w1[k] + twist * sab[k];
-  const double gee = dot(ge, e);
-  double shear2 = 0.0;
-  for (int k = 0; k < 3; k++) {
-    const double perp = (ge[k] - gee * e[k]) / len;
-    shear2 += perp * perp;
-    bm.fa[k] = perp + axial * e[k];    // force on a is +dU/dd, on b -dU/dd
-  }
-  bm.shear = sqrt(shear2);
+void BondSeaiceBeam::make_items()
+{
+  const int nb = neighbor->nbondlist, stride = (domain->dimension == 2) ? 4 : 12;
+  items.resize(nb);
+  dirs.resize((size_t)stride * nb);
+  for (int n = 0; n < nb; n++) make_item(n, items[n], &dirs[(size_t)stride * n]);
+  items_n = nb;
+  items_list = neighbor->bondlist;
+  items_lastcall = neighbor->lastcall;
+  items_ncalls = neighbor->ncalls;
+}
 
-  // torques: -t x (g x e), and the twist
-  double w2[3];
-  cross(ga, e, w1);
-  cross(ta, w1, bm.ta);
-  cross(gb, e, w1);
-  cross(tb, w1, bm.tb);
+void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped, Beam &bm)
+{
+  Item it;
+  it.l0 = ref[Ref::LENGTH];
+  section(a, b, type, it.l0, bm);
+  it.ka = bm.ka;
+  it.c1 = bm.kb * (4.0 + bm.phi);
+  it.c2 = bm.kb * (2.0 - bm.phi);
+  it.ktw = bm.ktw;
+  it.cax = it.cbx = it.ctx = 0.0;
+  const bool dim2 = (domain->dimension == 2);
+  damped = damped && zeta[type] > 0.0;
+  if (damped) {
+    const double ma = atom->rmass[a], mb = atom->rmass[b];
+    const double ra = atom->radius[a], rb = atom->radius[b];
+    const double icoef = dim2 ? 0.5 : 0.4;
+    const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
+    const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
+    it.cax = z2 * sqrt(meff * it.ka);
+    it.cbx = z2 * sqrt(ieff * it.c1);
+    it.ctx = z2 * sqrt(ieff * it.ktw);
+  }
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  Out o;
+  if (dim2 && x[a][2] != x[b][2]) {
+    // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
+    double rta[9], rtb[9];
+    planar_rot(state->cs[a], rta);
+    planar_rot(state->cs[b], rtb);
+    if (damped)
+      beam_kernel<3, 1, 1, 1>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
+                              omega[b], o);
+    else
+      beam_kernel<3, 0, 1, 1>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
+                              omega[b], o);
+  } else if (dim2) {
+    const double dir[4] = {ref[Ref::TA], ref[Ref::TA + 1], ref[Ref::TB], ref[Ref::TB + 1]};
+    if (damped)
+      beam_kernel<2, 1, 1, 1>(it, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
+                              omega[a], omega[b], o);
+    else
+      beam_kernel<2, 0, 1, 1>(it, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
+                              omega[a], omega[b], o);
+  } else {
+    if (damped)
+      beam_kernel<3, 1, 1, 1>(it, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
+                              v[b], omega[a], omega[b], o);
+    else
+      beam_kernel<3, 0, 1, 1>(it, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
+                              v[b], omega[a], omega[b], o);
+  }
   for (int k = 0; k < 3; k++) {
-    bm.ta[k] = -bm.ta[k];
-    bm.tb[k] = -bm.tb[k];
+    bm.fa[k] = o.fa[k];
+    bm.ta[k] = o.ta[k];
+    bm.tb[k] = o.tb[k];
   }
-  if (!dim2) {
-    cross(sb, e, w1);
-    cross(sa, w1, w2);
-    for (int k = 0; k < 3; k++) bm.ta[k] -= twist * w2[k];
-    cross(e, sa, w1);
-    cross(sb, w1, w2);
-    for (int k = 0; k < 3; k++) bm.tb[k] -= twist * w2[k];
-  }
+  bm.energy = o.energy;
+  bm.axial = o.axial;
+  bm.moment = o.moment;
+  bm.shear = sqrt(o.shear2);
+  bm.twist = o.twist;
 }
 
 /* ----------------------------------------------------------------------
@@ -475,77 +682,59 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   state->update_orientations();
 
+  // the per-bond constants: made again when the bond list may have changed
+  if (update->setupflag || items_n != neighbor->nbondlist || items_list != neighbor->bondlist ||
+      items_lastcall != neighbor->lastcall || items_ncalls != neighbor->ncalls)
+    make_items();
+
+  state->clear_counts();
+  std::vector<int> broken_n;
+  const bool breaking = any_breaking && !update->setupflag;
+  const int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
+      (evflag ? 1 : 0);
+  switch (key) {
+    // clang-format off
+    case 0: eval<3, 0, 0, 0>(broken_n); break;
+    case 1: eval<3, 0, 0, 1>(broken_n); break;
+    case 2: eval<3, 0, 1, 0>(broken_n); break;
+    case 3: eval<3, 0, 1, 1>(broken_n); break;
+    case 4: eval<3, 1, 0, 0>(broken_n); break;
+    case 5: eval<3, 1, 0, 1>(broken_n); break;
+    case 6: eval<3, 1, 1, 0>(broken_n); break;
+    case 7: eval<3, 1, 1, 1>(broken_n); break;
+    case 8: eval<2, 0, 0, 0>(broken_n); break;
+    case 9: eval<2, 0, 0, 1>(broken_n); break;
+    case 10: eval<2, 0, 1, 0>(broken_n); break;
+    case 11: eval<2, 0, 1, 1>(broken_n); break;
+    case 12: eval<2, 1, 0, 0>(broken_n); break;
+    case 13: eval<2, 1, 0, 1>(broken_n); break;
+    case 14: eval<2, 1, 1, 0>(broken_n); break;
+    default: eval<2, 1, 1, 1>(broken_n); break;
+      // clang-format on
+  }
+  state->finish_counts();
+  if (!any_breaking) return;
+
+  // this rank's broken bonds: out of the atoms' bond arrays and the bond list
   double **x = atom->x;
-  double **f = atom->f;
-  double **torque = atom->torque;
   tagint *tag = atom->tag;
-  const int nlocal = atom->nlocal;
   int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  const bool running = !update->setupflag;
+  const int nlocal = atom->nlocal;
   std::vector<tagint> broken;
   std::vector<double> where;
-  Beam bm;
-  state->clear_counts();
-
-  for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    const int owner = bondlist[n][0], partner = bondlist[n][1];
-    double *ref = state->reference(owner, tag[partner]);
-    if (!ref) continue;
-    const bool swap = tag[owner] > tag[partner];
-    const int a = swap ? partner : owner, b = swap ? owner : partner;
-    if (ref[Ref::TAG] != (double)tag[partner]) {    // a new bond: its state now
-      make_reference(a, b, ref);
-      ref[Ref::TAG] = (double)tag[partner];
-    }
-
-    beam(a, b, type, ref, true, bm);
-    if (running && breaks(type, bm)) {
-      broken.push_back(tag[a]);
-      broken.push_back(tag[b]);
-      for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
-      for (int m = 0; m < atom->num_bond[owner]; m++)
-        if (atom->bond_atom[owner][m] == tag[partner]) {
-          state->remove_bond(owner, m);
-          break;
-        }
-      bondlist[n][2] = 0;
-      continue;
-    }
-
-    state->count(a);
-    state->count(b);
-    for (int k = 0; k < 3; k++) {
-      f[a][k] += bm.fa[k];
-      f[b][k] -= bm.fa[k];
-      torque[a][k] += bm.ta[k];
-      torque[b][k] += bm.tb[k];
-    }
-    if (evflag) {
-      // newton_bond is on: every bond once; virial of the force on a at x_a - x_b
-      const double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-      if (eflag_global) energy += bm.energy;
-      if (eflag_atom) {
-        if (a < nlocal) eatom[a] += 0.5 * bm.energy;
-        if (b < nlocal) eatom[b] += 0.5 * bm.energy;
+  for (int n : broken_n) {
+    const Item &it = items[n];
+    const int owner = it.owner, partner = it.partner, a = it.a, b = it.b;
+    broken.push_back(tag[a]);
+    broken.push_back(tag[b]);
+    for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
+    for (int m = 0; m < atom->num_bond[owner]; m++)
+      if (atom->bond_atom[owner][m] == tag[partner]) {
+        state->remove_bond(owner, m);
+        break;
       }
-      if (vflag_either) {
-        const double vv[6] = {del[0] * bm.fa[0], del[1] * bm.fa[1], del[2] * bm.fa[2],
-                              del[0] * bm.fa[1], del[0] * bm.fa[2], del[1] * bm.fa[2]};
-        for (int k = 0; k < 6; k++) {
-          if (vflag_global) virial[k] += vv[k];
-          if (vflag_atom) {
-            if (a < nlocal) vatom[a][k] += 0.5 * vv[k];
-            if (b < nlocal) vatom[b][k] += 0.5 * vv[k];
-          }
-        }
-      }
-    }
+    bondlist[n][2] = 0;
   }
-
-  state->finish_counts();
 
   // broken bonds: every rank learns them now, drops them from the special lists of its atoms
   // and counts them once
@@ -577,10 +766,174 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
     }
   atom->nbonds -= nall_broken;
   state->nbroken += nall_broken;
-  // with special_bonds lj 0 for 1-2 the neighbor lists left the bonded pairs out: rebuild them
-  // on the next step, so that the broken pairs touch as contacts from then on
-  if (force->special_lj[1] == 0.0) state->next_reneighbor = update->ntimestep + 1;
+  hand_over(all);
   state->record_broken(broken, where);
+}
+
+/* ----------------------------------------------------------------------
+   the bond list loop.  BREAK: the loads are checked against the criteria, first by a
+   necessary condition (the axial plus bending stress, or the shear stress, at least half of
+   the smallest strength: no criterion, elastic or plastic, is met below that), then by breaks()
+------------------------------------------------------------------------- */
+
+template <int DIM, int DAMP, int BREAK, int EVFLAG>
+void BondSeaiceBeam::eval(std::vector<int> &broken_n)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  double **rot = (DIM == 2) ? state->cs : state->rot;
+  double *nbond = state->nbond;
+  const int nlocal = atom->nlocal;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int stride = (DIM == 2) ? 4 : 12;
+  Out o;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int type = bondlist[n][2];
+    if (type <= 0) continue;
+    Item &it = items[n];
+    if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1])
+      make_item(n, it, &dirs[(size_t)stride * n]);    // the list changed under us
+    if (it.a < 0) continue;
+    const int a = it.a, b = it.b;
+    const bool planar = (DIM == 2 && x[a][2] == x[b][2]);
+    if (DIM == 2 && !planar) {
+      // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
+      double rta[9], rtb[9];
+      planar_rot(rot[a], rta);
+      planar_rot(rot[b], rtb);
+      const double *ref = state->reference(it.owner, atom->tag[it.partner]);
+      beam_kernel<3, DAMP, BREAK, EVFLAG>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b],
+                                          omega[a], omega[b], o);
+    } else
+      beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
+                                            rot[b], v[a], v[b], omega[a], omega[b], o);
+    if (BREAK && mode[type] != NEVER) {
+      const double sigma = std::fabs(o.axial) * it.inva + o.moment * it.ci;
+      bool check = sigma >= smin_half[type];
+      if (!check) {
+        if (DIM == 2)
+          check = o.shear2 * it.inva * it.inva >= tauc_half[type] * tauc_half[type];
+        else
+          check = sqrt(o.shear2) * it.inva + o.twist * it.cj >= tauc_half[type];
+      }
+      if (check) {
+        Beam bm;
+        section(a, b, type, it.l0, bm);
+        bm.axial = o.axial;
+        bm.moment = o.moment;
+        bm.shear = sqrt(o.shear2);
+        bm.twist = o.twist;
+        if (breaks(type, bm)) {
+          broken_n.push_back(n);
+          continue;
+        }
+      }
+    }
+
+    nbond[a] += 1.0;
+    nbond[b] += 1.0;
+    if (planar) {
+      f[a][0] += o.fa[0];
+      f[a][1] += o.fa[1];
+      f[b][0] -= o.fa[0];
+      f[b][1] -= o.fa[1];
+      torque[a][2] += o.ta[2];
+      torque[b][2] += o.tb[2];
+    } else {
+      for (int k = 0; k < 3; k++) {
+        f[a][k] += o.fa[k];
+        f[b][k] -= o.fa[k];
+        torque[a][k] += o.ta[k];
+        torque[b][k] += o.tb[k];
+      }
+    }
+    if (EVFLAG) {
+      // newton_bond is on: every bond once; virial of the force on a at x_a - x_b
+      const double del[3] = {x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+      if (eflag_global) energy += o.energy;
+      if (eflag_atom) {
+        if (a < nlocal) eatom[a] += 0.5 * o.energy;
+        if (b < nlocal) eatom[b] += 0.5 * o.energy;
+      }
+      if (vflag_either) {
+        const double vv[6] = {del[0] * o.fa[0], del[1] * o.fa[1], del[2] * o.fa[2],
+                              del[0] * o.fa[1], del[0] * o.fa[2], del[1] * o.fa[2]};
+        for (int k = 0; k < 6; k++) {
+          if (vflag_global) virial[k] += vv[k];
+          if (vflag_atom) {
+            if (a < nlocal) vatom[a][k] += 0.5 * vv[k];
+            if (b < nlocal) vatom[b][k] += 0.5 * vv[k];
+          }
+        }
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   hand-over of broken pairs to the pair style, without a neighbor list rebuild where the
+   lists hold bonded pairs: LAMMPS keeps them (marked as 1-2 special neighbors in the top bits
+   of the neighbor index) unless both special_bonds weights of 1-2 pairs are 0, and 29Sep2021
+   keeps them in size (granular) lists whatever the weights.  Their marks are cleared here in
+   every list, as BPM's fix update/special/bonds does, so that they interact with the full
+   weight from the next step on (pair floe_coulomb, which excludes bonded pairs by their
+   special lists, sees the count of broken bonds change).  Where a list left them out, the
+   lists are rebuilt on the next step.
+------------------------------------------------------------------------- */
+
+void BondSeaiceBeam::hand_over(const std::vector<tagint> &all)
+{
+  bool dropped = false;
+  if (neighbor->special_flag[1] == 0) {
+#if SEAICE_LAMMPS_MODERN
+    dropped = neighbor->nlist > 0;
+#else
+    // (the requests of the lists in use are kept as old_requests after Neighbor::init())
+    for (int l = 0; l < neighbor->nlist; l++) {
+      const int r = neighbor->lists[l]->index;
+      if (r < 0 || r >= neighbor->old_nrequest || !neighbor->old_requests[r]->size) dropped = true;
+    }
+#endif
+  }
+  if (dropped) {
+    state->next_reneighbor = update->ntimestep + 1;
+    return;
+  }
+  if (neighbor->special_flag[1] == 1) return;    // weight 1: the pairs carry no marks
+
+  // (tag, partner) both ways, sorted; the atoms (all images) that have a broken pair
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<std::pair<tagint, tagint>> pairs;
+  for (size_t k = 0; 2 * k < all.size(); k++) {
+    pairs.emplace_back(all[2 * k], all[2 * k + 1]);
+    pairs.emplace_back(all[2 * k + 1], all[2 * k]);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> mark(nall, 0);
+  for (const auto &p : pairs)
+    for (int i = atom->map(p.first); i >= 0; i = atom->sametag[i])
+      if (i < nall) mark[i] = 1;
+
+  tagint *tag = atom->tag;
+  const int keep = (1 << SBBITS) - 1;    // all bits but the special ones
+  for (int l = 0; l < neighbor->nlist; l++) {
+    NeighList *list = neighbor->lists[l];
+    if (list->copy || !list->firstneigh) continue;    // a copy: its original is done
+    const int n = list->inum + (list->ghost ? list->gnum : 0);
+    for (int ii = 0; ii < n; ii++) {
+      const int i = list->ilist[ii];
+      if (!mark[i]) continue;
+      int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj];
+        if (((j >> SBBITS) & 3) == 0) continue;
+        const auto key = std::make_pair(tag[i], tag[j & NEIGHMASK]);
+        if (std::binary_search(pairs.begin(), pairs.end(), key)) jlist[jj] = j & keep;
+      }
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -14,6 +14,8 @@ BondStyle(seaice_beam,BondSeaiceBeam);
 
 #include "bond.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class BondSeaiceBeam : public Bond {
@@ -42,6 +44,23 @@ class BondSeaiceBeam : public Bond {
   };
 
  private:
+  // per-bond constants of the bonds in the neighbor bond list, made when the list is built
+  // (a run's setup, each neighbor list build) and streamed through by compute()
+  struct Item {
+    int owner, partner;             // as in the bond list (for a check)
+    int a, b;                       // the ends, a = the lower tag
+    double l0, ka, c1, c2, ktw;     // L0, EA/L, kb (4+phi), kb (2-phi), GJ/L
+    double cax, cbx, ctx;           // dampers 2 zeta sqrt(m k): axial, bending, twist
+    double inva, ci, cj;            // 1/A, c/I, c/J (stresses for the breaking pre-check)
+  };
+  std::vector<Item> items;
+  std::vector<double> dirs;    // t_a (s_a), t_b (s_b) of each item in the body frames
+  int **items_list;            // the bond list they were made for
+  int items_n;
+  bigint items_lastcall, items_ncalls;
+  bool any_damped, any_breaking;
+  std::vector<double> smin_half, tauc_half;    // per type: pre-check thresholds
+
   double width;    // out-of-plane width of a 2d bond (m)
   int window;      // store/local: steps per output window of broken bonds
   double *youngs, *poisson, *lambda, *zeta, *sigma_t, *tau_c, *sigma_c;
@@ -51,6 +70,11 @@ class BondSeaiceBeam : public Bond {
 
   void allocate();
   void make_reference(int, int, double *);
+  void section(int, int, int, double, Beam &) const;
+  void make_item(int, Item &, double *);
+  void make_items();
+  template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval(std::vector<int> &);
+  void hand_over(const std::vector<tagint> &);
   void beam(int, int, int, const double *, bool, Beam &);
   bool breaks(int, const Beam &) const;
 };

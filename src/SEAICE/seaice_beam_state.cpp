@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
 #include "seaice_compat.h"
@@ -21,7 +22,7 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), ref(nullptr), nbond(nullptr), nbroken(0),
+    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr), nbroken(0),
       window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
@@ -58,6 +59,7 @@ FixSeaiceBeamState::~FixSeaiceBeamState()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(quat);
   memory->destroy(rot);
+  memory->destroy(cs);
   memory->destroy(ref);
   memory->destroy(nbond);
   memory->destroy(local);
@@ -83,12 +85,15 @@ void FixSeaiceBeamState::init()
 void FixSeaiceBeamState::update_orientations()
 {
   const int nlocal = atom->nlocal;
+  const bool dim2 = (domain->dimension == 2);
   if (!update->setupflag && last_update != update->ntimestep) {
     last_update = update->ntimestep;
     double **omega = atom->omega;
     const double dt = update->dt;
     for (int i = 0; i < nlocal; i++) {
-      const double wx = omega[i][0] * dt, wy = omega[i][1] * dt, wz = omega[i][2] * dt;
+      // 2d: a turn about z only (omega_x, omega_y would tilt the disk out of its plane)
+      const double wx = dim2 ? 0.0 : omega[i][0] * dt, wy = dim2 ? 0.0 : omega[i][1] * dt;
+      const double wz = omega[i][2] * dt;
       const double angle = sqrt(wx * wx + wy * wy + wz * wz);
       if (angle == 0.0) continue;
       const double c = cos(0.5 * angle), s = sin(0.5 * angle) / angle;
@@ -108,7 +113,20 @@ void FixSeaiceBeamState::update_orientations()
   if (nall > nmax_rot) {
     nmax_rot = atom->nmax;
     memory->destroy(rot);
-    memory->create(rot, nmax_rot, 9, "seaice_beam:rot");
+    memory->destroy(cs);
+    if (dim2)
+      memory->create(cs, nmax_rot, 2, "seaice_beam:cs");
+    else
+      memory->create(rot, nmax_rot, 9, "seaice_beam:rot");
+  }
+  if (dim2) {
+    // the first column of the rotation matrix below (x = y = 0 for a turn about z)
+    for (int i = 0; i < nall; i++) {
+      const double w = quat[i][0], x = quat[i][1], y = quat[i][2], z = quat[i][3];
+      cs[i][0] = 1 - 2 * (y * y + z * z);
+      cs[i][1] = 2 * (x * y + w * z);
+    }
+    return;
   }
   for (int i = 0; i < nall; i++) {
     const double w = quat[i][0], x = quat[i][1], y = quat[i][2], z = quat[i][3];
@@ -319,5 +337,5 @@ void FixSeaiceBeamState::unpack_reverse_comm(int n, int *list, double *buf)
 double FixSeaiceBeamState::memory_usage()
 {
   return (double)atom->nmax * (4 + maxbond * NREF) * sizeof(double) +
-         (double)nmax_rot * 9 * sizeof(double) + records.size() * sizeof(double);
+         (double)nmax_rot * (domain->dimension == 2 ? 2 : 9) * sizeof(double) + records.size() * sizeof(double);
 }

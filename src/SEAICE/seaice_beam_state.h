@@ -58,7 +58,8 @@ class FixSeaiceBeamState : public Fix {
   double memory_usage() override;
 
   // advance the orientations of local atoms by omega dt (once per step, not in setup),
-  // send them to the ghosts and make the rotation matrices of local and ghost atoms
+  // send them to the ghosts and make the rotation matrices of local and ghost atoms (in 2d
+  // the orientation is a turn about z, by omega_z dt, and its matrix is cs: cos, sin)
   void update_orientations();
   // the reference of the bond stored on atom i with partner tag jtag (nullptr: none)
   double *reference(int i, tagint jtag);
@@ -72,7 +73,8 @@ class FixSeaiceBeamState : public Fix {
   void record_broken(const std::vector<tagint> &tags, const std::vector<double> &where);
 
   double **quat;     // orientation of each atom (w, x, y, z)
-  double **rot;      // its rotation matrix (row-major), local and ghost atoms
+  double **rot;      // its rotation matrix (row-major), local and ghost atoms (3d)
+  double **cs;       // 2d: cos and sin of its turn about z, local and ghost atoms
   double **ref;      // bond references, NREF per bond slot
   double *nbond;     // intact bonds per atom, both ends (local and ghost atoms)
   bigint nbroken;    // bonds broken so far (all ranks)
