@@ -331,8 +331,14 @@ struct Out {
   double energy, axial, moment, shear2, twist;
 };
 
+#if defined(__GNUC__)
+#define SEAICE_INLINE inline __attribute__((always_inline))
+#else
+#define SEAICE_INLINE inline
+#endif
+
 template <int DIM, int DAMP, int LOADS, int ENERGY, class K>
-inline void beam_kernel(const K &k, const double *dir, const double *xa, const double *xb,
+SEAICE_INLINE void beam_kernel(const K &k, const double *dir, const double *xa, const double *xb,
                         const double *ra, const double *rb, const double *va, const double *vb,
                         const double *wa, const double *wb, Out &o)
 {
@@ -410,30 +416,33 @@ inline void beam_kernel(const K &k, const double *dir, const double *xa, const d
     o.moment = sqrt(std::max(dot(ga, ga), dot(gb, gb)));
     o.twist = std::fabs(twist);
   }
-  double ua[3], ub[3], w1[3];    // s_a x (s_b x e), s_b x (e x s_a): twist gradients
-  cross(sb, e, w1);
-  cross(sa, w1, ua);
-  cross(e, sa, w1);
-  cross(sb, w1, ub);
+  // twist gradients s_a x (s_b x e) and s_b x (e x s_a), expanded (a x (b x c) = b a.c - c a.b)
+  const double sae = dot(sa, e), sbe = dot(sb, e), sasb = dot(sa, sb);
+  double ua[3], ub[3], w1[3];
+  for (int c = 0; c < 3; c++) {
+    ua[c] = sb[c] * sae - e[c] * sasb;
+    ub[c] = e[c] * sasb - sa[c] * sbe;
+  }
+  const double tae = dot(ta, e), tbe = dot(tb, e);
   if (DAMP) {
     const double vr[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
     const double ldot = dot(vr, e);
     double edot[3];
     for (int c = 0; c < 3; c++) edot[c] = (vr[c] - ldot * e[c]) * il;
-    double w2[3], w3[3], dpsia[3], dpsib[3];
+    // rates of psi: edot x t + e x (omega x t) = edot x t + omega e.t - t e.omega
+    double w3[3], dpsia[3], dpsib[3];
+    const double wae = dot(wa, e), wbe = dot(wb, e);
     cross(edot, ta, dpsia);
-    cross(wa, ta, w2);
-    cross(e, w2, w3);
-    for (int c = 0; c < 3; c++) dpsia[c] += w3[c];
     cross(edot, tb, dpsib);
-    cross(wb, tb, w2);
-    cross(e, w2, w3);
-    for (int c = 0; c < 3; c++) dpsib[c] += w3[c];
+    for (int c = 0; c < 3; c++) {
+      dpsia[c] += wa[c] * tae - ta[c] * wae;
+      dpsib[c] += wb[c] * tbe - tb[c] * wbe;
+    }
     // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
     // about e), so that a rigidly turning beam is not damped
     double spin[3];
     cross(e, edot, spin);
-    const double about = 0.5 * (dot(wa, e) + dot(wb, e));
+    const double about = 0.5 * (wae + wbe);
     for (int c = 0; c < 3; c++) spin[c] += about * e[c];
     cross(spin, psia, w3);
     for (int c = 0; c < 3; c++) dpsia[c] -= w3[c];
@@ -461,14 +470,12 @@ inline void beam_kernel(const K &k, const double *dir, const double *xa, const d
   }
   if (LOADS) o.shear2 = shear2;
 
-  // torques: -t x (g x e), and the twist
-  double w2[3];
-  cross(ga, e, w1);
-  cross(ta, w1, w2);
-  for (int c = 0; c < 3; c++) o.ta[c] = -w2[c] - twist * ua[c];
-  cross(gb, e, w1);
-  cross(tb, w1, w2);
-  for (int c = 0; c < 3; c++) o.tb[c] = -w2[c] - twist * ub[c];
+  // torques: -t x (g x e) = e t.g - g t.e, and the twist
+  const double tga = dot(ta, ga), tgb = dot(tb, gb);
+  for (int c = 0; c < 3; c++) {
+    o.ta[c] = e[c] * tga - ga[c] * tae - twist * ua[c];
+    o.tb[c] = e[c] * tgb - gb[c] * tbe - twist * ub[c];
+  }
 }
 
 // the rotation matrix of a turn about z by (cos, sin)
