@@ -328,7 +328,7 @@ void BondSeaiceBeam::make_reference(int a, int b, double *ref)
 namespace {
 struct Out {
   double fa[3], ta[3], tb[3];
-  double energy, axial, moment, shear2, twist;
+  double energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
 };
 
 #if defined(__GNUC__)
@@ -357,7 +357,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *dir, const double *xa, 
           0.5 * (k.c1 * (psia * psia + psib * psib) + 2.0 * k.c2 * psia * psib);
     if (LOADS) {
       o.axial = axial;
-      o.moment = std::max(std::fabs(ga), std::fabs(gb));
+      o.moment2 = std::max(ga * ga, gb * gb);
       o.twist = 0.0;
     }
     if (DAMP) {
@@ -413,7 +413,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *dir, const double *xa, 
         0.5 * k.ktw * tau * tau;
   if (LOADS) {
     o.axial = axial;
-    o.moment = sqrt(std::max(dot(ga, ga), dot(gb, gb)));
+    o.moment2 = std::max(dot(ga, ga), dot(gb, gb));
     o.twist = std::fabs(twist);
   }
   // twist gradients s_a x (s_b x e) and s_b x (e x s_a), expanded (a x (b x c) = b a.c - c a.b)
@@ -554,8 +554,9 @@ void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
     it.cbx = z2 * sqrt(ieff * it.c1);
     it.ctx = z2 * sqrt(ieff * it.ktw);
   }
+  it.area = bm.area;
   it.inva = 1.0 / bm.area;
-  it.ci = bm.rbar / bm.inertia;
+  it.ic = bm.inertia / bm.rbar;
   it.cj = dim2 ? 0.0 : bm.rbar / bm.polar;
   if (dim2) {
     dir[0] = ref[Ref::TA];
@@ -636,7 +637,7 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
   }
   bm.energy = o.energy;
   bm.axial = o.axial;
-  bm.moment = o.moment;
+  bm.moment = sqrt(o.moment2);
   bm.shear = sqrt(o.shear2);
   bm.twist = o.twist;
 }
@@ -817,19 +818,15 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
                                             rot[b], v[a], v[b], omega[a], omega[b], o);
     if (BREAK && mode[type] != NEVER) {
-      const double sigma = std::fabs(o.axial) * it.inva + o.moment * it.ci;
-      bool check = sigma >= smin_half[type];
-      if (!check) {
-        if (DIM == 2)
-          check = o.shear2 * it.inva * it.inva >= tauc_half[type] * tauc_half[type];
-        else
-          check = sqrt(o.shear2) * it.inva + o.twist * it.cj >= tauc_half[type];
-      }
-      if (check) {
+      // |N|/A + |M| c/I >= smin/2, or |V|/A + |T| c/J >= tau_c/2, without square roots
+      const double mrest = (smin_half[type] - std::fabs(o.axial) * it.inva) * it.ic;
+      const double vrest = (tauc_half[type] - o.twist * it.cj) * it.area;
+      if (mrest <= 0.0 || o.moment2 >= mrest * mrest || vrest <= 0.0 ||
+          o.shear2 >= vrest * vrest) {
         Beam bm;
         section(a, b, type, it.l0, bm);
         bm.axial = o.axial;
-        bm.moment = o.moment;
+        bm.moment = sqrt(o.moment2);
         bm.shear = sqrt(o.shear2);
         bm.twist = o.twist;
         if (breaks(type, bm)) {

@@ -51,7 +51,7 @@ class BondSeaiceBeam : public Bond {
     int a, b;                       // the ends, a = the lower tag
     double l0, ka, c1, c2, ktw;     // L0, EA/L, kb (4+phi), kb (2-phi), GJ/L
     double cax, cbx, ctx;           // dampers 2 zeta sqrt(m k): axial, bending, twist
-    double inva, ci, cj;            // 1/A, c/I, c/J (stresses for the breaking pre-check)
+    double area, inva, ic, cj;      // A, 1/A, I/c, c/J (for the breaking pre-check)
   };
   std::vector<Item> items;
   std::vector<double> dirs;    // t_a (s_a), t_b (s_b) of each item in the body frames

@@ -96,7 +96,17 @@ void FixSeaiceBeamState::update_orientations()
       const double wz = omega[i][2] * dt;
       const double angle = sqrt(wx * wx + wy * wy + wz * wz);
       if (angle == 0.0) continue;
-      const double c = cos(0.5 * angle), s = sin(0.5 * angle) / angle;
+      // cos(angle/2) and sin(angle/2)/angle; for the small angles of a time step from their
+      // series (to round-off: the first omitted terms are below 3e-17 for angle < 0.2)
+      double c, s;
+      if (angle < 0.2) {
+        const double h2 = 0.25 * angle * angle;
+        c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+        s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+      } else {
+        c = cos(0.5 * angle);
+        s = sin(0.5 * angle) / angle;
+      }
       const double dq[4] = {c, s * wx, s * wy, s * wz};
       double *q = quat[i];
       const double nq[4] = {dq[0] * q[0] - dq[1] * q[1] - dq[2] * q[2] - dq[3] * q[3],
