@@ -337,14 +337,24 @@ struct Out {
 #define SEAICE_INLINE inline
 #endif
 
+// the chord length L and 1/L (3d: all of x; 2d: x and y)
+template <int DIM> SEAICE_INLINE void chord(const double *xa, const double *xb, double *li)
+{
+  const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = (DIM == 3) ? xb[2] - xa[2] : 0.0;
+  li[0] = sqrt(dx * dx + dy * dy + dz * dz);
+  li[1] = 1.0 / li[0];
+}
+
+// li = chord<DIM>(xa, xb)
 template <int DIM, int DAMP, int LOADS, int ENERGY, class K>
-SEAICE_INLINE void beam_kernel(const K &k, const double *dir, const double *xa, const double *xb,
+SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, const double *xa,
+                               const double *xb,
                         const double *ra, const double *rb, const double *va, const double *vb,
                         const double *wa, const double *wb, Out &o)
 {
   if (DIM == 2) {
     const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
-    const double len = sqrt(dx * dx + dy * dy), il = 1.0 / len;
+    const double len = li[0], il = li[1];
     const double ex = dx * il, ey = dy * il;
     const double tax = ra[0] * dir[0] - ra[1] * dir[1], tay = ra[1] * dir[0] + ra[0] * dir[1];
     const double tbx = rb[0] * dir[2] - rb[1] * dir[3], tby = rb[1] * dir[2] + rb[0] * dir[3];
@@ -388,7 +398,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *dir, const double *xa, 
   }
 
   const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-  const double len = sqrt(dot(d, d)), il = 1.0 / len;
+  const double len = li[0], il = li[1];
   const double e[3] = {d[0] * il, d[1] * il, d[2] * il};
   double ta[3], tb[3], sa[3], sb[3];
   rotate(ra, dir, ta);
@@ -603,31 +613,36 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
   }
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   Out o;
+  double li[2];
+  if (dim2 && x[a][2] == x[b][2])
+    chord<2>(x[a], x[b], li);
+  else
+    chord<3>(x[a], x[b], li);
   if (dim2 && x[a][2] != x[b][2]) {
     // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
     double rta[9], rtb[9];
     planar_rot(state->cs[a], rta);
     planar_rot(state->cs[b], rtb);
     if (damped)
-      beam_kernel<3, 1, 1, 1>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
+      beam_kernel<3, 1, 1, 1>(it, li, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
                               omega[b], o);
     else
-      beam_kernel<3, 0, 1, 1>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
+      beam_kernel<3, 0, 1, 1>(it, li, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b], omega[a],
                               omega[b], o);
   } else if (dim2) {
     const double dir[4] = {ref[Ref::TA], ref[Ref::TA + 1], ref[Ref::TB], ref[Ref::TB + 1]};
     if (damped)
-      beam_kernel<2, 1, 1, 1>(it, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
+      beam_kernel<2, 1, 1, 1>(it, li, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
                               omega[a], omega[b], o);
     else
-      beam_kernel<2, 0, 1, 1>(it, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
+      beam_kernel<2, 0, 1, 1>(it, li, dir, x[a], x[b], state->cs[a], state->cs[b], v[a], v[b],
                               omega[a], omega[b], o);
   } else {
     if (damped)
-      beam_kernel<3, 1, 1, 1>(it, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
+      beam_kernel<3, 1, 1, 1>(it, li, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
                               v[b], omega[a], omega[b], o);
     else
-      beam_kernel<3, 0, 1, 1>(it, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
+      beam_kernel<3, 0, 1, 1>(it, li, &ref[Ref::TA], x[a], x[b], state->rot[a], state->rot[b], v[a],
                               v[b], omega[a], omega[b], o);
   }
   for (int k = 0; k < 3; k++) {
@@ -797,12 +812,21 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   const int stride = (DIM == 2) ? 4 : 12;
   Out o;
 
+  // first the chord lengths: their square roots and divisions, independent from bond to bond,
+  // then do not hold up the rest of the kernel
+  chords.resize(2 * (size_t)nbondlist);
+  for (int n = 0; n < nbondlist; n++)
+    if (items[n].a >= 0) chord<3>(x[items[n].a], x[items[n].b], &chords[2 * (size_t)n]);
+
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
     if (type <= 0) continue;
     Item &it = items[n];
-    if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1])
+    double *li = &chords[2 * (size_t)n];
+    if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1]) {
       make_item(n, it, &dirs[(size_t)stride * n]);    // the list changed under us
+      if (it.a >= 0) chord<3>(x[it.a], x[it.b], li);
+    }
     if (it.a < 0) continue;
     const int a = it.a, b = it.b;
     const bool planar = (DIM == 2 && x[a][2] == x[b][2]);
@@ -812,10 +836,10 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       planar_rot(rot[a], rta);
       planar_rot(rot[b], rtb);
       const double *ref = state->reference(it.owner, atom->tag[it.partner]);
-      beam_kernel<3, DAMP, BREAK, EVFLAG>(it, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b],
+      beam_kernel<3, DAMP, BREAK, EVFLAG>(it, li, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b],
                                           omega[a], omega[b], o);
     } else
-      beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
+      beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, li, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
                                             rot[b], v[a], v[b], omega[a], omega[b], o);
     if (BREAK && mode[type] != NEVER) {
       // |N|/A + |M| c/I >= smin/2, or |V|/A + |T| c/J >= tau_c/2, without square roots

@@ -54,7 +54,8 @@ class BondSeaiceBeam : public Bond {
     double area, inva, ic, cj;      // A, 1/A, I/c, c/J (for the breaking pre-check)
   };
   std::vector<Item> items;
-  std::vector<double> dirs;    // t_a (s_a), t_b (s_b) of each item in the body frames
+  std::vector<double> dirs;      // t_a (s_a), t_b (s_b) of each item in the body frames
+  std::vector<double> chords;    // L and 1/L of each item, this step
   int **items_list;            // the bond list they were made for
   int items_n;
   bigint items_lastcall, items_ncalls;
