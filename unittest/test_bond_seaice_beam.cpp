@@ -8,6 +8,7 @@
 #include "fix.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 
 #include <cmath>
 #include <cstdio>
@@ -449,6 +450,27 @@ TEST_F(Beam, BrokenBondHandsOverToTheContact)
     EXPECT_EQ(lmp->atom->nbonds, 0);
     deck("run 1\n");
     EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.01, 1e-3) << "special " << special;    // the contact
+  }
+}
+
+TEST_F(Beam, BrokenBondHandsOverWithoutANeighborListBuild)
+{
+  // special_bonds coul 1 for 1-2 pairs (BPM's setting) keeps bonded pairs in the neighbor
+  // lists: the pair broken on step 1 is a contact on step 2 without a neighbor list build
+  // (pair styles that skip bonded pairs by their weight, like LAMMPS's granular styles since
+  // 2022, see the pair with its weight cleared)
+  std::vector<std::string> pairs = {""};
+#if SEAICE_LAMMPS_MODERN
+  pairs.push_back("pair_style gran/hooke/history 1e9 NULL 0 NULL 0 0\npair_coeff * *\n");
+#endif
+  for (const auto &pair : pairs) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", "0 1 1 coul 1 1 1") + pair);
+    deck("run 0\nset atom 2 x 0.99\nrun 2\n");
+    EXPECT_EQ(eval("v_nbroken"), 1.0) << pair;
+    EXPECT_EQ(lmp->neighbor->ncalls, 0) << pair;    // no build after the run's setup
+    EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.01, 1e-3) << pair;
   }
 }
 

@@ -205,7 +205,10 @@ void BondSeaiceBeam::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Bond seaice_beam requires ghost atoms to store velocities: use "
                       "'comm_modify vel yes'");
-  if (comm->me == 0 && force->pair && !utils::strmatch(force->pair_style, "^floe_coulomb"))
+  // (pair styles skip bonded pairs with special_bonds lj 0, but 29Sep2021's granular styles)
+  if (comm->me == 0 && force->pair && !utils::strmatch(force->pair_style, "^floe_coulomb") &&
+      (force->special_lj[1] != 0.0 ||
+       (!SEAICE_LAMMPS_MODERN && utils::strmatch(force->pair_style, "^gran"))))
     error->warning(FLERR, "Bond seaice_beam: pair style " + std::string(force->pair_style) +
                               " also acts on bonded pairs; pair_style floe_coulomb does not");
 
