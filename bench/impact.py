@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""LAMMPS's BPM impact scene (bench/in.impact, from examples/bpm/impact) with bpm/rotational
+and with bond_style seaice_beam mapped to the same stiffnesses and strengths, in one
+invocation, alternating: median Bond time per bond-step (ns), loop time, neighbor list builds
+and bonds broken, and the ratios bpm/beam (above 1: seaice_beam is faster).  With --base, an
+earlier seaiceplugin.so runs the beam scene too.  Needs the current LAMMPS (BPM, PLUGIN).
+
+  bench/impact.py --lmp LMP --plugin seaiceplugin.so [--base OLD.so] [--steps 1000] [--repeat 3]
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def run(lmp, style, plugin, steps):
+    cmd = [lmp, "-in", os.path.join(HERE, "in.impact"), "-log", "none", "-var", "style", style,
+           "-var", "steps", str(steps), "-var", "so", plugin]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
+    sec = {k: float(re.search(rf"^{k}\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)", out, re.M).group(1))
+           for k in ("Pair", "Bond", "Neigh", "Modify")}
+    loop = float(re.search(r"Loop time of ([\d.e+-]+)", out).group(1))
+    nbonds = int(re.findall(r"new total = (\d+)", out)[-1])
+    natoms = int(re.search(r"Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms",
+                           out).group(1))
+    # thermo: step ke pe c_tbond (bonds per atom, both ends, normalised by the atom count)
+    last = re.findall(r"^\s+\d+\s+\S+\s+\S+\s+([\d.e+-]+)\s*$", out, re.M)[-1]
+    left = round(float(last) * natoms / 2)
+    builds = int(re.search(r"Neighbor list builds = (\d+)", out).group(1))
+    return {"ns": sec["Bond"] / steps / nbonds * 1e9, "bond": sec["Bond"], "loop": loop,
+            "neigh": sec["Neigh"], "pair": sec["Pair"], "builds": builds,
+            "broken": nbonds - left}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--lmp", required=True)
+    ap.add_argument("--plugin", required=True)
+    ap.add_argument("--base")
+    ap.add_argument("--steps", type=int, default=1000)
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args()
+    cases = [("beam", a.plugin), ("bpm", a.plugin)] + ([("base", a.base)] if a.base else [])
+    runs = {c: [] for c, _ in cases}
+    for _ in range(a.repeat):
+        for c, so in cases:
+            runs[c].append(run(a.lmp, "bpm" if c == "bpm" else "beam", so, a.steps))
+    print(f"{a.steps} steps, {a.repeat} alternating runs, medians:")
+    for c, _ in cases:
+        med = {k: statistics.median(x[k] for x in runs[c]) for k in runs[c][0]}
+        print(f"  {c:5s} Bond {med['ns']:6.1f} ns per bond-step, loop {med['loop']:6.2f} s "
+              f"(Bond {med['bond']:.2f}, Neigh {med['neigh']:.2f}, Pair {med['pair']:.2f}), "
+              f"{med['builds']:.0f} neighbor list builds, {med['broken']:.0f} bonds broken")
+    for c in [c for c, _ in cases if c != "beam"]:
+        for k, what in (("ns", "Bond per bond-step"), ("loop", "loop")):
+            r = statistics.median(o[k] / b[k] for b, o in zip(runs["beam"], runs[c]))
+            print(f"  ratio {c}/beam, {what}: {r:.2f}")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
