@@ -91,19 +91,43 @@ void FixSeaiceBeamState::update_orientations()
     double **omega = atom->omega;
     const double dt = update->dt;
     for (int i = 0; i < nlocal; i++) {
-      // 2d: a turn about z only (omega_x, omega_y would tilt the disk out of its plane)
-      const double wx = dim2 ? 0.0 : omega[i][0] * dt, wy = dim2 ? 0.0 : omega[i][1] * dt;
+      if (dim2) {
+        // 2d: a turn about z only (omega_x, omega_y would tilt the disk out of its plane):
+        // the step below with wx = wy = 0
+        const double wz = omega[i][2] * dt, angle2 = wz * wz;
+        if (angle2 == 0.0) continue;
+        double c, s;
+        if (angle2 < 0.04) {
+          const double h2 = 0.25 * angle2;
+          c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+          s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+        } else {
+          const double angle = sqrt(angle2);
+          c = cos(0.5 * angle);
+          s = sin(0.5 * angle) / angle;
+        }
+        const double dz = s * wz;
+        double *q = quat[i];
+        const double nq[4] = {c * q[0] - dz * q[3], c * q[1] - dz * q[2], c * q[2] + dz * q[1],
+                              c * q[3] + dz * q[0]};
+        const double n2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3];
+        const double norm = (std::fabs(n2 - 1.0) < 1e-8) ? 1.5 - 0.5 * n2 : 1.0 / sqrt(n2);
+        for (int k = 0; k < 4; k++) q[k] = nq[k] * norm;
+        continue;
+      }
+      const double wx = omega[i][0] * dt, wy = omega[i][1] * dt;
       const double wz = omega[i][2] * dt;
-      const double angle = sqrt(wx * wx + wy * wy + wz * wz);
-      if (angle == 0.0) continue;
+      const double angle2 = wx * wx + wy * wy + wz * wz;
+      if (angle2 == 0.0) continue;
       // cos(angle/2) and sin(angle/2)/angle; for the small angles of a time step from their
       // series (to round-off: the first omitted terms are below 3e-17 for angle < 0.2)
       double c, s;
-      if (angle < 0.2) {
-        const double h2 = 0.25 * angle * angle;
+      if (angle2 < 0.04) {
+        const double h2 = 0.25 * angle2;
         c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
         s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
       } else {
+        const double angle = sqrt(angle2);
         c = cos(0.5 * angle);
         s = sin(0.5 * angle) / angle;
       }
@@ -113,7 +137,10 @@ void FixSeaiceBeamState::update_orientations()
                             dq[0] * q[1] + dq[1] * q[0] + dq[2] * q[3] - dq[3] * q[2],
                             dq[0] * q[2] - dq[1] * q[3] + dq[2] * q[0] + dq[3] * q[1],
                             dq[0] * q[3] + dq[1] * q[2] - dq[2] * q[1] + dq[3] * q[0]};
-      const double norm = 1.0 / sqrt(nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3]);
+      // back to unit length: 1/sqrt(n2), near 1 (both factors are unit quaternions to
+      // round-off) from its expansion, whose first omitted term is below 4e-17
+      const double n2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3];
+      const double norm = (std::fabs(n2 - 1.0) < 1e-8) ? 1.5 - 0.5 * n2 : 1.0 / sqrt(n2);
       for (int k = 0; k < 4; k++) q[k] = nq[k] * norm;
     }
   }
