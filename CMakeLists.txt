@@ -30,6 +30,9 @@ target_include_directories(seaice_styles PUBLIC ${CMAKE_SOURCE_DIR}/src/SEAICE)
 target_include_directories(seaice_styles SYSTEM PUBLIC ${SEAICE_LAMMPS_HEADERS})
 target_link_libraries(seaice_styles PUBLIC LAMMPS::lammps MPI::MPI_CXX)
 target_compile_options(seaice_styles PRIVATE ${SEAICE_WARNINGS})
+# the package never reads errno after a math call: sqrt and friends may then be inlined and
+# vectorised (the results are the same)
+target_compile_options(seaice_styles PRIVATE -fno-math-errno)
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)

@@ -818,8 +818,22 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   // first the chord lengths: their square roots and divisions, independent from bond to bond,
   // then do not hold up the rest of the kernel
   chords.resize(2 * (size_t)nbondlist);
-  for (int n = 0; n < nbondlist; n++)
-    if (items[n].a >= 0) chord<3>(x[items[n].a], x[items[n].b], &chords[2 * (size_t)n]);
+  double *li0 = chords.data();
+  for (int n = 0; n < nbondlist; n++) {
+    const Item &it = items[n];
+    if (it.a < 0) {
+      li0[2 * n] = 1.0;
+      continue;
+    }
+    const double *xa = x[it.a], *xb = x[it.b];
+    const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
+    li0[2 * n] = dx * dx + dy * dy + dz * dz;
+  }
+  for (int n = 0; n < nbondlist; n++) {    // as chord<3>(), on contiguous data
+    const double len = sqrt(li0[2 * n]);
+    li0[2 * n] = len;
+    li0[2 * n + 1] = 1.0 / len;
+  }
 
   for (int n = 0; n < nbondlist; n++) {
     const int type = bondlist[n][2];
