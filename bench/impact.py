@@ -21,8 +21,11 @@ def run(lmp, style, plugin, steps):
     cmd = [lmp, "-in", os.path.join(HERE, "in.impact"), "-log", "none", "-var", "style", style,
            "-var", "steps", str(steps), "-var", "so", plugin]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    sec = {k: float(re.search(rf"^{k}\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)", out, re.M).group(1))
-           for k in ("Pair", "Bond", "Neigh", "Modify")}
+    sec, cpu = {}, {}
+    for k in ("Pair", "Bond", "Neigh", "Modify"):
+        m = re.search(rf"^{k}\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)\s*\|\s*[\d.e+-]+\s*\|\s*[\d.]+\s*\|"
+                      r"\s*([\d.]+)", out, re.M)
+        sec[k], cpu[k] = float(m.group(1)), float(m.group(2)) / 100    # wall, CPU fraction
     loop = float(re.search(r"Loop time of ([\d.e+-]+)", out).group(1))
     nbonds = int(re.findall(r"new total = (\d+)", out)[-1])
     natoms = int(re.search(r"Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms",
@@ -31,7 +34,10 @@ def run(lmp, style, plugin, steps):
     last = re.findall(r"^\s+\d+\s+\S+\s+\S+\s+([\d.e+-]+)\s*$", out, re.M)[-1]
     left = round(float(last) * natoms / 2)
     builds = int(re.search(r"Neighbor list builds = (\d+)", out).group(1))
-    return {"ns": sec["Bond"] / steps / nbonds * 1e9, "bond": sec["Bond"], "loop": loop,
+    ucpu = float(re.search(r"([\d.]+)% CPU use", out).group(1)) / 100
+    return {"ns": sec["Bond"] / steps / nbonds * 1e9,
+            "cpu_ns": sec["Bond"] * cpu["Bond"] / steps / nbonds * 1e9,
+            "bond": sec["Bond"], "loop": loop, "cpu_loop": loop * ucpu,
             "neigh": sec["Neigh"], "pair": sec["Pair"], "builds": builds,
             "broken": nbonds - left}
 
@@ -52,11 +58,13 @@ def main():
     print(f"{a.steps} steps, {a.repeat} alternating runs, medians:")
     for c, _ in cases:
         med = {k: statistics.median(x[k] for x in runs[c]) for k in runs[c][0]}
-        print(f"  {c:5s} Bond {med['ns']:6.1f} ns per bond-step, loop {med['loop']:6.2f} s "
+        print(f"  {c:5s} Bond {med['ns']:6.1f} ns per bond-step (CPU {med['cpu_ns']:5.1f}), "
+              f"loop {med['loop']:6.2f} s (CPU {med['cpu_loop']:5.2f}) "
               f"(Bond {med['bond']:.2f}, Neigh {med['neigh']:.2f}, Pair {med['pair']:.2f}), "
               f"{med['builds']:.0f} neighbor list builds, {med['broken']:.0f} bonds broken")
     for c in [c for c, _ in cases if c != "beam"]:
-        for k, what in (("ns", "Bond per bond-step"), ("loop", "loop")):
+        for k, what in (("ns", "Bond per bond-step"), ("cpu_ns", "Bond CPU"), ("loop", "loop"),
+                        ("cpu_loop", "loop CPU")):
             r = statistics.median(o[k] / b[k] for b, o in zip(runs["beam"], runs[c]))
             print(f"  ratio {c}/beam, {what}: {r:.2f}")
 

@@ -26,12 +26,15 @@ def run(lmp, variant, steps, plugin=None):
     if plugin:
         cmd += ["-var", "plugin", "yes", "-var", "so", plugin]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    bond = float(re.search(r"^Bond\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)", out, re.M).group(1))
+    m = re.search(r"^Bond\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)\s*\|\s*[\d.e+-]+\s*\|\s*[\d.]+\s*\|"
+                  r"\s*([\d.]+)", out, re.M)
+    bond, cpu = float(m.group(1)), float(m.group(2)) / 100    # wall time, its CPU fraction
     loop = float(re.search(r"Loop time of ([\d.e+-]+)", out).group(1))
     rows = re.findall(r"^\s+\d+\s+\d+\s+(\d+)\s+\S+\s+(\d+)\s*$", out, re.M)
     bonds = statistics.mean(int(r[0]) for r in rows)    # bonds, averaged over the thermo rows
     builds = int(re.search(r"Neighbor list builds = (\d+)", out).group(1))
-    return {"ns": bond / steps / bonds * 1e9, "bond": bond, "loop": loop,
+    return {"ns": bond / steps / bonds * 1e9, "cpu_ns": bond * cpu / steps / bonds * 1e9,
+            "bond": bond, "loop": loop,
             "broken": int(rows[-1][1]), "builds": builds}
 
 
@@ -51,8 +54,8 @@ def main():
             for who, lmp in (("new", a.lmp), ("base", a.base)):
                 if lmp:
                     runs.setdefault((who, v), []).append(run(lmp, v, a.steps, a.plugin))
-    print(f"{a.steps} steps, {a.repeat} alternating runs, medians (Bond ns per bond-step, "
-          f"loop s, bonds broken, neighbor list builds):")
+    print(f"{a.steps} steps, {a.repeat} alternating runs, medians (Bond wall and CPU ns per "
+          f"bond-step, loop s, bonds broken, neighbor list builds):")
     for v in variants:
         line = f"  {v:15s}"
         for who in ("new", "base"):
@@ -60,12 +63,13 @@ def main():
             if not r:
                 continue
             med = {k: statistics.median(x[k] for x in r) for k in r[0]}
-            line += (f"  {who}: {med['ns']:6.1f} ns {med['loop']:6.2f} s "
+            line += (f"  {who}: {med['ns']:6.1f} ns (CPU {med['cpu_ns']:5.1f}) {med['loop']:6.2f} s "
                      f"broken {med['broken']:.0f} builds {med['builds']:.0f}")
         if a.base:
-            ratio = statistics.median(b["ns"] / n["ns"] for n, b in
-                                      zip(runs[("new", v)], runs[("base", v)]))
-            line += f"  base/new {ratio:.2f}"
+            pairs = list(zip(runs[("new", v)], runs[("base", v)]))
+            ratio = statistics.median(b["ns"] / n["ns"] for n, b in pairs)
+            cratio = statistics.median(b["cpu_ns"] / n["cpu_ns"] for n, b in pairs)
+            line += f"  base/new {ratio:.2f} (CPU {cratio:.2f})"
         print(line)
 
 
