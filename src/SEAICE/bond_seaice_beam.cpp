@@ -41,17 +41,18 @@ using Ref = FixSeaiceBeamState;
 static const char STATE_ID[] = "SEAICE_BEAM_STATE";
 
 namespace {
-inline void cross(const double *a, const double *b, double *c)
+// the vector operations on double, or on two bonds at once (v2d, GCC vector extensions)
+template <class T> inline void cross(const T *a, const T *b, T *c)
 {
   c[0] = a[1] * b[2] - a[2] * b[1];
   c[1] = a[2] * b[0] - a[0] * b[2];
   c[2] = a[0] * b[1] - a[1] * b[0];
 }
-inline double dot(const double *a, const double *b)
+template <class T> inline T dot(const T *a, const T *b)
 {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-inline void rotate(const double *r, const double *v, double *out)    // out = R v
+template <class T> inline void rotate(const T *r, const T *v, T *out)    // out = R v
 {
   for (int k = 0; k < 3; k++) out[k] = r[3 * k] * v[0] + r[3 * k + 1] * v[1] + r[3 * k + 2] * v[2];
 }
@@ -59,15 +60,37 @@ inline void rotate_t(const double *r, const double *v, double *out)    // out = 
 {
   for (int k = 0; k < 3; k++) out[k] = r[k] * v[0] + r[3 + k] * v[1] + r[6 + k] * v[2];
 }
+inline double vmax(double a, double b)
+{
+  return std::max(a, b);
+}
+inline double vabs(double a)
+{
+  return std::fabs(a);
+}
+#if defined(__GNUC__)
+#define SEAICE_PAIRS 1
+typedef double v2d __attribute__((vector_size(16)));
+inline v2d vmax(v2d a, v2d b)
+{
+  return (a < b) ? b : a;
+}
+inline v2d vabs(v2d a)
+{
+  return (a < 0.0) ? -a : a;
+}
+#else
+#define SEAICE_PAIRS 0
+#endif
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
     : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
-      any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr), poisson(nullptr), lambda(nullptr),
-      zeta(nullptr), sigma_t(nullptr), tau_c(nullptr), sigma_c(nullptr), mode(nullptr),
-      maxlength(nullptr), state(nullptr)
+      any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr),
+      poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
+      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr)
 {
   Seaice::cite(lmp);
 #if SEAICE_LAMMPS_MODERN
@@ -329,16 +352,111 @@ void BondSeaiceBeam::make_reference(int a, int b, double *ref)
 ------------------------------------------------------------------------- */
 
 namespace {
-struct Out {
-  double fa[3], ta[3], tb[3];
-  double energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
+template <class T> struct OutT {
+  T fa[3], ta[3], tb[3];
+  T energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
 };
+using Out = OutT<double>;
 
 #if defined(__GNUC__)
 #define SEAICE_INLINE inline __attribute__((always_inline))
 #else
 #define SEAICE_INLINE inline
 #endif
+
+// the 3d beam: d = x_b - x_a, vr = v_b - v_a; T = double, or v2d for two bonds at once
+template <class T, int DAMP, int LOADS, int ENERGY, class K>
+SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, const T *ra,
+                         const T *rb, const T *vr, const T *wa, const T *wb, OutT<T> &o)
+{
+  const T len = li[0], il = li[1];
+  const T e[3] = {d[0] * il, d[1] * il, d[2] * il};
+  T ta[3], tb[3], sa[3], sb[3];
+  rotate(ra, dir, ta);
+  rotate(ra, dir + 3, sa);
+  rotate(rb, dir + 6, tb);
+  rotate(rb, dir + 9, sb);
+  T psia[3], psib[3], sab[3];
+  cross(e, ta, psia);
+  cross(e, tb, psib);
+  cross(sa, sb, sab);
+  const T tau = dot(e, sab);
+  T ga[3], gb[3];
+  for (int c = 0; c < 3; c++) {
+    ga[c] = k.c1 * psia[c] + k.c2 * psib[c];
+    gb[c] = k.c1 * psib[c] + k.c2 * psia[c];
+  }
+  const T stretch = len - k.l0;
+  T axial = k.ka * stretch, twist = k.ktw * tau;
+  if (ENERGY)
+    o.energy = 0.5 * k.ka * stretch * stretch +
+               0.5 * (k.c1 * (dot(psia, psia) + dot(psib, psib)) + 2.0 * k.c2 * dot(psia, psib)) +
+               0.5 * k.ktw * tau * tau;
+  if (LOADS) {
+    o.axial = axial;
+    o.moment2 = vmax(dot(ga, ga), dot(gb, gb));
+    o.twist = vabs(twist);
+  }
+  // twist gradients s_a x (s_b x e) and s_b x (e x s_a), expanded (a x (b x c) = b a.c - c a.b)
+  const T sae = dot(sa, e), sbe = dot(sb, e), sasb = dot(sa, sb);
+  T ua[3], ub[3], w1[3];
+  for (int c = 0; c < 3; c++) {
+    ua[c] = sb[c] * sae - e[c] * sasb;
+    ub[c] = e[c] * sasb - sa[c] * sbe;
+  }
+  const T tae = dot(ta, e), tbe = dot(tb, e);
+  if (DAMP) {
+    const T ldot = dot(vr, e);
+    T edot[3];
+    for (int c = 0; c < 3; c++) edot[c] = (vr[c] - ldot * e[c]) * il;
+    // rates of psi: edot x t + e x (omega x t) = edot x t + omega e.t - t e.omega
+    T w3[3], dpsia[3], dpsib[3];
+    const T wae = dot(wa, e), wbe = dot(wb, e);
+    cross(edot, ta, dpsia);
+    cross(edot, tb, dpsib);
+    for (int c = 0; c < 3; c++) {
+      dpsia[c] += wa[c] * tae - ta[c] * wae;
+      dpsib[c] += wb[c] * tbe - tb[c] * wbe;
+    }
+    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
+    // about e), so that a rigidly turning beam is not damped
+    T spin[3];
+    cross(e, edot, spin);
+    const T about = 0.5 * (wae + wbe);
+    for (int c = 0; c < 3; c++) spin[c] += about * e[c];
+    cross(spin, psia, w3);
+    for (int c = 0; c < 3; c++) dpsia[c] -= w3[c];
+    cross(spin, psib, w3);
+    for (int c = 0; c < 3; c++) dpsib[c] -= w3[c];
+    for (int c = 0; c < 3; c++) {
+      ga[c] += k.cbx * dpsia[c];
+      gb[c] += k.cbx * dpsib[c];
+    }
+    axial += k.cax * ldot;
+    twist += k.ctx * (dot(edot, sab) + dot(wa, ua) + dot(wb, ub));
+  }
+
+  // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
+  T ge[3];
+  cross(ta, ga, ge);
+  cross(tb, gb, w1);
+  for (int c = 0; c < 3; c++) ge[c] += w1[c] + twist * sab[c];
+  const T gee = dot(ge, e);
+  T shear2 = {};
+  for (int c = 0; c < 3; c++) {
+    const T perp = (ge[c] - gee * e[c]) * il;
+    shear2 += perp * perp;
+    o.fa[c] = perp + axial * e[c];    // force on a is +dU/dd, on b -dU/dd
+  }
+  if (LOADS) o.shear2 = shear2;
+
+  // torques: -t x (g x e) = e t.g - g t.e, and the twist
+  const T tga = dot(ta, ga), tgb = dot(tb, gb);
+  for (int c = 0; c < 3; c++) {
+    o.ta[c] = e[c] * tga - ga[c] * tae - twist * ua[c];
+    o.tb[c] = e[c] * tgb - gb[c] * tbe - twist * ub[c];
+  }
+}
 
 // the chord length L and 1/L (3d: all of x; 2d: x and y)
 template <int DIM> SEAICE_INLINE void chord(const double *xa, const double *xb, double *li)
@@ -351,9 +469,9 @@ template <int DIM> SEAICE_INLINE void chord(const double *xa, const double *xb, 
 // li = chord<DIM>(xa, xb)
 template <int DIM, int DAMP, int LOADS, int ENERGY, class K>
 SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, const double *xa,
-                               const double *xb,
-                        const double *ra, const double *rb, const double *va, const double *vb,
-                        const double *wa, const double *wb, Out &o)
+                               const double *xb, const double *ra, const double *rb,
+                               const double *va, const double *vb, const double *wa,
+                               const double *wb, Out &o)
 {
   if (DIM == 2) {
     const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
@@ -367,7 +485,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, 
     double axial = k.ka * stretch;
     if (ENERGY)
       o.energy = 0.5 * k.ka * stretch * stretch +
-          0.5 * (k.c1 * (psia * psia + psib * psib) + 2.0 * k.c2 * psia * psib);
+                 0.5 * (k.c1 * (psia * psia + psib * psib) + 2.0 * k.c2 * psia * psib);
     if (LOADS) {
       o.axial = axial;
       o.moment2 = std::max(ga * ga, gb * gb);
@@ -401,94 +519,8 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, 
   }
 
   const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-  const double len = li[0], il = li[1];
-  const double e[3] = {d[0] * il, d[1] * il, d[2] * il};
-  double ta[3], tb[3], sa[3], sb[3];
-  rotate(ra, dir, ta);
-  rotate(ra, dir + 3, sa);
-  rotate(rb, dir + 6, tb);
-  rotate(rb, dir + 9, sb);
-  double psia[3], psib[3], sab[3];
-  cross(e, ta, psia);
-  cross(e, tb, psib);
-  cross(sa, sb, sab);
-  const double tau = dot(e, sab);
-  double ga[3], gb[3];
-  for (int c = 0; c < 3; c++) {
-    ga[c] = k.c1 * psia[c] + k.c2 * psib[c];
-    gb[c] = k.c1 * psib[c] + k.c2 * psia[c];
-  }
-  const double stretch = len - k.l0;
-  double axial = k.ka * stretch, twist = k.ktw * tau;
-  if (ENERGY)
-    o.energy = 0.5 * k.ka * stretch * stretch +
-        0.5 * (k.c1 * (dot(psia, psia) + dot(psib, psib)) + 2.0 * k.c2 * dot(psia, psib)) +
-        0.5 * k.ktw * tau * tau;
-  if (LOADS) {
-    o.axial = axial;
-    o.moment2 = std::max(dot(ga, ga), dot(gb, gb));
-    o.twist = std::fabs(twist);
-  }
-  // twist gradients s_a x (s_b x e) and s_b x (e x s_a), expanded (a x (b x c) = b a.c - c a.b)
-  const double sae = dot(sa, e), sbe = dot(sb, e), sasb = dot(sa, sb);
-  double ua[3], ub[3], w1[3];
-  for (int c = 0; c < 3; c++) {
-    ua[c] = sb[c] * sae - e[c] * sasb;
-    ub[c] = e[c] * sasb - sa[c] * sbe;
-  }
-  const double tae = dot(ta, e), tbe = dot(tb, e);
-  if (DAMP) {
-    const double vr[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-    const double ldot = dot(vr, e);
-    double edot[3];
-    for (int c = 0; c < 3; c++) edot[c] = (vr[c] - ldot * e[c]) * il;
-    // rates of psi: edot x t + e x (omega x t) = edot x t + omega e.t - t e.omega
-    double w3[3], dpsia[3], dpsib[3];
-    const double wae = dot(wa, e), wbe = dot(wb, e);
-    cross(edot, ta, dpsia);
-    cross(edot, tb, dpsib);
-    for (int c = 0; c < 3; c++) {
-      dpsia[c] += wa[c] * tae - ta[c] * wae;
-      dpsib[c] += wb[c] * tbe - tb[c] * wbe;
-    }
-    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
-    // about e), so that a rigidly turning beam is not damped
-    double spin[3];
-    cross(e, edot, spin);
-    const double about = 0.5 * (wae + wbe);
-    for (int c = 0; c < 3; c++) spin[c] += about * e[c];
-    cross(spin, psia, w3);
-    for (int c = 0; c < 3; c++) dpsia[c] -= w3[c];
-    cross(spin, psib, w3);
-    for (int c = 0; c < 3; c++) dpsib[c] -= w3[c];
-    for (int c = 0; c < 3; c++) {
-      ga[c] += k.cbx * dpsia[c];
-      gb[c] += k.cbx * dpsib[c];
-    }
-    axial += k.cax * ldot;
-    twist += k.ctx * (dot(edot, sab) + dot(wa, ua) + dot(wb, ub));
-  }
-
-  // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
-  double ge[3];
-  cross(ta, ga, ge);
-  cross(tb, gb, w1);
-  for (int c = 0; c < 3; c++) ge[c] += w1[c] + twist * sab[c];
-  const double gee = dot(ge, e);
-  double shear2 = 0.0;
-  for (int c = 0; c < 3; c++) {
-    const double perp = (ge[c] - gee * e[c]) * il;
-    shear2 += perp * perp;
-    o.fa[c] = perp + axial * e[c];    // force on a is +dU/dd, on b -dU/dd
-  }
-  if (LOADS) o.shear2 = shear2;
-
-  // torques: -t x (g x e) = e t.g - g t.e, and the twist
-  const double tga = dot(ta, ga), tgb = dot(tb, gb);
-  for (int c = 0; c < 3; c++) {
-    o.ta[c] = e[c] * tga - ga[c] * tae - twist * ua[c];
-    o.tb[c] = e[c] * tgb - gb[c] * tbe - twist * ub[c];
-  }
+  const double vr[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
+  beam3<double, DAMP, LOADS, ENERGY>(k, li, dir, d, ra, rb, vr, wa, wb, o);
 }
 
 // the rotation matrix of a turn about z by (cos, sin)
@@ -717,7 +749,7 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   std::vector<int> broken_n;
   const bool breaking = any_breaking && !update->setupflag;
   const int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
-      (evflag ? 1 : 0);
+                  (evflag ? 1 : 0);
   switch (key) {
     // clang-format off
     case 0: eval<3, 0, 0, 0>(broken_n); break;
@@ -815,55 +847,14 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   const int stride = (DIM == 2) ? 4 : 12;
   Out o;
 
-  // first the chord lengths: their square roots and divisions, independent from bond to bond,
-  // then do not hold up the rest of the kernel
-  chords.resize(2 * (size_t)nbondlist);
-  double *li0 = chords.data();
-  for (int n = 0; n < nbondlist; n++) {
-    const Item &it = items[n];
-    if (it.a < 0) {
-      li0[2 * n] = 1.0;
-      continue;
-    }
-    const double *xa = x[it.a], *xb = x[it.b];
-    const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
-    li0[2 * n] = dx * dx + dy * dy + dz * dz;
-  }
-  for (int n = 0; n < nbondlist; n++) {    // as chord<3>(), on contiguous data
-    const double len = sqrt(li0[2 * n]);
-    li0[2 * n] = len;
-    li0[2 * n + 1] = 1.0 / len;
-  }
-
-  for (int n = 0; n < nbondlist; n++) {
-    const int type = bondlist[n][2];
-    if (type <= 0) continue;
-    Item &it = items[n];
-    double *li = &chords[2 * (size_t)n];
-    if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1]) {
-      make_item(n, it, &dirs[(size_t)stride * n]);    // the list changed under us
-      if (it.a >= 0) chord<3>(x[it.a], x[it.b], li);
-    }
-    if (it.a < 0) continue;
-    const int a = it.a, b = it.b;
-    const bool planar = (DIM == 2 && x[a][2] == x[b][2]);
-    if (DIM == 2 && !planar) {
-      // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
-      double rta[9], rtb[9];
-      planar_rot(rot[a], rta);
-      planar_rot(rot[b], rtb);
-      const double *ref = state->reference(it.owner, atom->tag[it.partner]);
-      beam_kernel<3, DAMP, BREAK, EVFLAG>(it, li, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b],
-                                          omega[a], omega[b], o);
-    } else
-      beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, li, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
-                                            rot[b], v[a], v[b], omega[a], omega[b], o);
+  // after the kernel: the breaking check, then the forces and tallies
+  auto finish = [&](int n, const Item &it, const Out &o, bool planar) {
+    const int a = it.a, b = it.b, type = bondlist[n][2];
     if (BREAK && mode[type] != NEVER) {
       // |N|/A + |M| c/I >= smin/2, or |V|/A + |T| c/J >= tau_c/2, without square roots
       const double mrest = (smin_half[type] - std::fabs(o.axial) * it.inva) * it.ic;
       const double vrest = (tauc_half[type] - o.twist * it.cj) * it.area;
-      if (mrest <= 0.0 || o.moment2 >= mrest * mrest || vrest <= 0.0 ||
-          o.shear2 >= vrest * vrest) {
+      if (mrest <= 0.0 || o.moment2 >= mrest * mrest || vrest <= 0.0 || o.shear2 >= vrest * vrest) {
         Beam bm;
         section(a, b, type, it.l0, bm);
         bm.axial = o.axial;
@@ -872,7 +863,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
         bm.twist = o.twist;
         if (breaks(type, bm)) {
           broken_n.push_back(n);
-          continue;
+          return;
         }
       }
     }
@@ -914,6 +905,117 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
         }
       }
     }
+  };
+
+  int pending = -1;    // 3d: a bond waiting for a second one, to compute both at once
+  chords.resize(2 * (size_t)nbondlist);
+  double *li0 = chords.data();
+  const int BLOCK = 256;
+  for (int nblock = 0; nblock < nbondlist; nblock += BLOCK) {
+    // first the chord lengths of a block of bonds: their square roots and divisions,
+    // independent from bond to bond, then do not hold up the rest of the kernel (in blocks,
+    // so that the block's constants are still in the cache for the kernel)
+    const int nend = std::min(nbondlist, nblock + BLOCK);
+    for (int n = nblock; n < nend; n++) {
+      const Item &it = items[n];
+      if (it.a < 0) {
+        li0[2 * n] = 1.0;
+        continue;
+      }
+      const double *xa = x[it.a], *xb = x[it.b];
+      const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
+      li0[2 * n] = dx * dx + dy * dy + dz * dz;
+    }
+    for (int n = nblock; n < nend; n++) {    // as chord<3>(), on contiguous data
+      const double len = sqrt(li0[2 * n]);
+      li0[2 * n] = len;
+      li0[2 * n + 1] = 1.0 / len;
+    }
+
+    for (int n = nblock; n < nend; n++) {
+      const int type = bondlist[n][2];
+      if (type <= 0) continue;
+      Item &it = items[n];
+      double *li = &chords[2 * (size_t)n];
+      if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1]) {
+        make_item(n, it, &dirs[(size_t)stride * n]);    // the list changed under us
+        if (it.a >= 0) chord<3>(x[it.a], x[it.b], li);
+      }
+      if (it.a < 0) continue;
+      const int a = it.a, b = it.b;
+#if SEAICE_PAIRS
+      if (DIM == 3) {
+        if (pending < 0) {
+          pending = n;
+          continue;
+        }
+        // two bonds in the two lanes of v2d: the same operations as for one, lane by lane
+        const Item &i0 = items[pending];
+        const int a0 = i0.a, b0 = i0.b;
+        const double *l0 = &chords[2 * (size_t)pending];
+        const double *d0 = &dirs[(size_t)stride * pending], *d1 = &dirs[(size_t)stride * n];
+        struct {
+          v2d l0, ka, c1, c2, ktw, cax, cbx, ctx;
+        } k2 = {{i0.l0, it.l0},   {i0.ka, it.ka},   {i0.c1, it.c1},   {i0.c2, it.c2},
+                {i0.ktw, it.ktw}, {i0.cax, it.cax}, {i0.cbx, it.cbx}, {i0.ctx, it.ctx}};
+        const v2d li2[2] = {{l0[0], li[0]}, {l0[1], li[1]}};
+        v2d dir2[12], ra2[9], rb2[9], dd2[3], vr2[3], wa2[3], wb2[3];
+        for (int c = 0; c < 12; c++) dir2[c] = v2d{d0[c], d1[c]};
+        for (int c = 0; c < 9; c++) {
+          ra2[c] = v2d{rot[a0][c], rot[a][c]};
+          rb2[c] = v2d{rot[b0][c], rot[b][c]};
+        }
+        for (int c = 0; c < 3; c++) {
+          dd2[c] = v2d{x[b0][c] - x[a0][c], x[b][c] - x[a][c]};
+          vr2[c] = v2d{v[b0][c] - v[a0][c], v[b][c] - v[a][c]};
+          wa2[c] = v2d{omega[a0][c], omega[a][c]};
+          wb2[c] = v2d{omega[b0][c], omega[b][c]};
+        }
+        OutT<v2d> o2;
+        beam3<v2d, DAMP, BREAK, EVFLAG>(k2, li2, dir2, dd2, ra2, rb2, vr2, wa2, wb2, o2);
+        Out o1;
+        for (int lane = 0; lane < 2; lane++) {
+          for (int c = 0; c < 3; c++) {
+            o.fa[c] = o2.fa[c][lane];
+            o.ta[c] = o2.ta[c][lane];
+            o.tb[c] = o2.tb[c][lane];
+          }
+          if (EVFLAG) o.energy = o2.energy[lane];
+          if (BREAK) {
+            o.axial = o2.axial[lane];
+            o.moment2 = o2.moment2[lane];
+            o.shear2 = o2.shear2[lane];
+            o.twist = o2.twist[lane];
+          }
+          if (lane == 0) o1 = o;
+        }
+        finish(pending, i0, o1, false);
+        finish(n, it, o, false);
+        pending = -1;
+        continue;
+      }
+#endif
+      const bool planar = (DIM == 2 && x[a][2] == x[b][2]);
+      if (DIM == 2 && !planar) {
+        // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
+        double rta[9], rtb[9];
+        planar_rot(rot[a], rta);
+        planar_rot(rot[b], rtb);
+        const double *ref = state->reference(it.owner, atom->tag[it.partner]);
+        beam_kernel<3, DAMP, BREAK, EVFLAG>(it, li, &ref[Ref::TA], x[a], x[b], rta, rtb, v[a], v[b],
+                                            omega[a], omega[b], o);
+      } else
+        beam_kernel<DIM, DAMP, BREAK, EVFLAG>(it, li, &dirs[(size_t)stride * n], x[a], x[b], rot[a],
+                                              rot[b], v[a], v[b], omega[a], omega[b], o);
+      finish(n, it, o, planar);
+    }
+  }
+  if (pending >= 0) {    // the last one alone
+    const Item &it = items[pending];
+    beam_kernel<3, DAMP, BREAK, EVFLAG>(
+        it, &chords[2 * (size_t)pending], &dirs[(size_t)stride * pending], x[it.a], x[it.b],
+        rot[it.a], rot[it.b], v[it.a], v[it.b], omega[it.a], omega[it.b], o);
+    finish(pending, it, o, false);
   }
 }
 

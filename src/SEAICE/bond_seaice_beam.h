@@ -47,16 +47,16 @@ class BondSeaiceBeam : public Bond {
   // per-bond constants of the bonds in the neighbor bond list, made when the list is built
   // (a run's setup, each neighbor list build) and streamed through by compute()
   struct Item {
-    int owner, partner;             // as in the bond list (for a check)
-    int a, b;                       // the ends, a = the lower tag
-    double l0, ka, c1, c2, ktw;     // L0, EA/L, kb (4+phi), kb (2-phi), GJ/L
-    double cax, cbx, ctx;           // dampers 2 zeta sqrt(m k): axial, bending, twist
-    double area, inva, ic, cj;      // A, 1/A, I/c, c/J (for the breaking pre-check)
+    int owner, partner;            // as in the bond list (for a check)
+    int a, b;                      // the ends, a = the lower tag
+    double l0, ka, c1, c2, ktw;    // L0, EA/L, kb (4+phi), kb (2-phi), GJ/L
+    double cax, cbx, ctx;          // dampers 2 zeta sqrt(m k): axial, bending, twist
+    double area, inva, ic, cj;     // A, 1/A, I/c, c/J (for the breaking pre-check)
   };
   std::vector<Item> items;
   std::vector<double> dirs;      // t_a (s_a), t_b (s_b) of each item in the body frames
   std::vector<double> chords;    // L and 1/L of each item, this step
-  int **items_list;            // the bond list they were made for
+  int **items_list;              // the bond list they were made for
   int items_n;
   bigint items_lastcall, items_ncalls;
   bool any_damped, any_breaking;

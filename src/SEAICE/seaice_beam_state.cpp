@@ -22,8 +22,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr), nbroken(0),
-      window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr),
+      nbroken(0), window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -100,7 +100,8 @@ void FixSeaiceBeamState::update_orientations()
         if (angle2 < 0.04) {
           const double h2 = 0.25 * angle2;
           c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
-          s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+          s = 0.5 *
+              (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
         } else {
           const double angle = sqrt(angle2);
           c = cos(0.5 * angle);
@@ -125,7 +126,8 @@ void FixSeaiceBeamState::update_orientations()
       if (angle2 < 0.04) {
         const double h2 = 0.25 * angle2;
         c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
-        s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+        s = 0.5 *
+            (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
       } else {
         const double angle = sqrt(angle2);
         c = cos(0.5 * angle);
@@ -374,5 +376,6 @@ void FixSeaiceBeamState::unpack_reverse_comm(int n, int *list, double *buf)
 double FixSeaiceBeamState::memory_usage()
 {
   return (double)atom->nmax * (4 + maxbond * NREF) * sizeof(double) +
-         (double)nmax_rot * (domain->dimension == 2 ? 2 : 9) * sizeof(double) + records.size() * sizeof(double);
+         (double)nmax_rot * (domain->dimension == 2 ? 2 : 9) * sizeof(double) +
+         records.size() * sizeof(double);
 }
