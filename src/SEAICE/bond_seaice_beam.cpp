@@ -614,10 +614,25 @@ void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
 
 void BondSeaiceBeam::make_items()
 {
+  // during a run an entry that holds the same bond as before (same atoms, tags and type, not
+  // broken) keeps its constants: the radii and masses are those of the run's setup
   const int nb = neighbor->nbondlist, stride = (domain->dimension == 2) ? 4 : 12;
+  const int keep = update->setupflag ? 0 : std::min(nb, (int)items.size());
+  int **bondlist = neighbor->bondlist;
+  tagint *tag = atom->tag;
   items.resize(nb);
+  keys.resize(nb);
   dirs.resize((size_t)stride * nb);
-  for (int n = 0; n < nb; n++) make_item(n, items[n], &dirs[(size_t)stride * n]);
+  for (int n = 0; n < nb; n++) {
+    Item &it = items[n];
+    Key &k = keys[n];
+    const int owner = bondlist[n][0], partner = bondlist[n][1], type = bondlist[n][2];
+    if (n < keep && it.a >= 0 && it.owner == owner && it.partner == partner && k.type == type &&
+        k.owner == tag[owner] && k.partner == tag[partner])
+      continue;
+    make_item(n, it, &dirs[(size_t)stride * n]);
+    k = {tag[owner], tag[partner], type};
+  }
   items_n = nb;
   items_list = neighbor->bondlist;
   items_lastcall = neighbor->lastcall;
@@ -792,6 +807,7 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
         break;
       }
     bondlist[n][2] = 0;
+    items[n].a = -1;
   }
 
   // broken bonds: every rank learns them now, drops them from the special lists of its atoms
@@ -939,6 +955,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       double *li = &chords[2 * (size_t)n];
       if (it.owner != bondlist[n][0] || it.partner != bondlist[n][1]) {
         make_item(n, it, &dirs[(size_t)stride * n]);    // the list changed under us
+        keys[n] = {atom->tag[it.owner], atom->tag[it.partner], type};
         if (it.a >= 0) chord<3>(x[it.a], x[it.b], li);
       }
       if (it.a < 0) continue;

@@ -54,6 +54,11 @@ class BondSeaiceBeam : public Bond {
     double area, inva, ic, cj;     // A, 1/A, I/c, c/J (for the breaking pre-check)
   };
   std::vector<Item> items;
+  struct Key {
+    tagint owner, partner;
+    int type;
+  };
+  std::vector<Key> keys;         // the bond of each item (to keep its constants at a list build)
   std::vector<double> dirs;      // t_a (s_a), t_b (s_b) of each item in the body frames
   std::vector<double> chords;    // L and 1/L of each item, this step
   int **items_list;              // the bond list they were made for
