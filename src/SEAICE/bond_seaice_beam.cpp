@@ -1065,7 +1065,9 @@ void BondSeaiceBeam::hand_over(const std::vector<tagint> &all)
     state->next_reneighbor = update->ntimestep + 1;
     return;
   }
-  if (neighbor->special_flag[1] == 1) return;    // weight 1: the pairs carry no marks
+  // marks only where the 1-2 weights are neither both 0 (29Sep2021's granular lists then hold
+  // bonded pairs unmarked) nor both 1
+  if (neighbor->special_flag[1] != 2) return;
 
   // (tag, partner) both ways, sorted; the atoms (all images) that have a broken pair
   const int nall = atom->nlocal + atom->nghost;
