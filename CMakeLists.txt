@@ -63,6 +63,9 @@ target_compile_options(seaice_styles PRIVATE ${SEAICE_WARNINGS})
 if(SEAICE_HAVE_MACRO_PREFIX_MAP)
   target_compile_options(seaice_styles PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
 endif()
+# the package never reads errno after a math call: sqrt and friends may then be inlined and
+# vectorised (the results are the same)
+target_compile_options(seaice_styles PRIVATE -fno-math-errno)
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "memory.h"
 #include "seaice_compat.h"
@@ -21,8 +22,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), ref(nullptr), nbond(nullptr), nbroken(0),
-      window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+    : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr),
+      nbroken(0), window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -58,6 +59,7 @@ FixSeaiceBeamState::~FixSeaiceBeamState()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(quat);
   memory->destroy(rot);
+  memory->destroy(cs);
   memory->destroy(ref);
   memory->destroy(nbond);
   memory->destroy(local);
@@ -83,22 +85,64 @@ void FixSeaiceBeamState::init()
 void FixSeaiceBeamState::update_orientations()
 {
   const int nlocal = atom->nlocal;
+  const bool dim2 = (domain->dimension == 2);
   if (!update->setupflag && last_update != update->ntimestep) {
     last_update = update->ntimestep;
     double **omega = atom->omega;
     const double dt = update->dt;
     for (int i = 0; i < nlocal; i++) {
-      const double wx = omega[i][0] * dt, wy = omega[i][1] * dt, wz = omega[i][2] * dt;
-      const double angle = sqrt(wx * wx + wy * wy + wz * wz);
-      if (angle == 0.0) continue;
-      const double c = cos(0.5 * angle), s = sin(0.5 * angle) / angle;
+      if (dim2) {
+        // 2d: a turn about z only (omega_x, omega_y would tilt the disk out of its plane):
+        // the step below with wx = wy = 0
+        const double wz = omega[i][2] * dt, angle2 = wz * wz;
+        if (angle2 == 0.0) continue;
+        double c, s;
+        if (angle2 < 0.04) {
+          const double h2 = 0.25 * angle2;
+          c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+          s = 0.5 *
+              (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+        } else {
+          const double angle = sqrt(angle2);
+          c = cos(0.5 * angle);
+          s = sin(0.5 * angle) / angle;
+        }
+        const double dz = s * wz;
+        double *q = quat[i];
+        const double nq[4] = {c * q[0] - dz * q[3], c * q[1] - dz * q[2], c * q[2] + dz * q[1],
+                              c * q[3] + dz * q[0]};
+        const double n2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3];
+        const double norm = (std::fabs(n2 - 1.0) < 1e-8) ? 1.5 - 0.5 * n2 : 1.0 / sqrt(n2);
+        for (int k = 0; k < 4; k++) q[k] = nq[k] * norm;
+        continue;
+      }
+      const double wx = omega[i][0] * dt, wy = omega[i][1] * dt;
+      const double wz = omega[i][2] * dt;
+      const double angle2 = wx * wx + wy * wy + wz * wz;
+      if (angle2 == 0.0) continue;
+      // cos(angle/2) and sin(angle/2)/angle; for the small angles of a time step from their
+      // series (to round-off: the first omitted terms are below 3e-17 for angle < 0.2)
+      double c, s;
+      if (angle2 < 0.04) {
+        const double h2 = 0.25 * angle2;
+        c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+        s = 0.5 *
+            (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+      } else {
+        const double angle = sqrt(angle2);
+        c = cos(0.5 * angle);
+        s = sin(0.5 * angle) / angle;
+      }
       const double dq[4] = {c, s * wx, s * wy, s * wz};
       double *q = quat[i];
       const double nq[4] = {dq[0] * q[0] - dq[1] * q[1] - dq[2] * q[2] - dq[3] * q[3],
                             dq[0] * q[1] + dq[1] * q[0] + dq[2] * q[3] - dq[3] * q[2],
                             dq[0] * q[2] - dq[1] * q[3] + dq[2] * q[0] + dq[3] * q[1],
                             dq[0] * q[3] + dq[1] * q[2] - dq[2] * q[1] + dq[3] * q[0]};
-      const double norm = 1.0 / sqrt(nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3]);
+      // back to unit length: 1/sqrt(n2), near 1 (both factors are unit quaternions to
+      // round-off) from its expansion, whose first omitted term is below 4e-17
+      const double n2 = nq[0] * nq[0] + nq[1] * nq[1] + nq[2] * nq[2] + nq[3] * nq[3];
+      const double norm = (std::fabs(n2 - 1.0) < 1e-8) ? 1.5 - 0.5 * n2 : 1.0 / sqrt(n2);
       for (int k = 0; k < 4; k++) q[k] = nq[k] * norm;
     }
   }
@@ -108,7 +152,20 @@ void FixSeaiceBeamState::update_orientations()
   if (nall > nmax_rot) {
     nmax_rot = atom->nmax;
     memory->destroy(rot);
-    memory->create(rot, nmax_rot, 9, "seaice_beam:rot");
+    memory->destroy(cs);
+    if (dim2)
+      memory->create(cs, nmax_rot, 2, "seaice_beam:cs");
+    else
+      memory->create(rot, nmax_rot, 9, "seaice_beam:rot");
+  }
+  if (dim2) {
+    // the first column of the rotation matrix below (x = y = 0 for a turn about z)
+    for (int i = 0; i < nall; i++) {
+      const double w = quat[i][0], x = quat[i][1], y = quat[i][2], z = quat[i][3];
+      cs[i][0] = 1 - 2 * (y * y + z * z);
+      cs[i][1] = 2 * (x * y + w * z);
+    }
+    return;
   }
   for (int i = 0; i < nall; i++) {
     const double w = quat[i][0], x = quat[i][1], y = quat[i][2], z = quat[i][3];
@@ -319,5 +376,6 @@ void FixSeaiceBeamState::unpack_reverse_comm(int n, int *list, double *buf)
 double FixSeaiceBeamState::memory_usage()
 {
   return (double)atom->nmax * (4 + maxbond * NREF) * sizeof(double) +
-         (double)nmax_rot * 9 * sizeof(double) + records.size() * sizeof(double);
+         (double)nmax_rot * (domain->dimension == 2 ? 2 : 9) * sizeof(double) +
+         records.size() * sizeof(double);
 }
