@@ -40,6 +40,15 @@ else()
 endif()
 message(STATUS "SEAICE: FFTW3 ${FFTW3_LIBRARY}${FFTW3_LINK_LIBRARIES}")
 
+# Eigen (header only) for the small eigenproblems of fix seaice/timestep
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+if(NOT TARGET Eigen3::Eigen)
+  message(FATAL_ERROR "SEAICE: Eigen 3 (eigen3/Eigen/Eigenvalues, Eigen3Config.cmake) not found; "
+                      "fix seaice/timestep needs it: apt-get install libeigen3-dev "
+                      "(tools/setup.sh --debs installs it)")
+endif()
+message(STATUS "SEAICE: Eigen ${Eigen3_VERSION}")
+
 set(SEAICE_WARNINGS -Wall -Wextra)
 option(SEAICE_WERROR "treat warnings in the package's own files as errors" OFF)
 if(SEAICE_WERROR)
@@ -50,7 +59,8 @@ file(GLOB SEAICE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/SEAICE/*.cpp)
 add_library(seaice_styles OBJECT ${SEAICE_SOURCES})
 target_include_directories(seaice_styles PUBLIC ${CMAKE_SOURCE_DIR}/src/SEAICE)
 target_include_directories(seaice_styles SYSTEM PUBLIC ${SEAICE_LAMMPS_HEADERS})
-target_link_libraries(seaice_styles PUBLIC LAMMPS::lammps MPI::MPI_CXX ${SEAICE_FFTW3})
+target_link_libraries(seaice_styles PUBLIC LAMMPS::lammps MPI::MPI_CXX ${SEAICE_FFTW3}
+                                    Eigen3::Eigen)
 target_compile_options(seaice_styles PRIVATE ${SEAICE_WARNINGS})
 
 add_executable(lmp_seaice src/main.cpp)

@@ -440,6 +440,39 @@ TEST_F(BuoyancyDrag, RestartKeepsDissipatedEnergy)
 
 // ---------------------------------------------------------------- errors
 
+// ---------------------------------------------------------------- extreme input
+
+TEST_F(BuoyancyDrag, ZeroTimestepIsAnError)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "fix bd all buoyancy/drag side lin_drag 10\ntimestep 0\n");
+  EXPECT_LMP_ERROR("the timestep is 0 s: its implicit drag needs a timestep > 0", deck("run 0"));
+}
+
+TEST_F(BuoyancyDrag, InfiniteCurrentIsAnError)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "variable u equal exp(1000)\n"
+                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+  EXPECT_LMP_ERROR("current: variable u evaluates to a non-finite velocity on step 0",
+                   deck("run 0"));
+}
+
+TEST_F(BuoyancyDrag, InfinitePerAtomCurrentIsAnError)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "variable u atom exp(1000*id)\n"
+                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+  EXPECT_LMP_ERROR("non-finite velocity at atom 1 on step 0", deck("run 0"));
+}
+
+TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "group one id 1\nfix bd all buoyancy/drag side\n");
+  std::string out = screen_of("run 0\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("counted twice")));
+  out = screen_of("fix bd2 one buoyancy/drag side\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Fix buoyancy/drag bd2 and fix bd act on the "
+                                        "same 1 atoms: their buoyancy is counted twice"));
+}
+
 TEST_F(BuoyancyDrag, Errors)
 {
   deck(side2d(0.0, 0.5, 10.0));

@@ -535,6 +535,44 @@ TEST_F(FloeCoulomb, ErrorOnPointParticles)
   EXPECT_LMP_ERROR("requires an atom style with radius", deck("run 0"));
 }
 
+// ---------------------------------------------------------------- stability checks
+
+// two disks of radius 1 and mass m, centres d apart along x
+std::string two_disks(double d, double m)
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
+         "boundary f f p\nregion box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+         "create_atoms 1 single 0 0 0\ncreate_atoms 1 single " +
+         num(d) + " 0 0\nset group all diameter 2\nset group all mass " + num(m) +
+         "\npair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n";
+}
+
+TEST_F(FloeCoulomb, WarnsAtSetupForTooLargeATimestepAndStartOverlaps)
+{
+  // k_n = E w = 1e8, m_eff = m/2, frictionless: dt_crit = 2/sqrt(k_n/m_eff)
+  const double m = 50.0, dtc = 2.0 / std::sqrt(1e8 / (m / 2));
+  deck(two_disks(1.99, m));
+  std::string out = screen_of("timestep " + num(0.95 * dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("critical timestep")));
+  out = screen_of("timestep " + num(1.05 * dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Pair floe_coulomb: timestep"));
+  EXPECT_THAT(out, ::testing::HasSubstr("stiffest contact (atoms 1 2)"));
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("overlap by")));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(two_disks(0.8, m));
+  out = screen_of("timestep 1e-9\nrun 0\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("Pair floe_coulomb: atoms 1 2 overlap by 1.2 times"));
+  EXPECT_EQ(out.find("overlap by"), out.rfind("overlap by"));    // once
+}
+
+TEST_F(FloeCoulomb, ParticlesAtTheSamePositionAreAnError)
+{
+  deck(two_disks(0.0, 50.0));
+  EXPECT_LMP_ERROR("Pair floe_coulomb: atoms 1 and 2 are at the same position on step 0",
+                   deck("run 0"));
+}
+
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks
 
 TEST(FloeCoulombMPI, TwoRanksMatchOneRank)

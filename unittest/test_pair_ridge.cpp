@@ -302,6 +302,104 @@ TEST_F(Ridge, FailedStateThroughRestart)
   remove("test_ridge.restart");
 }
 
+// ---------------------------------------------------------------- the first step
+
+TEST_F(Ridge, StartOverlapBeyondTheCapIsCappedOnTheFirstStep)
+{
+  // a 1 m floe (r = 0.5) inside a 100 m floe (r = 50): intact, the spring would push it with
+  // E h (r1 + r2 - d) ~ 5e8 N; the setup force is capped like any other: the contact fails on
+  // the first step and the small floe is not shot out
+  const double h = 0.5, fmax = KIC * std::pow(h, 1.5);
+  deck(two_floes(10.0, 0.0, 50.0, 0.5, h, h));
+  deck("run 0\n");
+  const double f2 = std::hypot(fx(2), fy(2));
+  EXPECT_LE(f2, fmax);
+  EXPECT_NEAR(f2, MU * (RHO_W - RHO_I) * G * 2 * h * PI * 0.25, 1e-9 * f2);    // A_h = pi r2^2
+  EXPECT_EQ(eval("c_rp[5]"), 0.0);    // not failed yet: nothing has moved
+  deck("fix nve all nve/sphere disc\nrun 1\n");
+  EXPECT_EQ(eval("c_rp[5]"), 1.0);
+  EXPECT_EQ(nfailed(), 1.0);
+  EXPECT_LE(std::hypot(fx(2), fy(2)), fmax);
+  deck("run 999\n");
+  EXPECT_LT(std::hypot(eval("vx[2]"), eval("vy[2]")), 0.01);
+}
+
+// ---------------------------------------------------------------- setup warnings
+
+TEST_F(Ridge, WarnsAtSetupForTooLargeATimestepAndStartOverlaps)
+{
+  // k_n = E h_min = 1e7, m_eff = m/2: dt_crit = 2/sqrt(2 k_n/m); frictionless
+  const double h = 0.5, m = RHO_I * PI * h, dtc = 2.0 / std::sqrt(2 * E * h / m);
+  deck(two_floes(1.99, 0.0, 1.0, 1.0, h, h, "pair_style ridge\n",
+                 "pair_coeff * * 2e7 0.185 0 1285e3\n"));
+  std::string out = screen_of("timestep " + num(0.9 * dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("critical timestep")));
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("overlap by")));
+  out = screen_of("timestep " + num(1.1 * dtc) + "\nrun 0\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Pair ridge: timestep"));
+  EXPECT_THAT(out, ::testing::HasSubstr("stiffest contact (atoms 1 2)"));
+  // once for one timestep
+  EXPECT_EQ(out.find("critical timestep"), out.rfind("critical timestep"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(two_floes(0.5, 0.0, 1.0, 1.0, h, h));
+  out = screen_of("run 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("Pair ridge: atoms 1 2 overlap by 1.5 times"));
+}
+
+// ---------------------------------------------------------------- coincident floes
+
+TEST_F(Ridge, FloesAtTheSamePositionAreAnError)
+{
+  deck(two_floes(0.0, 0.0, 1.0, 1.0, 0.5, 0.5));
+  EXPECT_LMP_ERROR("Pair ridge: atoms 1 and 2 are at the same position on step 0",
+                   deck("run 0"));
+}
+
+// ---------------------------------------------------------------- counters through restart
+
+TEST_F(Ridge, CountersThroughRestart)
+{
+  // a failure and sliding: failures so far [5] and the dissipated energies [1], [2] survive
+  deck(two_floes(2.01, 0.0, 1.0, 1.0, 0.5, 0.5));
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -1.0 0 0\n"
+       "timestep 1e-5\nrun 12000\nrun 0\n");
+  const double q1 = eval("c_rp[1]"), q2 = eval("c_rp[2]"), n5 = eval("c_rp[5]");
+  ASSERT_EQ(n5, 1.0);
+  ASSERT_GT(q2, 0.0);
+  deck("write_restart test_ridge_counters.restart\n");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_ridge_counters.restart\nneighbor 1.0 bin\n"
+       "fix th all property/atom d_thickness\n"
+       "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[5]\nrun 0\n");
+  EXPECT_EQ(eval("c_rp[5]"), n5);
+  EXPECT_DOUBLE_EQ(eval("c_rp[1]"), q1);
+  EXPECT_DOUBLE_EQ(eval("c_rp[2]"), q2);
+  remove("test_ridge_counters.restart");
+}
+
+TEST_F(Ridge, MPICountersThroughPeriodicRestart)
+{
+  // restart files written during a run on 2 ranks (restart N) carry the sums of all ranks
+  deck(two_floes(2.01, 0.0, 1.0, 1.0, 0.5, 0.5));
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -1.0 0 0\n"
+       "timestep 1e-5\nrestart 12000 test_ridge_mpi.*.restart\nrun 12000\n");
+  const double q2 = eval("c_rp[2]"), n5 = eval("c_rp[5]");
+  ASSERT_EQ(n5, 1.0);
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_ridge_mpi.12000.restart\nneighbor 1.0 bin\n"
+       "fix th all property/atom d_thickness\n"
+       "compute rp all pair ridge\nthermo_style custom step c_rp[2] c_rp[5]\nrun 0\n");
+  EXPECT_EQ(eval("c_rp[5]"), n5);
+  EXPECT_NEAR(eval("c_rp[2]"), q2, 1e-12 * q2);
+  MPI_Barrier(MPI_COMM_WORLD);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) remove("test_ridge_mpi.12000.restart");
+}
+
 // ---------------------------------------------------------------- errors
 
 TEST_F(Ridge, Errors)

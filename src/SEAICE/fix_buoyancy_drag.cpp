@@ -229,7 +229,7 @@ void FixBuoyancyDrag::init_flow(Flow &flow, const char *key)
 
 /* ---------------------------------------------------------------------- */
 
-void FixBuoyancyDrag::eval_flow(Flow &flow)
+void FixBuoyancyDrag::eval_flow(Flow &flow, const char *key)
 {
   if (!flow.varying) return;
   if (atom->nmax > nmax) {
@@ -240,12 +240,23 @@ void FixBuoyancyDrag::eval_flow(Flow &flow)
     }
   }
   modify->clearstep_compute();
+  // a non-finite velocity would make every drag force NaN: stop with the variable's name
+  auto bad = [&](int k, const std::string &where) {
+    return "Fix buoyancy/drag " + std::string(key) + ": variable " + flow.name[k] +
+           " evaluates to a non-finite velocity" + where + " on step " +
+           std::to_string(update->ntimestep);
+  };
   for (int k = 0; k < dim; k++) {
     if (flow.style[k] == EQUAL) {
       flow.value[k] = input->variable->compute_equal(flow.ivar[k]);
+      if (!std::isfinite(flow.value[k])) error->all(FLERR, bad(k, ""));
     } else if (flow.style[k] == ATOM) {
       if (!flow.peratom[k]) memory->create(flow.peratom[k], nmax, "buoyancy/drag:flow");
       input->variable->compute_atom(flow.ivar[k], igroup, flow.peratom[k], 1, 0);
+      const double *u = flow.peratom[k];
+      for (int i = 0; i < atom->nlocal; i++)
+        if ((atom->mask[i] & groupbit) && !std::isfinite(u[i]))
+          error->one(FLERR, bad(k, " at atom " + std::to_string(atom->tag[i])));
     }
   }
   modify->addstep_compute(update->ntimestep + 1);
@@ -272,6 +283,30 @@ void FixBuoyancyDrag::init()
                             thickness_name + "' and set it");
   }
 
+  // the drag is implicit in dt (a velocity update over one step): a zero timestep has none
+  const bool drag = (mode != SIDE) || cd > 0.0 || clin > 0.0 || crot > 0.0;
+  if (drag && !(update->dt > 0.0))
+    error->all(FLERR, "Fix buoyancy/drag: the timestep is " + Seaice::gnum(update->dt) +
+                          " s: its implicit drag needs a timestep > 0 (set one with 'timestep')");
+
+  // another buoyancy/drag fix of the same view earlier in the list that acts on some of the
+  // same atoms counts their buoyancy (side) or drag (plan) twice
+  const int mine = modify->find_fix(id);
+  for (int n = 0; n < mine; n++) {
+    if (strcmp(modify->fix[n]->style, "buoyancy/drag") != 0) continue;
+    auto other = dynamic_cast<FixBuoyancyDrag *>(modify->fix[n]);
+    if (!other || other->mode != mode) continue;
+    int both = 0, all = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) both++;
+    MPI_Allreduce(&both, &all, 1, MPI_INT, MPI_SUM, world);
+    if (all && comm->me == 0)
+      error->warning(FLERR, "Fix buoyancy/drag " + std::string(id) + " and fix " + other->id +
+                                " act on the same " + std::to_string(all) + " atoms: their " +
+                                (mode == SIDE ? "buoyancy" : "drag") +
+                                " is counted twice (use one fix, or disjoint groups)");
+  }
+
   // gravity: this fix never applies the weight, LAMMPS's fix gravity does.  Check that there
   // is exactly one and that it agrees with this fix's g and vertical axis.
 
@@ -292,7 +327,6 @@ void FixBuoyancyDrag::init()
       error->warning(FLERR, "Fix buoyancy/drag: " + std::to_string(ngrav) +
                                 " fix gravity commands are defined: the weight is counted " +
                                 std::to_string(ngrav) + " times");
-    int mine = modify->find_fix(id);
     if (mode == SIDE && igrav > mine)
       error->warning(FLERR, "Fix buoyancy/drag should be defined after fix gravity, so that its "
                             "implicit drag update includes the weight");
@@ -406,8 +440,8 @@ void FixBuoyancyDrag::finish_tally(double e1, double e2)
 
 void FixBuoyancyDrag::post_force(int /*vflag*/)
 {
-  eval_flow(current);
-  eval_flow(wind);
+  eval_flow(current, "current");
+  eval_flow(wind, "wind");
   for (double &v : fsum) v = 0.0;
   if (mode == SIDE)
     side_view();
@@ -601,6 +635,29 @@ void FixBuoyancyDrag::restart(char *buf)
   double all;
   memcpy(&all, buf, sizeof(double));
   ediss = (comm->me == 0) ? all : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   the water-line spring of a floating particle: d(buoyancy)/d(depth) = rho_w g times the
+   chord 2 sqrt(r^2 - u^2) of the water line across a disk (per unit length), or the area
+   pi (r^2 - u^2) across a sphere, u the height of the centre above it; omega^2 = k / m
+------------------------------------------------------------------------- */
+
+Seaice::StepLimit FixBuoyancyDrag::stable_step(int gbit, double /*icoef*/)
+{
+  Seaice::StepLimit limit;
+  if (mode != SIDE) return limit;
+  double **x = atom->x;
+  const double wg = rho_w * gravity;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & gbit)) continue;
+    const double r = atom->radius[i], u = x[i][vert] - sea_level;
+    if (std::fabs(u) >= r || !(atom->rmass[i] > 0.0)) continue;
+    const double w2 = r * r - u * u;
+    const double k = wg * ((dim == 2) ? 2.0 * sqrt(w2) : MY_PI * w2);
+    limit.consider(k / atom->rmass[i], atom->tag[i], 0);
+  }
+  return limit;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -13,12 +13,13 @@ FixStyle(buoyancy/drag,FixBuoyancyDrag);
 #define LMP_FIX_BUOYANCY_DRAG_H
 
 #include "fix.h"
+#include "seaice_stability.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class FixBuoyancyDrag : public Fix {
+class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
  public:
   FixBuoyancyDrag(class LAMMPS *, int, char **);
   ~FixBuoyancyDrag() override;
@@ -31,6 +32,11 @@ class FixBuoyancyDrag : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double memory_usage() override;
+
+  // the stiffest water-line spring rho_w g chord of the particles of groupbit (side view; the
+  // drag is implicit and sets no limit)
+  Seaice::StepLimit stable_step(int groupbit, double icoef) override;
+  bool has_buoyancy() const { return mode == SIDE; }
 
   // submerged part of a disk (per unit length) or a sphere of radius r whose lowest point lies
   // d below the water line: volume and hydrostatic potential energy / (rho_w g)
@@ -69,7 +75,7 @@ class FixBuoyancyDrag : public Fix {
 
   int parse_flow(Flow &, int, int, char **);
   void init_flow(Flow &, const char *);
-  void eval_flow(Flow &);
+  void eval_flow(Flow &, const char *);
   double flow_at(const Flow &, int, int) const;
   void finish_tally(double, double);
   void side_view();

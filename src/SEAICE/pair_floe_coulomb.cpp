@@ -31,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
@@ -325,6 +326,65 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
     else
       eval<3, 0>();
   }
+  // at a run's setup: the timestep against the stiffest contact, and start overlaps
+  if (update->setupflag) {
+    Seaice::StepLimit limit, overlap;
+    scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
+    setup_warnings.check(lmp, "floe_coulomb", limit, overlap);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the stiffest touching, unbonded pair with an atom in groupbit: normal mode k_n/m_eff
+   (tangent stiffness: 3/2 k_n for Hertz) and tangential k_t (1/m_i + 1/m_j)(1 + 1/icoef)
+   with rotation; a frozen particle has no inverse mass
+------------------------------------------------------------------------- */
+
+void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
+                           Seaice::StepLimit &overlap)
+{
+  if (!list || !allocated) return;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *type = atom->type, *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const int dim = domain->dimension;
+  const bool bonds = (atom->molecular == 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  Seaice::ContactLaw c;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    const bool have_bonded = bonds && (int)bonded_first.size() > i;
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (have_bonded && bonded_first[i] + jj < (int)bonded.size() && bonded[bonded_first[i] + jj])
+        continue;
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      double rsq = 0.0;
+      for (int k = 0; k < dim; k++) rsq += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
+      const double radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      const double ov = radsum - sqrt(rsq);
+      if (dim == 2)
+        law<2>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
+      else
+        law<3>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
+      const double kn = (dim == 3 && hertz) ? 1.5 * c.kn : c.kn;
+      const double kt = (c.mu > 0.0) ? c.kt : 0.0;
+      const double mi = (mask[i] & freeze_group_bit) ? inf : rmass[i];
+      const double mj = (mask[j] & freeze_group_bit) ? inf : rmass[j];
+      limit.consider(Seaice::contact_omega2(kn, kt, mi, mj, icoef), tag[i], tag[j]);
+      overlap.consider(ov / std::min(radius[i], radius[j]), tag[i], tag[j]);
+    }
+  }
+}
+
+Seaice::StepLimit PairFloeCoulomb::stable_step(int groupbit, double icoef)
+{
+  Seaice::StepLimit limit, overlap;
+  scan(groupbit, icoef, limit, overlap);
+  return limit;
 }
 
 template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
@@ -411,6 +471,7 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
         shear[0] = shear[1] = shear[2] = 0.0;
         continue;
       }
+      if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
       g.r = sqrt(rsq);
       g.rinv = 1.0 / g.r;
       g.rsqinv = g.rinv * g.rinv;

@@ -15,12 +15,13 @@ PairStyle(floe_coulomb,PairFloeCoulomb);
 #include "pair.h"
 #include "seaice_contact.h"
 #include "seaice_pair_common.h"
+#include "seaice_stability.h"
 
 #include <vector>
 
 namespace LAMMPS_NS {
 
-class PairFloeCoulomb : public Pair {
+class PairFloeCoulomb : public Pair, public Seaice::StableStepSource {
  public:
   PairFloeCoulomb(class LAMMPS *);
   ~PairFloeCoulomb() override;
@@ -40,6 +41,9 @@ class PairFloeCoulomb : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // the stiffest current contact (fix seaice/timestep)
+  Seaice::StepLimit stable_step(int groupbit, double icoef) override;
+
  private:
   double width;       // out-of-plane length of a 2d disk (m)
   int heat;           // tally per-atom dissipated energy
@@ -56,6 +60,10 @@ class PairFloeCoulomb : public Pair {
   std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded
   std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
   bigint bonds_broken_seen;         // beam bonds broken when they were last flagged
+  Seaice::SetupWarnings setup_warnings;
+
+  // the stiffest contact and the largest overlap / smaller radius of this rank
+  void scan(int groupbit, double icoef, Seaice::StepLimit &limit, Seaice::StepLimit &overlap);
 
   void allocate();
   void mark_bonded();

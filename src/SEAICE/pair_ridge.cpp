@@ -24,6 +24,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_pair_common.h"
@@ -243,6 +244,7 @@ void PairRidge::init_style()
   if (heat) heat_tally.attach(lmp, "ridge");
 
   Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+  gather_counters();    // the write_restart command initializes first
 }
 
 /* ----------------------------------------------------------------------
@@ -300,6 +302,7 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
   Seaice::ContactGeometry g = {};
   g.del[0] = x[i][0] - x[j][0];
   g.del[1] = x[i][1] - x[j][1];
+  if (rsq == 0.0) Seaice::coincident_error(lmp, "ridge", i, j);
   g.r = sqrt(rsq);
   g.rinv = 1.0 / g.r;
   g.rsqinv = g.rinv * g.rinv;
@@ -342,21 +345,24 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
     p.qintact = out.pfric + out.pdamp;
     p.sliding = out.sliding;
 
-    // failure when the contact force reaches K_Ic h_min^(3/2)
+    // failure when the contact force reaches K_Ic h_min^(3/2).  Without update (a run's
+    // setup, single()) the contact is not marked, but its force is the one it fails to on the
+    // first step: a pair that overlaps beyond the cap at the start is never evaluated uncapped
     const double fmax = toughness[itype][jtype] * hmin * sqrt(hmin);
     const double fmag = sqrt(p.f[0] * p.f[0] + p.f[1] * p.f[1]);
-    if (update && fmax > 0.0 && fmag >= fmax) {
-      p.failed = p.just_failed = true;
-      shear[3] = 1.0;
+    if (fmax > 0.0 && fmag >= fmax) {
+      p.failed = true;
+      p.just_failed = update;
       // the force keeps its direction and drops to the Coulomb limit of the overlap area;
       // the elastic energy of the contact is released
       const double cap = residual_strength(), scale = cap / fmag;
-      for (int k = 0; k < 2; k++) {
-        p.f[k] *= scale;
-        shear[k] = -p.f[k] / c.kt;
+      for (int k = 0; k < 2; k++) p.f[k] *= scale;
+      const double e2 = 0.5 * (p.f[0] * p.f[0] + p.f[1] * p.f[1]) / c.kt;
+      if (update) {
+        shear[3] = 1.0;
+        for (int k = 0; k < 2; k++) shear[k] = -p.f[k] / c.kt;
+        shear[2] = 0.0;
       }
-      shear[2] = 0.0;
-      const double e2 = 0.5 * c.kt * (shear[0] * shear[0] + shear[1] * shear[1]);
       if (tally) p.qfailed = out.energy - e2;
       p.energy = e2;
       p.sliding = true;
@@ -419,6 +425,70 @@ void PairRidge::compute(int eflag, int vflag)
     eval<1>();
   else
     eval<0>();
+  if (update->setupflag) {
+    Seaice::StepLimit limit, overlap;
+    scan(~0, Seaice::default_inertia(2), limit, overlap);
+    setup_warnings.check(lmp, "ridge", limit, overlap);
+  }
+  // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
+  if (output->next_restart == update->ntimestep && !update->setupflag) gather_counters();
+}
+
+/* ----------------------------------------------------------------------
+   the stiffest touching pair with an atom in groupbit: intact, the normal mode k_n/m_eff and
+   the tangential k_t (1/m_i + 1/m_j)(1 + 1/icoef); failed, the slip spring k_t in the
+   tangential mode (it is the stiffer)
+------------------------------------------------------------------------- */
+
+void PairRidge::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
+                     Seaice::StepLimit &overlap)
+{
+  if (!list || !allocated || !hall || !fix_history) return;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *type = atom->type, *mask = atom->mask;
+  tagint *tag = atom->tag;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    const double *allhist = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      const double rsq = dx * dx + dy * dy, radsum = radius[i] + radius[j];
+      if (rsq >= radsum * radsum) continue;
+      const int it = type[i], jt = type[j];
+      const double kn = youngs[it][jt] * std::min(hall[i], hall[j]);
+      const double kt = (friction[it][jt] > 0.0) ? kn * ktfac[it][jt] : 0.0;
+      const bool failed = std::fabs(allhist[NHISTORY * jj + 3]) > 0.5;
+      limit.consider(Seaice::contact_omega2(failed ? 0.0 : kn, kt, rmass[i], rmass[j], icoef),
+                     tag[i], tag[j]);
+      overlap.consider((radsum - sqrt(rsq)) / std::min(radius[i], radius[j]), tag[i], tag[j]);
+    }
+  }
+}
+
+Seaice::StepLimit PairRidge::stable_step(int groupbit, double icoef)
+{
+  Seaice::StepLimit limit, overlap;
+  scan(groupbit, icoef, limit, overlap);
+  return limit;
+}
+
+/* ----------------------------------------------------------------------
+   the cumulative counters [1], [2], [5] (each rank tallies its own share, compute pair sums
+   them): their sums go onto rank 0, which writes restart files (collective)
+------------------------------------------------------------------------- */
+
+void PairRidge::gather_counters()
+{
+  double local[3] = {pvector[0], pvector[1], pvector[4]}, all[3];
+  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  const bool me0 = (comm->me == 0);
+  pvector[0] = me0 ? all[0] : 0.0;
+  pvector[1] = me0 ? all[1] : 0.0;
+  pvector[4] = me0 ? all[2] : 0.0;
 }
 
 template <int EVFLAG> void PairRidge::eval()
@@ -610,10 +680,15 @@ void PairRidge::read_restart_settings(FILE *fp)
   beyond_contact = persist;
 }
 
+// the counters that accumulate: [1], [2] dissipated energies, [5] failures so far
+static const int COUNTERS[] = {0, 1, 4};
+
 void PairRidge::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
+  // rank 0 holds the sums (gather_counters before every restart file)
+  for (int k : COUNTERS) fwrite(&pvector[k], sizeof(double), 1, fp);
 }
 
 void PairRidge::read_restart(FILE *fp)
@@ -621,6 +696,10 @@ void PairRidge::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
+  double v[3] = {0.0, 0.0, 0.0};
+  if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
+  MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
+  for (int k = 0; k < 3; k++) pvector[COUNTERS[k]] = (comm->me == 0) ? v[k] : 0.0;
 }
 
 void PairRidge::write_data(FILE *fp)

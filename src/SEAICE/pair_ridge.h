@@ -15,12 +15,13 @@ PairStyle(ridge,PairRidge);
 #include "pair.h"
 #include "seaice_contact.h"
 #include "seaice_pair_common.h"
+#include "seaice_stability.h"
 
 #include <string>
 
 namespace LAMMPS_NS {
 
-class PairRidge : public Pair {
+class PairRidge : public Pair, public Seaice::StableStepSource {
  public:
   PairRidge(class LAMMPS *);
   ~PairRidge() override;
@@ -42,6 +43,9 @@ class PairRidge : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // the stiffest current contact (fix seaice/timestep)
+  Seaice::StepLimit stable_step(int groupbit, double icoef) override;
+
   // area of the intersection of two disks of radii ri, rj whose centres are d apart
   static double overlap_area(double ri, double rj, double d);
 
@@ -58,6 +62,10 @@ class PairRidge : public Pair {
   Seaice::HeatTally heat_tally;    // per-atom heat before and after failure
   int nmax;
   double *hall;    // thickness of local and ghost atoms (forward comm at reneighboring)
+  Seaice::SetupWarnings setup_warnings;
+
+  void scan(int groupbit, double icoef, Seaice::StepLimit &limit, Seaice::StepLimit &overlap);
+  void gather_counters();
 
   void allocate();
   void refresh_thickness();

@@ -19,6 +19,7 @@
 #include "compute_seaice_buckling.h"
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
+#include "fix_seaice_timestep.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
 #include "seaice_beam_state.h"
@@ -39,7 +40,9 @@
   X(compute, "seaice/ridge", ComputeSeaiceRidge,                                                   \
     "ridge sail height, keel depth and the blocks (bonded pieces) of a side-view scene")           \
   X(compute, "seaice/buckling", ComputeSeaiceBuckling,                                             \
-    "dominant wavelength and amplitude of the deflection of a floating sheet (FFTW)")
+    "dominant wavelength and amplitude of the deflection of a floating sheet (FFTW)")              \
+  X(fix, "seaice/timestep", FixSeaiceTimestep,                                                     \
+    "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")
 
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,245 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   fix seaice/timestep: the stable timestep of velocity Verlet, 2/omega_max,
+   of every mechanism present: beam bonds from the exact eigenvalues of each
+   bond's element (Eigen), contacts of floe_coulomb and ridge from the
+   stiffest current pair, buoyancy from the water-line spring.  Drag is
+   implicit and sets no limit.
+------------------------------------------------------------------------- */
+
+#include "fix_seaice_timestep.h"
+
+#include "atom.h"
+#include "bond.h"
+#include "bond_seaice_beam.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_buoyancy_drag.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "update.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char *const MECHANISM[] = {"none", "seaice_beam bonds", "floe_coulomb contacts",
+                                        "ridge contacts", "buoyancy"};
+
+/* ----------------------------------------------------------------------
+   fix ID group seaice/timestep N [safety f] [action warn|error|none] [inertia disc|sphere]
+------------------------------------------------------------------------- */
+
+FixSeaiceTimestep::FixSeaiceTimestep(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), safety(0.5), action(WARN),
+      icoef(Seaice::default_inertia(domain->dimension)), warned(false), checked(-1)
+{
+  if (narg < 4)
+    error->all(FLERR, "Illegal fix seaice/timestep command: expected N (check every N steps, 0 "
+                      "= at setup only) after the style name");
+  nevery = utils::inumeric(FLERR, arg[3], false, lmp);
+  if (nevery < 0)
+    error->all(FLERR, "Illegal fix seaice/timestep N = " + std::string(arg[3]) + ": must be >= 0");
+  int iarg = 4;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key != "safety" && key != "action" && key != "inertia")
+      error->all(FLERR, "Illegal fix seaice/timestep keyword '" + key +
+                            "': must be safety, action or inertia");
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Illegal fix seaice/timestep " + key + ": needs a value");
+    const std::string val = arg[iarg + 1];
+    if (key == "safety") {
+      safety = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(safety > 0.0) || safety > 1.0)
+        error->all(FLERR, "Illegal fix seaice/timestep safety " + val + ": must lie in (0, 1]");
+    } else if (key == "action") {
+      if (val == "warn")
+        action = WARN;
+      else if (val == "error")
+        action = ERROR;
+      else if (val == "none")
+        action = QUIET;
+      else
+        error->all(FLERR,
+                   "Illegal fix seaice/timestep action '" + val + "': must be warn, error or none");
+    } else {
+      if (val == "disc")
+        icoef = 0.5;
+      else if (val == "sphere")
+        icoef = 0.4;
+      else
+        error->all(FLERR,
+                   "Illegal fix seaice/timestep inertia '" + val + "': must be disc or sphere");
+    }
+    iarg += 2;
+  }
+  if (!atom->radius_flag || !atom->rmass_flag)
+    error->all(FLERR, "Fix seaice/timestep requires an atom style with radius and rmass "
+                      "(e.g. atom_style sphere)");
+  vector_flag = 1;
+  size_vector = 9;
+  global_freq = 1;    // the values are recomputed when asked for on another step
+  extvector = 0;
+  for (double &v : values) v = 0.0;
+}
+
+int FixSeaiceTimestep::setmask()
+{
+  return nevery > 0 ? END_OF_STEP : 0;
+}
+
+void FixSeaiceTimestep::init()
+{
+  checked = -1;
+}
+
+void FixSeaiceTimestep::setup(int)
+{
+  warned = false;
+  check(true);
+}
+
+void FixSeaiceTimestep::end_of_step()
+{
+  check(true);
+}
+
+double FixSeaiceTimestep::compute_vector(int n)
+{
+  if (checked != update->ntimestep) check(false);
+  return values[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSeaiceTimestep::beam_omega2(double ka, double kb, double phi, double ktw, double len,
+                                      double ma, double mb, double ia, double ib, bool dim3)
+{
+  // axial: two masses on a spring
+  double w2 = ka * (1.0 / ma + 1.0 / mb);
+  // twist: two rotors on a torsion spring
+  if (dim3) w2 = std::fmax(w2, ktw * (1.0 / ia + 1.0 / ib));
+  // bending in one plane (3d: two like planes), q = (v_a, theta_a, v_b, theta_b): the end
+  // rotations relative to the chord psi = theta - (v_b - v_a)/L = B q, and
+  // U = 1/2 psi^T C psi with C = kb [[4+phi, 2-phi], [2-phi, 4+phi]] (the bond's energy)
+  Eigen::Matrix<double, 2, 4> bmat;
+  bmat << 1.0 / len, 1.0, -1.0 / len, 0.0, 1.0 / len, 0.0, -1.0 / len, 1.0;
+  Eigen::Matrix2d cmat;
+  cmat << 4.0 + phi, 2.0 - phi, 2.0 - phi, 4.0 + phi;
+  const Eigen::Matrix4d kmat = kb * bmat.transpose() * cmat * bmat;
+  // K v = w^2 M v with M = diag(ma, ia, mb, ib): the symmetric M^-1/2 K M^-1/2
+  const Eigen::Vector4d s(1.0 / std::sqrt(ma), 1.0 / std::sqrt(ia), 1.0 / std::sqrt(mb),
+                          1.0 / std::sqrt(ib));
+  const Eigen::Matrix4d a = s.asDiagonal() * kmat * s.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(a, Eigen::EigenvaluesOnly);
+  return std::fmax(w2, eig.eigenvalues().maxCoeff());
+}
+
+/* ----------------------------------------------------------------------
+   every seaice_beam bond of a local atom with an end in the group, the bond style's own
+   section and stiffness (BondSeaiceBeam::loads), its current length
+------------------------------------------------------------------------- */
+
+Seaice::StepLimit FixSeaiceTimestep::bond_limit()
+{
+  Seaice::StepLimit limit;
+  auto bond = dynamic_cast<BondSeaiceBeam *>(force->bond_match("seaice_beam"));
+  if (!bond || !atom->num_bond) return limit;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const bool dim3 = (domain->dimension == 3);
+  BondSeaiceBeam::Beam bm;
+  double util;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (!bond->loads(i, m, bm, util)) continue;
+      int j = atom->map(atom->bond_atom[i][m]);
+      if (j < 0) continue;
+      j = domain->closest_image(i, j);
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      double len2 = 0.0;
+      for (int k = 0; k < 3; k++) len2 += (x[j][k] - x[i][k]) * (x[j][k] - x[i][k]);
+      const double ia = icoef * rmass[i] * radius[i] * radius[i];
+      const double ib = icoef * rmass[j] * radius[j] * radius[j];
+      if (!(ia > 0.0) || !(ib > 0.0) || !(len2 > 0.0)) continue;
+      limit.consider(
+          beam_omega2(bm.ka, bm.kb, bm.phi, bm.ktw, sqrt(len2), rmass[i], rmass[j], ia, ib, dim3),
+          tag[i], tag[j]);
+    }
+  }
+  return limit;
+}
+
+/* ----------------------------------------------------------------------
+   values: [1] dt_crit (s), [2] dt / dt_crit, [3] the binding mechanism (0 none, 1 bonds,
+   2 floe_coulomb, 3 ridge, 4 buoyancy), [4], [5] the atoms that set it, [6]-[9] dt_crit of
+   bonds, floe_coulomb, ridge, buoyancy (inf when absent)
+------------------------------------------------------------------------- */
+
+void FixSeaiceTimestep::check(bool report)
+{
+  Seaice::StepLimit local[NMECH];
+  local[BOND] = bond_limit();
+  auto source = [&](Pair *p) { return dynamic_cast<Seaice::StableStepSource *>(p); };
+  if (auto p = source(force->pair_match("floe_coulomb", 1)))
+    local[FLOE_COULOMB] = p->stable_step(groupbit, icoef);
+  if (auto p = source(force->pair_match("ridge", 1))) local[RIDGE] = p->stable_step(groupbit, icoef);
+  for (int n = 0; n < modify->nfix; n++) {
+    if (strcmp(modify->fix[n]->style, "buoyancy/drag") != 0) continue;
+    auto f = dynamic_cast<FixBuoyancyDrag *>(modify->fix[n]);
+    if (!f) continue;
+    const Seaice::StepLimit b = f->stable_step(groupbit, icoef);
+    local[BUOYANCY].consider(b.omega2, b.id[0], b.id[1]);
+  }
+
+  int which = NONE;
+  Seaice::StepLimit all[NMECH];
+  double dtc = Seaice::critical_dt(0.0);
+  for (int m = BOND; m < NMECH; m++) {
+    all[m] = Seaice::reduce_max(lmp, local[m]);
+    const double d = Seaice::critical_dt(all[m].omega2);
+    values[5 + m - BOND] = d;
+    if (d < dtc) {
+      dtc = d;
+      which = m;
+    }
+  }
+  const double dt = update->dt;
+  values[0] = dtc;
+  values[1] = (which == NONE) ? 0.0 : dt / dtc;
+  values[2] = which;
+  values[3] = (which == NONE) ? 0.0 : (double)all[which].id[0];
+  values[4] = (which == NONE) ? 0.0 : (double)all[which].id[1];
+  checked = update->ntimestep;
+
+  if (!report || action == QUIET || which == NONE) return;
+  if (!(dt > safety * dtc)) {
+    warned = false;
+    return;
+  }
+  const tagint *id = all[which].id;
+  const std::string what = std::string(MECHANISM[which]) + " (" +
+      (id[1] ? "atoms " + std::to_string(id[0]) + " " + std::to_string(id[1])
+             : "atom " + std::to_string(id[0])) +
+      ")";
+  const std::string msg = "Fix seaice/timestep: on step " + std::to_string(update->ntimestep) +
+      " the timestep " + Seaice::gnum(dt) + " s is " + Seaice::gnum(dt / dtc) +
+      " times the critical timestep " + Seaice::gnum(dtc) + " s of " + what +
+      ", above the safety fraction " + Seaice::gnum(safety) + ": use a timestep <= " +
+      Seaice::gnum(safety * dtc) + " s";
+  if (action == ERROR) error->all(FLERR, msg);
+  if (!warned && comm->me == 0) error->warning(FLERR, msg);
+  warned = true;
+}

@@ -1,0 +1,78 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#include "seaice_stability.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "lammps.h"
+#include "update.h"
+
+#include <cstdio>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace LAMMPS_NS::Seaice;
+
+std::string Seaice::gnum(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+StepLimit Seaice::reduce_max(LAMMPS *lmp, const StepLimit &local)
+{
+  struct {
+    double value;
+    int rank;
+  } in = {local.omega2, lmp->comm->me}, out;
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, lmp->world);
+  StepLimit all;
+  all.omega2 = out.value;
+  all.id[0] = local.id[0];
+  all.id[1] = local.id[1];
+  MPI_Bcast(all.id, 2, MPI_LMP_TAGINT, out.rank, lmp->world);
+  return all;
+}
+
+void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit,
+                          const StepLimit &overlap)
+{
+  const StepLimit w = reduce_max(lmp, limit), o = reduce_max(lmp, overlap);
+  const double dt = lmp->update->dt, dtc = critical_dt(w.omega2);
+  const bool me0 = (lmp->comm->me == 0);
+  if (dt > dtc && dt != warned_dt) {
+    warned_dt = dt;
+    if (me0)
+      lmp->error->warning(
+          FLERR,
+          std::string("Pair ") + style + ": timestep " + gnum(dt) +
+              " s exceeds the critical timestep 2/omega = " + gnum(dtc) +
+              " s of its stiffest contact (atoms " + std::to_string(w.id[0]) + " " +
+              std::to_string(w.id[1]) + "): the run is unstable; use a timestep below " +
+              gnum(0.5 * dtc) + " s (fix seaice/timestep checks all mechanisms)");
+  }
+  if (o.omega2 > 1.0 && !warned_overlap) {
+    warned_overlap = true;
+    if (me0)
+      lmp->error->warning(
+          FLERR, std::string("Pair ") + style + ": atoms " + std::to_string(o.id[0]) + " " +
+                     std::to_string(o.id[1]) + " overlap by " + gnum(o.omega2) +
+                     " times the smaller radius at the start of the run: such contacts eject "
+                     "the particles");
+  }
+}
+
+void Seaice::coincident_error(LAMMPS *lmp, const char *style, int i, int j)
+{
+  lmp->error->one(FLERR, std::string("Pair ") + style + ": atoms " +
+                             std::to_string(lmp->atom->tag[i]) + " and " +
+                             std::to_string(lmp->atom->tag[j]) +
+                             " are at the same position on step " +
+                             std::to_string(lmp->update->ntimestep) +
+                             ": their contact has no direction (remove or move one of them)");
+}

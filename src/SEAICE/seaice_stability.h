@@ -1,0 +1,89 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+// The stable timestep of velocity Verlet, dt_crit = 2 / omega_max, per mechanism: what the
+// package's styles report about their stiffest element (fix seaice/timestep gathers them; the
+// contact styles also check their own at setup).  Each source gives the largest omega^2 of its
+// elements on this rank and the atoms that set it; reduce_max() takes the largest of all ranks.
+
+#ifndef LMP_SEAICE_STABILITY_H
+#define LMP_SEAICE_STABILITY_H
+
+#include "lmptype.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+namespace Seaice {
+
+  struct StepLimit {
+    double omega2 = 0.0;       // largest omega^2 (1/s^2); 0: nothing present
+    tagint id[2] = {0, 0};     // the atoms that set it (id[1] = 0 for a one-atom element)
+    void consider(double w2, tagint a, tagint b)
+    {
+      if (w2 > omega2) {
+        omega2 = w2;
+        id[0] = a;
+        id[1] = b;
+      }
+    }
+  };
+
+  // the largest of all ranks, with its atoms, on every rank (collective)
+  StepLimit reduce_max(LAMMPS *lmp, const StepLimit &local);
+
+  // two particles i, j (local indices) of a contact style at the same position: an error
+  // (error->one) naming them, the style and the step, instead of a NaN force
+  void coincident_error(LAMMPS *lmp, const char *style, int i, int j);
+
+  // a number for a message (%.6g)
+  std::string gnum(double x);
+
+  // 2 / omega, infinite when there is no such element
+  inline double critical_dt(double omega2)
+  {
+    return omega2 > 0.0 ? 2.0 / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
+  }
+
+  // one contact of normal stiffness kn (tangent, N/m) and tangential stiffness kt (0 when
+  // frictionless) between particles of masses mi, mj and moments of inertia icoef m r^2: the
+  // normal mode kn (1/mi + 1/mj), the tangential one kt (1/mi + 1/mj + ri^2/Ii + rj^2/Ij)
+  inline double contact_omega2(double kn, double kt, double mi, double mj, double icoef)
+  {
+    const double inv = 1.0 / mi + 1.0 / mj;
+    return std::fmax(kn * inv, kt * inv * (1.0 + 1.0 / icoef));
+  }
+
+  // the package's moment of inertia factor: 1/2 for 2d disks (fix nve/sphere disc), 2/5 for
+  // spheres
+  inline double default_inertia(int dimension) { return dimension == 2 ? 0.5 : 0.4; }
+
+  // Something that limits the timestep (a contact pair style, fix buoyancy/drag): the largest
+  // omega^2 of its elements on this rank that touch an atom of groupbit
+  class StableStepSource {
+   public:
+    virtual ~StableStepSource() = default;
+    virtual StepLimit stable_step(int groupbit, double icoef) = 0;
+  };
+
+  // At a run's setup, for a contact pair style: warn (rank 0) when dt exceeds 2/omega of its
+  // stiffest contact (once per timestep value) or when a contact overlaps by more than the
+  // smaller radius (once).  limit and overlap (overlap / min radius) are this rank's.
+  class SetupWarnings {
+   public:
+    void check(LAMMPS *lmp, const char *style, const StepLimit &limit, const StepLimit &overlap);
+
+   private:
+    double warned_dt = -1.0;
+    bool warned_overlap = false;
+  };
+
+}    // namespace Seaice
+}    // namespace LAMMPS_NS
+
+#endif

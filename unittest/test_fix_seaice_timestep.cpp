@@ -1,0 +1,252 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: tests of fix seaice/timestep against closed forms of the
+   highest frequency of each mechanism, and of its warning and error.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <string>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+
+std::string num(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// two equal particles of radius r, 1 m apart along x, joined by a seaice_beam bond
+std::string bonded_pair(int dim, double r, double e, double nu)
+{
+  std::string d = "units si\n";
+  d += (dim == 2) ? "dimension 2\n" : "";
+  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
+       "neighbor 1.0 bin\n";
+  d += (dim == 2) ? "boundary f f p\nregion box block -2 3 -10 10 -0.5 0.5\n"
+                  : "boundary f f f\nregion box block -2 3 -10 10 -10 10\n";
+  d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+       "set group all diameter " +
+       num(2 * r) + "\n";
+  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
+  d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+       "bond_style seaice_beam\nbond_coeff 1 " +
+       num(e) + " " + num(nu) +
+       " 1.0 0.0 never\n"
+       "create_bonds many all all 1 0.99 1.01\ntimestep 1e-9\n";
+  return d;
+}
+
+// two 2d disks (or 3d spheres) of radius r whose centres are d apart, mass m each
+std::string contact_pair(int dim, double r, double d, double m, const std::string &pair)
+{
+  std::string s = "units si\n";
+  s += (dim == 2) ? "dimension 2\n" : "";
+  s += "atom_style sphere\natom_modify map array\ncomm_modify vel yes\nneighbor 0.5 bin\n";
+  s += (dim == 2) ? "boundary f f p\nregion box block -20 20 -20 20 -0.5 0.5\n"
+                  : "boundary f f f\nregion box block -20 20 -20 20 -20 20\n";
+  s += "create_box 1 box\nfix th all property/atom d_thickness\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single " +
+       num(d) +
+       " 0 0\n"
+       "set group all diameter " +
+       num(2 * r) + "\nset group all mass " + num(m) + "\nset group all d_thickness 0.5\n" + pair +
+       "timestep 1e-9\n";
+  return s;
+}
+
+class Timestep : public Fixture {
+ protected:
+  void fresh()
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+  }
+};
+
+// ---------------------------------------------------------------- beam bonds
+
+// the two-disk Timoshenko element in closed form: axial 2 ka/m; bending, rotations alike
+// and ends apart (psi_a = psi_b): 6 kb (4/(m L^2) + 1/I); rotations opposite, ends together:
+// 2 kb (1+phi)/I = 2 EI/(L I); twist (3d) 2 ktw / I
+double beam_omega2(int dim, double r, double e, double nu, double m)
+{
+  const double g = e / (2 * (1 + nu)), len = 1.0;
+  double a, i, j, kappa;
+  if (dim == 2) {
+    a = 2 * r;
+    i = 2.0 / 3.0 * r * r * r;
+    j = 0.0;
+    kappa = 5.0 / 6.0;
+  } else {
+    a = PI * r * r;
+    i = PI * r * r * r * r / 4;
+    j = 2 * i;
+    kappa = 0.9;
+  }
+  const double ka = e * a / len, phi = 12 * e * i / (kappa * g * a * len * len);
+  const double kb = e * i / (len * (1 + phi)), ktw = g * j / len;
+  const double irot = (dim == 2 ? 0.5 : 0.4) * m * r * r;
+  double w2 = std::max({2 * ka / m, 6 * kb * (4 / (m * len * len) + 1 / irot),
+                        2 * kb * (1 + phi) / irot});
+  if (dim == 3) w2 = std::max(w2, 2 * ktw / irot);
+  return w2;
+}
+
+TEST_F(Timestep, BondOfTwoEqualParticlesMatchesTheElementsClosedForm)
+{
+  // r = 0.5 (touching): the axial mode binds; r = 0.25 (apart): the bending mode with the
+  // rotations alike binds, and in 3d r = 0.2 with nu = 0.45 too
+  for (int dim : {2, 3})
+    for (double r : {0.5, 0.25, 0.2}) {
+      fresh();
+      deck(bonded_pair(dim, r, 1e9, 0.3));
+      deck("fix ts all seaice/timestep 0\nrun 0\n");
+      const double m = eval("mass[1]");
+      const double expect = 2.0 / std::sqrt(beam_omega2(dim, r, 1e9, 0.3, m));
+      EXPECT_NEAR(eval("f_ts[6]") / expect, 1.0, 1e-9) << "dim " << dim << " r " << r;
+      EXPECT_NEAR(eval("f_ts[1]") / expect, 1.0, 1e-9);
+      EXPECT_EQ(eval("f_ts[3]"), 1.0);    // bonds bind
+      EXPECT_EQ(eval("f_ts[4]"), 1.0);
+      EXPECT_EQ(eval("f_ts[5]"), 2.0);
+      EXPECT_NEAR(eval("f_ts[2]"), 1e-9 / expect, 1e-12);
+      EXPECT_TRUE(std::isinf(eval("f_ts[7]")));    // no contact touching
+      EXPECT_TRUE(std::isinf(eval("f_ts[9]")));    // no buoyancy
+    }
+}
+
+TEST_F(Timestep, BendingModeBindsForSmallParticles)
+{
+  // check that the case r = 0.25 is indeed bending-bound (the test above covers a mode that
+  // is not the axial one)
+  const double m = 900 * PI * 0.25 * 0.25;
+  const double axial = 2 * 1e9 * 0.5 / m;
+  EXPECT_GT(beam_omega2(2, 0.25, 1e9, 0.3, m), 1.2 * axial);
+}
+
+// ---------------------------------------------------------------- contacts
+
+TEST_F(Timestep, FloeCoulombContactIsSqrtKnOverMeff)
+{
+  const double m = 50.0, e = 1e8, nu = 0.3;
+  // frictionless: the normal mode k_n = E w, m_eff = m/2
+  deck(contact_pair(2, 1.0, 1.9, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n"));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  EXPECT_NEAR(eval("f_ts[7]") / (2.0 / std::sqrt(e / (m / 2))), 1.0, 1e-12);
+  EXPECT_EQ(eval("f_ts[3]"), 2.0);
+  EXPECT_EQ(eval("f_ts[4]") + eval("f_ts[5]"), 3.0);
+  // with friction: the tangential spring with the rotation of two disks, k_t 3 (2/m)
+  fresh();
+  deck(contact_pair(2, 1.0, 1.9, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0.5 0\n"));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  const double kt = e * 2 * (1 - nu) / (2 - nu);
+  EXPECT_NEAR(eval("f_ts[7]") / (2.0 / std::sqrt(3 * kt * 2 / m)), 1.0, 1e-12);
+  // apart: no limit
+  fresh();
+  deck(contact_pair(2, 1.0, 2.1, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0.5 0\n"));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  EXPECT_TRUE(std::isinf(eval("f_ts[7]")));
+  EXPECT_EQ(eval("f_ts[3]"), 0.0);
+  EXPECT_EQ(eval("f_ts[2]"), 0.0);
+}
+
+TEST_F(Timestep, HertzContactUsesItsTangentStiffness)
+{
+  const double m = 50.0, e = 1e8, nu = 0.3, r = 1.0, delta = 0.1;
+  deck(contact_pair(3, r, 2 * r - delta, m,
+                    "pair_style floe_coulomb normal hertz\npair_coeff * * 1e8 0.3 0 0\n"));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  // dF/d delta of F = 4/3 E* sqrt(R* delta) delta: 2 E* sqrt(R* delta), E* = E / (2(1-nu^2))
+  const double estar = e / (2 * (1 - nu * nu)), k = 2 * estar * std::sqrt(0.5 * r * delta);
+  EXPECT_NEAR(eval("f_ts[7]") / (2.0 / std::sqrt(k / (m / 2))), 1.0, 1e-9);
+}
+
+TEST_F(Timestep, RidgeContactIsSqrtEhOverMeff)
+{
+  const double m = 50.0, e = 2e7;
+  deck(contact_pair(2, 1.0, 1.9, m, "pair_style ridge\npair_coeff * * 2e7 0.185 0 0\n"));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  EXPECT_NEAR(eval("f_ts[8]") / (2.0 / std::sqrt(e * 0.5 / (m / 2))), 1.0, 1e-12);
+  EXPECT_EQ(eval("f_ts[3]"), 3.0);
+}
+
+// ---------------------------------------------------------------- buoyancy
+
+TEST_F(Timestep, BuoyancyIsTheWaterLineSpring)
+{
+  // a disk of radius 1 whose centre is u = 0.3 above the sea level: k = rho_w g 2 sqrt(r^2-u^2)
+  const double m = 800.0, u = 0.3;
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
+       "region box block -5 5 -5 5 -0.5 0.5\ncreate_box 1 box\ncreate_atoms 1 single 0 " +
+       num(u) +
+       " 0\nset atom 1 diameter 2\nset atom 1 mass " + num(m) +
+       "\nfix bd all buoyancy/drag side lin_drag 10\ntimestep 1e-3\n"
+       "fix ts all seaice/timestep 0\nrun 0\n");
+  const double k = 1000.0 * 9.81 * 2 * std::sqrt(1 - u * u);
+  EXPECT_NEAR(eval("f_ts[9]") / (2.0 / std::sqrt(k / m)), 1.0, 1e-12);
+  EXPECT_EQ(eval("f_ts[3]"), 4.0);
+  EXPECT_EQ(eval("f_ts[4]"), 1.0);
+  EXPECT_EQ(eval("f_ts[5]"), 0.0);
+}
+
+// ---------------------------------------------------------------- warning and error
+
+TEST_F(Timestep, WarnsAboveTheSafetyFractionAndNotBelow)
+{
+  const double m = 50.0, e = 1e8;
+  const double dtc = 2.0 / std::sqrt(e / (m / 2));
+  const std::string pair = "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n";
+  // below: 0.45 dt_crit with the default safety 0.5
+  deck(contact_pair(2, 1.0, 1.99, m, pair));
+  std::string out = screen_of("fix nve all nve/sphere disc\nfix ts all seaice/timestep 5\n"
+                              "timestep " +
+                              num(0.45 * dtc) + "\nrun 0\n");
+  EXPECT_NEAR(eval("f_ts[2]"), 0.45, 1e-9);
+  out += screen_of("run 10\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("Fix seaice/timestep")));
+  // above: 0.55 dt_crit
+  fresh();
+  deck(contact_pair(2, 1.0, 1.99, m, pair));
+  out = screen_of("fix nve all nve/sphere disc\nfix ts all seaice/timestep 5\ntimestep " +
+                  num(0.55 * dtc) + "\nrun 10\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Fix seaice/timestep"));
+  EXPECT_THAT(out, ::testing::HasSubstr("floe_coulomb contacts (atoms 1 2)"));
+  EXPECT_THAT(out, ::testing::HasSubstr("safety fraction 0.5"));
+  // a stricter safety fraction warns at 0.45 too
+  fresh();
+  deck(contact_pair(2, 1.0, 1.99, m, pair));
+  out = screen_of("fix ts all seaice/timestep 0 safety 0.4\ntimestep " + num(0.45 * dtc) +
+                  "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Fix seaice/timestep"));
+}
+
+TEST_F(Timestep, ActionErrorStops)
+{
+  const double m = 50.0, dtc = 2.0 / std::sqrt(1e8 / (m / 2));
+  deck(contact_pair(2, 1.0, 1.99, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n"));
+  deck("fix ts all seaice/timestep 0 action error\ntimestep " + num(0.6 * dtc) + "\n");
+  EXPECT_LMP_ERROR("the timestep .* s is 0.6 times the critical timestep", deck("run 0"));
+}
+
+TEST_F(Timestep, BadArguments)
+{
+  deck(contact_pair(2, 1.0, 1.99, 50.0, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n"));
+  EXPECT_LMP_ERROR("expected N", deck("fix ts all seaice/timestep"));
+  EXPECT_LMP_ERROR("N = -1: must be >= 0", deck("fix ts all seaice/timestep -1"));
+  EXPECT_LMP_ERROR("keyword 'fraction'", deck("fix ts all seaice/timestep 10 fraction 0.5"));
+  EXPECT_LMP_ERROR("safety 2: must lie in", deck("fix ts all seaice/timestep 10 safety 2"));
+  EXPECT_LMP_ERROR("action 'stop'", deck("fix ts all seaice/timestep 10 action stop"));
+  EXPECT_LMP_ERROR("inertia 'ring'", deck("fix ts all seaice/timestep 10 inertia ring"));
+  EXPECT_LMP_ERROR("safety: needs a value", deck("fix ts all seaice/timestep 10 safety"));
+}
+
+}    // namespace
