@@ -67,8 +67,12 @@ namespace Seaice {
   // omega^2 of its elements on this rank that touch an atom of groupbit
   class StableStepSource {
    public:
-    virtual ~StableStepSource() = default;
     virtual StepLimit stable_step(int groupbit, double icoef) = 0;
+
+   protected:
+    // never deleted through this interface; non-virtual so that the styles keep the exception
+    // specification of their LAMMPS base class's destructor
+    ~StableStepSource() = default;
   };
 
   // At a run's setup, for a contact pair style: warn (rank 0) when dt exceeds 2/omega of its
