@@ -36,6 +36,26 @@
 
 namespace SeaiceTest {
 
+// a number as LAMMPS input text, to round-off
+inline std::string num(double x)
+{
+  char buf[32];
+  snprintf(buf, sizeof(buf), "%.17g", x);
+  return buf;
+}
+
+// section of a seaice_beam bond between particles of radius r (lambda = 1): 2d rectangle
+// 2r x 1, 3d circle; its area, moment of inertia, polar moment and shear factor
+struct Section {
+  double A, I, J, kappa;
+};
+inline Section section(int dim, double r)
+{
+  const double pi = 3.14159265358979323846;
+  if (dim == 2) return {2 * r, 2.0 / 3.0 * r * r * r, 0.0, 5.0 / 6.0};
+  return {pi * r * r, pi * r * r * r * r / 4, pi * r * r * r * r / 2, 0.9};
+}
+
 // SEAICE_TEST_SCREEN=1 in the environment shows LAMMPS's screen output (to debug a test).
 // With the plugin, only one instance at a time has the styles (LAMMPS keeps one global list
 // of loaded plugins and ignores a second load): tests run SEAICE instances one after another.

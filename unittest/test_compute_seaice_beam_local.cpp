@@ -21,22 +21,6 @@ namespace {
 const double PI = 3.14159265358979323846;
 const double E = 1e9, NU = 0.3, G = E / (2 * (1 + NU));
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
-struct Section {
-  double A, I, J, kappa;
-};
-Section section(int dim, double r)
-{
-  if (dim == 2) return {2 * r, 2.0 / 3.0 * r * r * r, 0.0, 5.0 / 6.0};
-  return {PI * r * r, PI * r * r * r * r / 4, PI * r * r * r * r / 2, 0.9};
-}
-
 // n particles of radius 0.5 in a row along x (1 m apart), bonded neighbour to neighbour, and
 // the compute bl with every value
 std::string chain(int dim, int n, const std::string &coeff)

@@ -18,13 +18,6 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // a flat sheet of n particles (radius 0.25) at x = 0.5, 1.5, ... (one per bin of 1 m) and
 // height y0 (2d) or z0 (3d), and compute b over 0..n with the given options
 std::string sheet(int dim, int n, const std::string &options = "", double y0 = 0.0)

@@ -16,13 +16,6 @@ using namespace SeaiceTest;
 
 namespace {
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // two bonded chains along x (ids 1-5 at x = 0..4 and ids 6-8 at x = 10..12, y = 0) and a lone
 // particle (id 9 at x = 20, y = 2), all of radius 0.5; dim 2 (vertical y) or 3 (vertical z:
 // the same scene with y and z swapped)

@@ -41,13 +41,6 @@ template <class F> double draft_for(F frac, double r, double ratio)
 }
 
 // a number as a deck needs it: all 17 digits
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 std::string side2d(double y, double r, double mass)
 {
   return "units si\n"

@@ -17,13 +17,6 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // two equal particles of radius r, 1 m apart along x, joined by a seaice_beam bond
 std::string bonded_pair(int dim, double r, double e, double nu)
 {

@@ -18,13 +18,6 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // a dense, overlapping 2d packing of n x n disks with radii and velocities from their IDs,
 // made atom by atom so that IDs do not depend on the decomposition
 std::string packing2d(int n, const std::string &diameter)

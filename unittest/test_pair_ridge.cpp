@@ -20,13 +20,6 @@ namespace {
 const double PI = 3.14159265358979323846;
 const double E = 2e7, NU = 0.185, MU = 0.4, KIC = 1285e3, RHO_I = 916.0, RHO_W = 1000.0, G = 9.81;
 
-std::string num(double x)
-{
-  char buf[32];
-  snprintf(buf, sizeof(buf), "%.17g", x);
-  return buf;
-}
-
 // independent closed form of the lens area of two disks (MathWorld, circle-circle intersection)
 double lens(double r1, double r2, double d)
 {

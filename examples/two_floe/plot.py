@@ -257,7 +257,7 @@ def main():
     stage = {elastic: "elastic", intact[-1]: "last intact", len(frames) - 1: "end"}
     titles = [f"{stage.get(k, 'failing')}: shortening {np.interp(steps[k], times, sh):.3f} m, "
               f"{int(nb[0].sum() - nb[k].sum()) // 2} bonds broken" for k in picks]
-    snapshot.panel(frames, picks, "two_floe_snapshots.png", titles=titles)
+    snapshot.panel(frames, picks, "two_floe_snapshots.png", titles=titles, exaggeration=4.0)
     print("wrote two_floe.png and two_floe_snapshots.png")
 
 

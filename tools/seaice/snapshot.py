@@ -25,8 +25,10 @@ def read_dump(path):
     return frames
 
 
-def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cmap="viridis"):
-    """Draw one frame's particles on ax; returns the collection (for a colour bar)."""
+def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cmap="viridis",
+         exaggeration=1.0):
+    """Draw one frame's particles on ax (vertical scale stretched by `exaggeration`: disks
+    then look like ellipses); returns the collection (for a colour bar)."""
     from matplotlib.collections import EllipseCollection
 
     x, y, r = frame["x"], frame["y"], frame["radius"]
@@ -38,13 +40,14 @@ def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cma
         disks.set_clim(*clim)
     ax.add_collection(disks)
     ax.axhline(sea_level, color="m", lw=0.8)
-    ax.set_aspect("equal")
+    ax.set_aspect(exaggeration)
     return disks
 
 
 def panel(frames, picks, output, titles=None, xlim=None, ylim=None, color="f_SEAICE_BEAM_STATE",
-          clabel="intact bonds per particle", clim=(0, 6)):
-    """A column of snapshots (frames[k] for k in picks) written to output (PNG)."""
+          clabel="intact bonds per particle", clim=(0, 6), exaggeration=1.0):
+    """A column of snapshots (frames[k] for k in picks) written to output (PNG), the vertical
+    scale stretched by `exaggeration` (said in the y label)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -54,14 +57,14 @@ def panel(frames, picks, output, titles=None, xlim=None, ylim=None, color="f_SEA
     ally = np.concatenate([frames[k][1]["y"] for k in picks])
     xlim = xlim or (allx.min() - 0.5, allx.max() + 0.5)
     ylim = ylim or (ally.min() - 0.5, ally.max() + 0.5)
-    height = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0]) * 10.0
+    height = exaggeration * (ylim[1] - ylim[0]) / (xlim[1] - xlim[0]) * 10.0
     fig, axes = plt.subplots(len(picks), 1, figsize=(10, max(1.2, height) * len(picks) + 0.8),
                              sharex=True, squeeze=False)
     for n, (ax, k) in enumerate(zip(axes[:, 0], picks)):
-        disks = draw(ax, frames[k][1], color=color, clim=clim)
+        disks = draw(ax, frames[k][1], color=color, clim=clim, exaggeration=exaggeration)
         ax.set_xlim(*xlim)
         ax.set_ylim(*ylim)
-        ax.set_ylabel("y (m)")
+        ax.set_ylabel("y (m)" if exaggeration == 1.0 else f"y (m, {exaggeration:g}x)")
         ax.set_title(titles[n] if titles else f"step {frames[k][0]}", fontsize=9)
     axes[-1, 0].set_xlabel("x (m)")
     fig.colorbar(disks, ax=axes[:, 0].tolist(), label=clabel, shrink=0.8)
