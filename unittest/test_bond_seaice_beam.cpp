@@ -542,6 +542,15 @@ TEST_F(Beam, Errors)
   EXPECT_LMP_ERROR("comm_modify vel yes", deck("comm_modify vel no\nrun 0"));
 }
 
+TEST_F(Beam, ErrorUserFixWithTheStateID)
+{
+  // a user's fix under the internal ID, defined before the bond style, was taken for the state
+  // fix (a segfault in init)
+  std::string d = chain(2, 2, "1e9 0.3 1.0 0.0 never");
+  d.insert(d.find("bond_style seaice_beam"), "fix SEAICE_BEAM_STATE all nve\n");
+  EXPECT_LMP_ERROR("fix ID SEAICE_BEAM_STATE is reserved.*nve.*must be renamed", deck(d));
+}
+
 TEST_F(Beam, ErrorWithoutNewtonBond)
 {
   EXPECT_LMP_ERROR("requires newton_bond on",

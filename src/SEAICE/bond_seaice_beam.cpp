@@ -238,6 +238,10 @@ void BondSeaiceBeam::init_style()
   const int ifix = modify->find_fix(STATE_ID);
   if (ifix < 0)
     state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
+  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
+    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
+                          " is reserved for the bond style's internal state; the fix of style " +
+                          modify->fix[ifix]->style + " with that ID must be renamed");
   else
     state = (FixSeaiceBeamState *)modify->fix[ifix];
   state->window = window;
