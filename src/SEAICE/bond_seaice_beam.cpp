@@ -563,6 +563,30 @@ void BondSeaiceBeam::section(int a, int b, int type, double l0, Beam &bm) const
   bm.ktw = g_mod * bm.polar / l0;
 }
 
+// the section (in bm) and the stiffness and, when damped, damper constants (in it) of a bond
+// of reference length l0 between a and b
+void BondSeaiceBeam::constants(int a, int b, int type, double l0, bool damped, Item &it, Beam &bm)
+{
+  it.l0 = l0;
+  section(a, b, type, l0, bm);
+  it.ka = bm.ka;
+  it.c1 = bm.kb * (4.0 + bm.phi);
+  it.c2 = bm.kb * (2.0 - bm.phi);
+  it.ktw = bm.ktw;
+  it.cax = it.cbx = it.ctx = 0.0;
+  if (damped && zeta[type] > 0.0) {
+    // dampers on the rates of the same deformations, 2 zeta sqrt(m k) per channel
+    const double ma = atom->rmass[a], mb = atom->rmass[b];
+    const double ra = atom->radius[a], rb = atom->radius[b];
+    const double icoef = (domain->dimension == 2) ? 0.5 : 0.4;
+    const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
+    const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
+    it.cax = z2 * sqrt(meff * it.ka);
+    it.cbx = z2 * sqrt(ieff * it.c1);
+    it.ctx = z2 * sqrt(ieff * it.ktw);
+  }
+}
+
 // the constants of bond list entry n (and its reference, if the bond is new)
 void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
 {
@@ -584,25 +608,8 @@ void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
   it.a = a;
   it.b = b;
   Beam bm;
-  it.l0 = ref[Ref::LENGTH];
-  section(a, b, type, it.l0, bm);
-  it.ka = bm.ka;
-  it.c1 = bm.kb * (4.0 + bm.phi);
-  it.c2 = bm.kb * (2.0 - bm.phi);
-  it.ktw = bm.ktw;
-  it.cax = it.cbx = it.ctx = 0.0;
+  constants(a, b, type, ref[Ref::LENGTH], true, it, bm);
   const bool dim2 = (domain->dimension == 2);
-  if (zeta[type] > 0.0) {
-    // dampers on the rates of the same deformations, 2 zeta sqrt(m k) per channel
-    const double ma = atom->rmass[a], mb = atom->rmass[b];
-    const double ra = atom->radius[a], rb = atom->radius[b];
-    const double icoef = dim2 ? 0.5 : 0.4;
-    const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
-    const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
-    it.cax = z2 * sqrt(meff * it.ka);
-    it.cbx = z2 * sqrt(ieff * it.c1);
-    it.ctx = z2 * sqrt(ieff * it.ktw);
-  }
   it.area = bm.area;
   it.inva = 1.0 / bm.area;
   it.ic = bm.inertia / bm.rbar;
@@ -646,25 +653,9 @@ void BondSeaiceBeam::make_items()
 void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped, Beam &bm)
 {
   Item it;
-  it.l0 = ref[Ref::LENGTH];
-  section(a, b, type, it.l0, bm);
-  it.ka = bm.ka;
-  it.c1 = bm.kb * (4.0 + bm.phi);
-  it.c2 = bm.kb * (2.0 - bm.phi);
-  it.ktw = bm.ktw;
-  it.cax = it.cbx = it.ctx = 0.0;
-  const bool dim2 = (domain->dimension == 2);
   damped = damped && zeta[type] > 0.0;
-  if (damped) {
-    const double ma = atom->rmass[a], mb = atom->rmass[b];
-    const double ra = atom->radius[a], rb = atom->radius[b];
-    const double icoef = dim2 ? 0.5 : 0.4;
-    const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
-    const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
-    it.cax = z2 * sqrt(meff * it.ka);
-    it.cbx = z2 * sqrt(ieff * it.c1);
-    it.ctx = z2 * sqrt(ieff * it.ktw);
-  }
+  constants(a, b, type, ref[Ref::LENGTH], damped, it, bm);
+  const bool dim2 = (domain->dimension == 2);
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   Out o;
   double li[2];

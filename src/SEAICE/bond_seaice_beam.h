@@ -83,6 +83,7 @@ class BondSeaiceBeam : public Bond {
   void allocate();
   void make_reference(int, int, double *);
   void section(int, int, int, double, Beam &) const;
+  void constants(int, int, int, double, bool, Item &, Beam &);
   void make_item(int, Item &, double *);
   void make_items();
   template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval(std::vector<int> &);
