@@ -82,6 +82,21 @@ void FixSeaiceBeamState::init()
    q <- dq(omega dt) q for local atoms; ghosts by forward comm; rotation matrices
 ------------------------------------------------------------------------- */
 
+// c = cos(angle/2) and s = sin(angle/2)/angle from angle^2; for the small angles of a time
+// step from their series (to round-off: the first omitted terms are below 3e-17 for angle < 0.2)
+static inline void half_turn(double angle2, double &c, double &s)
+{
+  if (angle2 < 0.04) {
+    const double h2 = 0.25 * angle2;
+    c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
+    s = 0.5 * (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
+  } else {
+    const double angle = sqrt(angle2);
+    c = cos(0.5 * angle);
+    s = sin(0.5 * angle) / angle;
+  }
+}
+
 void FixSeaiceBeamState::update_orientations()
 {
   const int nlocal = atom->nlocal;
@@ -97,16 +112,7 @@ void FixSeaiceBeamState::update_orientations()
         const double wz = omega[i][2] * dt, angle2 = wz * wz;
         if (angle2 == 0.0) continue;
         double c, s;
-        if (angle2 < 0.04) {
-          const double h2 = 0.25 * angle2;
-          c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
-          s = 0.5 *
-              (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
-        } else {
-          const double angle = sqrt(angle2);
-          c = cos(0.5 * angle);
-          s = sin(0.5 * angle) / angle;
-        }
+        half_turn(angle2, c, s);
         const double dz = s * wz;
         double *q = quat[i];
         const double nq[4] = {c * q[0] - dz * q[3], c * q[1] - dz * q[2], c * q[2] + dz * q[1],
@@ -120,19 +126,8 @@ void FixSeaiceBeamState::update_orientations()
       const double wz = omega[i][2] * dt;
       const double angle2 = wx * wx + wy * wy + wz * wz;
       if (angle2 == 0.0) continue;
-      // cos(angle/2) and sin(angle/2)/angle; for the small angles of a time step from their
-      // series (to round-off: the first omitted terms are below 3e-17 for angle < 0.2)
       double c, s;
-      if (angle2 < 0.04) {
-        const double h2 = 0.25 * angle2;
-        c = 1.0 + h2 * (-1.0 / 2 + h2 * (1.0 / 24 + h2 * (-1.0 / 720 + h2 * (1.0 / 40320))));
-        s = 0.5 *
-            (1.0 + h2 * (-1.0 / 6 + h2 * (1.0 / 120 + h2 * (-1.0 / 5040 + h2 * (1.0 / 362880)))));
-      } else {
-        const double angle = sqrt(angle2);
-        c = cos(0.5 * angle);
-        s = sin(0.5 * angle) / angle;
-      }
+      half_turn(angle2, c, s);
       const double dq[4] = {c, s * wx, s * wy, s * wz};
       double *q = quat[i];
       const double nq[4] = {dq[0] * q[0] - dq[1] * q[1] - dq[2] * q[2] - dq[3] * q[3],
