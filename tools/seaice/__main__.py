@@ -37,6 +37,31 @@ def _cmd_build_floes(a):
     return 0
 
 
+def _cmd_build_field(a):
+    from . import field
+    thick = [float(v) for v in a.thickness.split(",")]
+    if len(thick) not in (1, 2):
+        raise ValueError(f"--thickness: H or LO,HI, got '{a.thickness}'")
+    periodic = (("x" in a.periodic), ("y" in a.periodic))
+    if a.periodic not in ("", "x", "y", "xy", "none"):
+        raise ValueError(f"--periodic: x, y, xy or none, got '{a.periodic}'")
+    walls = tuple(side in a.walls.split(",") for side in field.Field.WALLS)
+    unknown = set(a.walls.split(",")) - set(field.Field.WALLS) - {"", "none"}
+    if unknown:
+        raise ValueError(f"--walls: sides are xlo, xhi, ylo, yhi, got '{a.walls}'")
+    f = field.field(fraction=a.fraction, number=a.number,
+                    box=_numbers(a.box, 2, "--box") if a.box else None, aspect=a.aspect,
+                    dmin=a.dmin, dmax=a.dmax, dist=a.dist, alpha=a.alpha,
+                    thickness=(thick[0], thick[-1]), periodic=periodic, walls=walls,
+                    wall_width=a.wall_width, rho_ice=a.rho_ice, gap=a.gap, seed=a.seed)
+    include = a.include or a.output + ".in"
+    f.write_data(a.output)
+    f.write_include(include, os.path.basename(a.output))
+    print(f.report())
+    print(f"wrote {a.output} and {include}")
+    return 0
+
+
 def _print_figures(figures, as_json):
     """Print a dict of figures as JSON or as 'key = value' lines."""
     if as_json:
@@ -163,6 +188,46 @@ def _parser():
     f.add_argument("-o", "--output", required=True, help="data file to write")
     f.add_argument("--include", help="include file to write (default OUTPUT.in)")
     f.set_defaults(func=_cmd_build_floes)
+    fd = b.add_parser("field", formatter_class=fmt, help="plan-view random floe field (2d data "
+                      "file for pair_style ridge)", description=(
+        "Write a LAMMPS data file (atom_style sphere, one particle per floe, with a Thickness\n"
+        "section) of a random non-overlapping field of disks in the box [0,LX] x [0,LY]:\n"
+        "diameters uniform or power-law in [DMIN, DMAX], filled to an area fraction (up to\n"
+        "about 0.8; overlaps removed by a vectorised relaxation).  Floes whose disks reach\n"
+        "within --wall-width of a closed side form its wall group (atom type 2).  The\n"
+        "density column is 3 rho_i h/(4 r), so that read_data's mass 4/3 pi r^3 density is\n"
+        "the floe's rho_i pi r^2 h.  Read it with\n"
+        "  fix h all property/atom d_thickness\n"
+        "  read_data field.data fix h NULL Thickness\n"
+        "  include field.data.in\n"
+        "The include file defines groups field, walls, wall_<side> and variables nfloes,\n"
+        "nfield, fraction, dmin, dmax, hmin, hmax, rho_ice, lx, ly.\n\n"
+        "example: seaice build field --number 2000 --fraction 0.7 --walls xlo,xhi \\\n"
+        "             --periodic y --seed 1 -o field.data"))
+    size = fd.add_mutually_exclusive_group(required=True)
+    size.add_argument("--number", type=int, metavar="N", help="number of floes (sets the box)")
+    size.add_argument("--box", metavar="LX,LY", help="box (m), filled to --fraction")
+    fd.add_argument("--fraction", type=float, default=0.7, help="area fraction (0.7)")
+    fd.add_argument("--aspect", type=float, default=1.0, help="LY/LX with --number (1)")
+    fd.add_argument("--dmin", type=float, default=40.0, help="smallest diameter (m; 40)")
+    fd.add_argument("--dmax", type=float, default=200.0, help="largest diameter (m; 200)")
+    fd.add_argument("--dist", choices=("uniform", "powerlaw"), default="uniform",
+                    help="diameter distribution: uniform in D, or p(D) ~ D^-ALPHA (uniform)")
+    fd.add_argument("--alpha", type=float, default=3.0, help="power-law exponent (3)")
+    fd.add_argument("--thickness", default="1", metavar="H|LO,HI",
+                    help="floe thickness (m): constant H, or uniform in [LO, HI] (1)")
+    fd.add_argument("--periodic", default="y", help="periodic directions: x, y, xy, none (y)")
+    fd.add_argument("--walls", default="xlo,xhi",
+                    help="closed sides with a wall group: xlo,xhi,ylo,yhi or none (xlo,xhi)")
+    fd.add_argument("--wall-width", type=float, metavar="W",
+                    help="floes reaching within W of a walled side are its wall (DMAX)")
+    fd.add_argument("--rho-ice", type=float, default=917.0, help="ice density (kg/m^3; 917)")
+    fd.add_argument("--gap", type=float, default=1e-3,
+                    help="floes end at least (1 + GAP/2)(r_i + r_j) apart (1e-3)")
+    fd.add_argument("--seed", type=int, help="random seed")
+    fd.add_argument("-o", "--output", required=True, help="data file to write")
+    fd.add_argument("--include", help="include file to write (default OUTPUT.in)")
+    fd.set_defaults(func=_cmd_build_field)
 
     sw = sub.add_parser("sweep", formatter_class=fmt, help="run a parameter sweep of LAMMPS runs",
                         description=(
