@@ -200,8 +200,8 @@ def _parser():
         "  fix h all property/atom d_thickness\n"
         "  read_data field.data fix h NULL Thickness\n"
         "  include field.data.in\n"
-        "The include file defines groups field, walls, wall_<side> and variables nfloes,\n"
-        "nfield, fraction, dmin, dmax, hmin, hmax, rho_ice, lx, ly.\n\n"
+        "The include file defines groups field, walls, wall_<side> and variables field_n,\n"
+        "field_nfield, field_fraction, field_dmin, _dmax, _hmin, _hmax, _rho_ice, _lx, _ly.\n\n"
         "example: seaice build field --number 2000 --fraction 0.7 --walls xlo,xhi \\\n"
         "             --periodic y --seed 1 -o field.data"))
     size = fd.add_mutually_exclusive_group(required=True)

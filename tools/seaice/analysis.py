@@ -105,3 +105,91 @@ def elastic_rise(x, y, lo=0.2, hi=0.6):
     a = np.polyfit(x[:i][sel], y[:i][sel], 1)
     resid = y[:i][sel] - np.polyval(a, x[:i][sel])
     return float(a[0]), float(1.0 - resid.var() / y[:i][sel].var())
+
+
+def lens_area(d, ri, rj):
+    """Area (m^2) where two disks of radii ri, rj with centres d apart overlap: 0 apart,
+    pi min(r)^2 when one lies inside the other, else the circle-circle lens."""
+    d, ri, rj = np.broadcast_arrays(*(np.asarray(v, float) for v in (d, ri, rj)))
+    out = np.zeros(d.shape)
+    small = np.minimum(ri, rj)
+    inside = d <= np.abs(ri - rj)
+    out[inside] = np.pi * small[inside] ** 2
+    lens = (d < ri + rj) & ~inside
+    a, b, c = d[lens], ri[lens], rj[lens]
+    out[lens] = (b * b * np.arccos(np.clip((a * a + b * b - c * c) / (2 * a * b), -1, 1))
+                 + c * c * np.arccos(np.clip((a * a + c * c - b * b) / (2 * a * c), -1, 1))
+                 - 0.5 * np.sqrt(np.maximum((-a + b + c) * (a + b - c) * (a - b + c)
+                                            * (a + b + c), 0.0)))
+    return out
+
+
+def contacts(x, y, r, period=(None, None)):
+    """Overlapping pairs of disks (i, j, dx, dy): dx, dy from i to j, the minimum image in a
+    direction with a period (its box length), none in a direction without (period None)."""
+    from . import field
+    x, y, r = (np.asarray(v, float) for v in (x, y, r))
+    coords, box = [], []
+    for c, p in ((x, period[0]), (y, period[1])):
+        if p is None:  # open: shift into [0, span] with room for the largest disk
+            coords.append(c - c.min() + r.max())
+            box.append(float(np.ptp(c) + 2 * r.max() + 1.0))
+        else:
+            coords.append(np.mod(c, p))
+            box.append(float(p))
+    per = (period[0] is not None, period[1] is not None)
+    i, j, _ = field.overlaps(coords[0], coords[1], r, tuple(box), per)
+    dx, dy = field._separation(coords[0], coords[1], i, j, tuple(box), per)
+    return i, j, dx, dy
+
+
+def overlap_fraction(x, y, r, period=(None, None)):
+    """Summed overlap (lens) area of all overlapping pairs over the summed floe area."""
+    i, j, dx, dy = contacts(x, y, r, period)
+    r = np.asarray(r, float)
+    return float(np.sum(lens_area(np.hypot(dx, dy), r[i], r[j])) / np.sum(np.pi * r * r))
+
+
+def stress_drops(y, min_drop=0.1):
+    """Stress drops of a record y: every run of consecutive decreasing samples whose fall is at
+    least min_drop times the value where it starts.  Returns an array of relative drop sizes
+    (fall / start value), in the order they happen."""
+    y = np.asarray(y, float)
+    out, k = [], 0
+    while k < len(y) - 1:
+        if y[k + 1] < y[k]:
+            m = k
+            while m < len(y) - 1 and y[m + 1] < y[m]:
+                m += 1
+            if y[k] > 0 and (y[k] - y[m]) >= min_drop * y[k]:
+                out.append((y[k] - y[m]) / y[k])
+            k = m
+        else:
+            k += 1
+    return np.array(out)
+
+
+def top_share(values, fraction=0.1):
+    """Share of the sum of `values` held by the largest `fraction` of them (localisation: 0.1
+    for values spread evenly, towards 1 when a few floes hold all)."""
+    v = np.sort(np.asarray(values, float))[::-1]
+    total = v.sum()
+    if total <= 0:
+        return math.nan
+    return float(v[:max(1, int(round(fraction * len(v))))].sum() / total)
+
+
+def orientation_tensor(dx, dy):
+    """Fabric (orientation) tensor Q = <n n> of contact directions n = (dx, dy)/|.|: returns
+    (Q, angle of its major axis in degrees in (-90, 90] from +x, anisotropy lambda1 - lambda2
+    (0: isotropic, 1: all parallel))."""
+    dx, dy = np.asarray(dx, float), np.asarray(dy, float)
+    if len(dx) == 0:
+        return np.full((2, 2), math.nan), math.nan, math.nan
+    n = np.hypot(dx, dy)
+    nx, ny = dx / n, dy / n
+    q = np.array([[np.mean(nx * nx), np.mean(nx * ny)], [np.mean(nx * ny), np.mean(ny * ny)]])
+    w, v = np.linalg.eigh(q)
+    angle = math.degrees(math.atan2(v[1, 1], v[0, 1]))
+    angle = angle - 180 if angle > 90 else angle + 180 if angle <= -90 else angle
+    return q, angle, float(w[1] - w[0])

@@ -215,10 +215,10 @@ class Field:
                 present.append(f"wall_{side}")
         out.append(f"group walls union {' '.join(present)}" if present else "group walls empty")
         d = 2 * self.r
-        figures = dict(nfloes=len(self.x), nfield=int(np.sum(self.wall == 0)),
+        figures = dict(n=len(self.x), nfield=int(np.sum(self.wall == 0)),
                        fraction=self.fraction, dmin=d.min(), dmax=d.max(), hmin=self.h.min(),
                        hmax=self.h.max(), rho_ice=self.rho_ice, lx=self.box[0], ly=self.box[1])
-        out += [f"variable {k} equal {v:.15g}" for k, v in figures.items()]
+        out += [f"variable field_{k} equal {v:.15g}" for k, v in figures.items()]
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
 

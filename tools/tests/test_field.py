@@ -165,7 +165,7 @@ class Files(unittest.TestCase):
         self.assertGreaterEqual(zhi - zlo, 2 * a[:, 2].max())
         inc = pathlib.Path(self.data + ".in").read_text()
         self.assertIn("group walls union wall_xlo wall_xhi", inc)
-        self.assertIn("variable nfloes equal 400", inc)
+        self.assertIn("variable field_n equal 400", inc)
         nwall = int(np.sum(a[:, 1] == 2))
         first = 401 - nwall
         self.assertIn(f"group field id 1:{first - 1}\n", inc)

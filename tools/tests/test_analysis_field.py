@@ -1,0 +1,72 @@
+"""Tests of the plan-view analysis functions (contacts, overlap area, stress drops, heat
+localisation, orientation tensor) against closed forms."""
+
+import math
+import unittest
+
+import numpy as np
+
+from seaice import analysis
+
+
+class Lens(unittest.TestCase):
+    def test_closed_forms(self):
+        # apart, touching, one inside the other, equal disks at d = r (lens of two r = 1
+        # circles at distance 1: 2 pi/3 - sqrt(3)/2)
+        a = analysis.lens_area([3.0, 2.0, 0.5, 1.0], [1.0, 1.0, 2.0, 1.0], [1.0, 1.0, 1.0, 1.0])
+        np.testing.assert_allclose(a, [0, 0, np.pi, 2 * np.pi / 3 - math.sqrt(3) / 2],
+                                   atol=1e-12)
+
+    def test_against_grid_count(self):
+        g = np.linspace(-2, 4, 2001)
+        gx, gy = np.meshgrid(g, g)
+        inside = (np.hypot(gx, gy) < 1.5) & (np.hypot(gx - 2.0, gy) < 1.0)
+        self.assertAlmostEqual(float(analysis.lens_area(2.0, 1.5, 1.0)),
+                               inside.sum() * (g[1] - g[0]) ** 2, delta=0.002)
+
+
+class Contacts(unittest.TestCase):
+    def test_periodic_image_and_fraction(self):
+        # two unit disks 1.5 apart across the periodic y boundary (period 10), one far away
+        x, y, r = [0.0, 0.0, 5.0], [0.25, 8.75, 5.0], [1.0, 1.0, 1.0]
+        i, j, dx, dy = analysis.contacts(x, y, r, (None, 10.0))
+        self.assertEqual(list(zip(i, j)), [(0, 1)])
+        self.assertAlmostEqual(float(np.hypot(dx, dy)[0]), 1.5)
+        self.assertEqual(len(analysis.contacts(x, y, r)[0]), 0)  # not periodic: apart
+        lens = float(analysis.lens_area(1.5, 1.0, 1.0))
+        self.assertAlmostEqual(analysis.overlap_fraction(x, y, r, (None, 10.0)),
+                               lens / (3 * np.pi))
+
+
+class Drops(unittest.TestCase):
+    def test_stick_slip(self):
+        y = [1, 2, 3, 2.4, 2.0, 3, 4, 3.9, 5, 1, 2]
+        d = analysis.stress_drops(y, 0.1)
+        np.testing.assert_allclose(d, [1 / 3, 0.8])  # 3 -> 2 and 5 -> 1; 4 -> 3.9 too small
+        self.assertEqual(len(analysis.stress_drops(np.arange(10.0))), 0)
+
+
+class Localisation(unittest.TestCase):
+    def test_top_share(self):
+        self.assertAlmostEqual(analysis.top_share(np.ones(100)), 0.1)
+        self.assertAlmostEqual(analysis.top_share(np.r_[np.zeros(99), 5.0]), 1.0)
+        self.assertTrue(math.isnan(analysis.top_share(np.zeros(5))))
+
+
+class Orientation(unittest.TestCase):
+    def test_axis_and_anisotropy(self):
+        q, angle, an = analysis.orientation_tensor([1, -1, 2], [1, -1, 2])
+        self.assertAlmostEqual(angle, 45.0)
+        self.assertAlmostEqual(an, 1.0)
+        np.testing.assert_allclose(q, [[0.5, 0.5], [0.5, 0.5]])
+        t = np.linspace(0, np.pi, 360, endpoint=False)
+        _, _, an = analysis.orientation_tensor(np.cos(t), np.sin(t))
+        self.assertAlmostEqual(an, 0.0, places=12)
+        _, angle, _ = analysis.orientation_tensor([1, 1], [-1.0001, -0.9999])
+        self.assertAlmostEqual(angle, -45.0, places=2)
+        _, angle, _ = analysis.orientation_tensor([0.0], [1.0])
+        self.assertAlmostEqual(angle, 90.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
