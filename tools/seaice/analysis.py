@@ -193,3 +193,33 @@ def orientation_tensor(dx, dy):
     angle = math.degrees(math.atan2(v[1, 1], v[0, 1]))
     angle = angle - 180 if angle > 90 else angle + 180 if angle <= -90 else angle
     return q, angle, float(w[1] - w[0])
+
+
+def contact_flags(final, pairs, flags, period=(None, None)):
+    """Contacts of one frame: `final` a dump custom frame (id, x, y), `pairs` the rows
+    (atom1, atom2) of compute property/local patom1 patom2 and `flags` the rows (failed, ...,
+    distance) of compute pair/local p6 ... dist (pair_style ridge) of the same step.  Returns
+    (i, j, dx, dy, failed): rows of `final`, the vector from i to j (minimum image in a
+    direction with a period), and failed 1/0, or nan where pair/local did not list the pair
+    (LAMMPS 29Sep2021 can list fewer pairs than property/local: then the flags are given to
+    the pairs by their distance, within 1e-6 of it)."""
+    row = {int(t): k for k, t in enumerate(final["id"])}
+    i = np.array([row[int(a)] for a in pairs[:, 0]], dtype=int)
+    j = np.array([row[int(b)] for b in pairs[:, 1]], dtype=int)
+    d = [final["x"][j] - final["x"][i], final["y"][j] - final["y"][i]]
+    for c, p in zip(d, period):
+        if p is not None:
+            c -= p * np.round(c / p)
+    failed = np.full(len(i), np.nan)
+    if len(flags) == len(i):
+        failed = flags[:, 0].astype(float)
+    elif len(flags) and len(i):
+        dist = np.hypot(*d)
+        order = np.argsort(dist)
+        for want, flag in zip(flags[:, -1], flags[:, 0]):
+            k = int(np.searchsorted(dist[order], want))
+            best = min((c for c in (k - 1, k) if 0 <= c < len(i)),
+                       key=lambda c: abs(dist[order[c]] - want))
+            if abs(dist[order[best]] - want) <= 1e-6 * want:
+                failed[order[best]] = flag
+    return i, j, d[0], d[1], failed

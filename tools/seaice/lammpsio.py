@@ -112,3 +112,15 @@ def xy(table, x=None, y=None, path="the table"):
     x = x or names[0]
     y = y or names[min(1, len(names) - 1)]
     return x, column(table, x, path), y, column(table, y, path)
+
+
+def read_local(path):
+    """The last frame of a `dump local` text file as a 2d array (one row per entry)."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    heads = [k for k, line in enumerate(lines) if line.startswith("ITEM: ENTRIES")]
+    if not heads:
+        raise ValueError(f"{path}: no 'ITEM: ENTRIES' frame")
+    ncol = len(lines[heads[-1]].split()) - 2
+    rows = [line.split() for line in lines[heads[-1] + 1:] if line.strip()]
+    return np.array(rows, dtype=float).reshape(-1, ncol)

@@ -70,3 +70,36 @@ def panel(frames, picks, output, titles=None, xlim=None, ylim=None, color="f_SEA
     fig.colorbar(disks, ax=axes[:, 0].tolist(), label=clabel, shrink=0.8)
     fig.savefig(output, dpi=120)
     plt.close(fig)
+
+
+def plan_view(ax, frame, heat, contacts, ylim=None, title=None):
+    """One plan-view frame on ax: floes as disks of their size coloured by `heat` (log scale),
+    contacts (analysis.contact_flags) as lines from centre to centre, white intact, black
+    failed, red where the flag is unknown.  Returns the disks (for a colour bar)."""
+    from matplotlib.collections import EllipseCollection, LineCollection
+    from matplotlib.colors import LogNorm
+
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    pos = heat > 0
+    norm = (LogNorm(vmin=max(heat[pos].min(), heat[pos].max() * 1e-6), vmax=heat[pos].max())
+            if np.any(pos) else None)
+    disks = EllipseCollection(2 * r, 2 * r, np.zeros_like(r), units="xy",
+                              offsets=np.column_stack([x, y]), offset_transform=ax.transData,
+                              cmap="viridis", norm=norm)
+    disks.set_array(np.maximum(heat, norm.vmin) if norm else heat)
+    ax.add_collection(disks)
+    i, j, dx, dy, failed = contacts
+    seg = np.stack([np.column_stack([x[i], y[i]]), np.column_stack([x[i] + dx, y[i] + dy])],
+                   axis=1)
+    for sel, colour, width in ((failed == 0, "white", 0.5), (failed == 1, "black", 0.6),
+                               (np.isnan(failed), "red", 0.5)):
+        if np.any(sel):
+            ax.add_collection(LineCollection(seg[sel], colors=colour, linewidths=width))
+    ax.set_xlim(x.min() - r.max(), x.max() + r.max())
+    ax.set_ylim(*(ylim or (y.min() - r.max(), y.max() + r.max())))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    if title:
+        ax.set_title(title, fontsize=9)
+    return disks

@@ -70,3 +70,41 @@ class Orientation(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class ContactFlags(unittest.TestCase):
+    def setUp(self):
+        self.final = {"id": np.array([3, 1, 2]), "x": np.array([0.0, 1.0, 5.0]),
+                      "y": np.array([0.5, 9.5, 5.0])}
+        self.pairs = np.array([[3, 1], [1, 2]])
+
+    def test_zip_and_periodic_vector(self):
+        flags = np.array([[1, 0.2, 1.5], [0, 0, 6.0]])
+        i, j, dx, dy, failed = analysis.contact_flags(self.final, self.pairs, flags,
+                                                      (None, 10.0))
+        np.testing.assert_array_equal(i, [0, 1])
+        np.testing.assert_array_equal(j, [1, 2])
+        np.testing.assert_allclose(dx, [1.0, 4.0])
+        np.testing.assert_allclose(dy, [-1.0, -4.5])  # 0.5 -> 9.5 across the period
+        np.testing.assert_array_equal(failed, [1, 0])
+
+    def test_fewer_flags_matched_by_distance(self):
+        d = math.hypot(4.0, 4.5)
+        flags = np.array([[1, 0.3, d]])  # only the second pair listed
+        *_, failed = analysis.contact_flags(self.final, self.pairs, flags, (None, 10.0))
+        self.assertTrue(math.isnan(failed[0]))
+        self.assertEqual(failed[1], 1)
+
+
+class ReadLocal(unittest.TestCase):
+    def test_last_frame(self):
+        import tempfile
+        with tempfile.NamedTemporaryFile("w", suffix=".dump", delete=False) as f:
+            for step, rows in ((0, ["1 2"]), (5, ["3 4", "5 6"])):
+                f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ENTRIES\n{len(rows)}\n"
+                        "ITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ENTRIES c_a c_b\n")
+                f.write("\n".join(rows) + "\n")
+        from seaice import lammpsio
+        np.testing.assert_array_equal(lammpsio.read_local(f.name), [[3, 4], [5, 6]])
+        import os
+        os.unlink(f.name)
