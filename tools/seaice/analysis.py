@@ -105,3 +105,22 @@ def elastic_rise(x, y, lo=0.2, hi=0.6):
     a = np.polyfit(x[:i][sel], y[:i][sel], 1)
     resid = y[:i][sel] - np.polyval(a, x[:i][sel])
     return float(a[0]), float(1.0 - resid.var() / y[:i][sel].var())
+
+
+def steady(t, y, fraction=0.25):
+    """The steady value of a record y(t): its mean over the last `fraction` of the time span,
+    with the standard deviation there and the drift, the mean of the second half of that window
+    minus the mean of its first half.  Returns a dict: mean, std, drift, t_start (where the
+    window starts) and n (its samples)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    if len(t) < 4:
+        raise ValueError(f"a steady value needs at least 4 samples, got {len(t)}")
+    if not 0 < fraction <= 1:
+        raise ValueError(f"fraction must be in (0, 1], got {fraction}")
+    t0 = t[-1] - fraction * (t[-1] - t[0])
+    w = y[t >= t0]
+    if len(w) < 2:
+        raise ValueError(f"the last {fraction} of the record holds {len(w)} sample")
+    half = len(w) // 2
+    return dict(mean=float(w.mean()), std=float(w.std()),
+                drift=float(w[half:].mean() - w[:half].mean()), t_start=float(t0), n=len(w))

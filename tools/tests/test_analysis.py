@@ -115,6 +115,23 @@ class TestFigures(unittest.TestCase):
         self.assertGreater(covered, 180)  # 95% nominal: 190 expected, sd about 3
         self.assertLess(covered, 200)
 
+    def test_steady(self):
+        t = np.linspace(0.0, 100.0, 401)
+        y = 5.0 * (1 - np.exp(-t / 5.0)) + 0.2 * np.sin(2 * np.pi * t / 2.5)  # 10 periods
+        s = analysis.steady(t, y)  # the last 25 s: whole periods of the oscillation
+        self.assertEqual(s["t_start"], 75.0)
+        self.assertEqual(s["n"], 101)
+        self.assertAlmostEqual(s["mean"], 5.0, places=2)
+        self.assertAlmostEqual(s["std"], 0.2 / math.sqrt(2), places=2)
+        self.assertLess(abs(s["drift"]), 1e-2)
+        ramp = analysis.steady(t, t, fraction=0.5)  # y = t: mean 75, drift half the window
+        self.assertAlmostEqual(ramp["mean"], 75.0)
+        self.assertAlmostEqual(ramp["drift"], 25.0, delta=0.2)
+        with self.assertRaisesRegex(ValueError, "fraction"):
+            analysis.steady(t, y, fraction=0.0)
+        with self.assertRaisesRegex(ValueError, "4 samples"):
+            analysis.steady(t[:3], y[:3])
+
     def test_fit_errors(self):
         with self.assertRaisesRegex(ValueError, "x > 0"):
             analysis.powerlaw_fit([0, 1, 2], [1, 2, 3])
