@@ -5,17 +5,29 @@ Reads stress_ridge.dat and stress_noridge.dat (fix ave/time of in.compression an
 in.compression_noridge): columns step, strain, stress (Pa), failed contacts, contacts,
 failures so far.  Writes stress_strain.png.
 
-  python3 plot.py [--check]
+  python3 plot.py [--check | --json]
+  python3 plot.py --errors dt.csv dt_seeds.csv   error_runtime.png and the README's table:
+                                                 peak and residual stress against CPU time
+                                                 over the timestep ladder
 
 --check exits 1 unless: the run without the cap has no failure, the run with it has some,
 its stress stays below the bound of 8 wall floes x 3 contacts x K_Ic h^1.5 / (L_y h), and it
 is more than 10 times below the jammed stress of the run without the cap.  Whichever run is
 missing is skipped (so the check can follow either deck).
+
+--json prints the figures of the one stress_*.dat in the folder (what the timestep sweep
+dt.toml records): peak stress (Pa) and the strain there, the residual stress (the mean over
+the last quarter of the strain record, seaice.analysis.steady) and the failures.
 """
+import glob
+import json
 import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from seaice import analysis, lammpsio  # noqa: E402
 
 KIC, H, LY, NWALL = 1.285e6, 1.0, 8 * 40.5, 8
 
@@ -27,7 +39,87 @@ def load(name):
     return np.loadtxt(path, comments="#")
 
 
+def figures(path):
+    t = lammpsio.read_avetime(path)
+    strain, stress = t["v_strain"], t["v_stress"]
+    peak, strain_peak = analysis.peak(strain, stress)
+    residual = analysis.steady(strain, stress)
+    return dict(peak=peak, strain_peak=strain_peak, residual=residual["mean"],
+                residual_std=residual["std"], strain_end=float(strain[-1]),
+                failures=float(t["c_rp[5]"][-1]))
+
+
+def plot_errors(ladder, seeds):
+    """Relative errors against the smallest dt: of the run without the cap (deterministic: the
+    peak), and of the ensemble means of the ridging runs (chaotic: peak and residual, with the
+    standard error of the difference of two ensemble means as the noise floor)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = lammpsio.read_csv(ladder)
+    jam = (t["kic"] == 0) & (t["status"] == "ok")
+    dts, cpu, peak = t["dt"][jam], t["cpu_s"][jam], t["peak"][jam]
+    o = np.argsort(dts)
+    dts, cpu, jam_err = dts[o], cpu[o], np.abs(peak[o] / peak[o][0] - 1)
+    e = lammpsio.read_csv(seeds)
+    ok = e["status"] == "ok"
+    levels = np.unique(e["dt"][ok])
+    stats = {}
+    for col in ("peak", "residual"):
+        v = [e[col][ok & (e["dt"] == d)] for d in levels]
+        mean = np.array([x.mean() for x in v])
+        se = np.array([x.std(ddof=1) / np.sqrt(len(x)) for x in v])
+        stats[col] = (mean, np.abs(mean / mean[0] - 1), np.hypot(se, se[0]) / mean[0])
+    ecpu = np.array([e["cpu_s"][ok & (e["dt"] == d)].mean() for d in levels])
+    nseed = int(np.sum(ok & (e["dt"] == levels[0])))
+    print("| dt (s) | CPU (s), K_Ic = 0 | peak, K_Ic = 0 (MPa) | error | CPU (s), ridging "
+          "| peak (kPa) | error (noise) | residual (kPa) | error (noise) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for k, d in enumerate(levels):
+        i = int(np.flatnonzero(dts == d)[0])
+        pm, pe, pn = (x[k] for x in stats["peak"])
+        rm, re_, rn = (x[k] for x in stats["residual"])
+        print(f"| {d:g} | {cpu[i]:.2f} | {peak[o][i] / 1e6:.4f} | {jam_err[i]:.1e} | "
+              f"{ecpu[k]:.2f} | {pm / 1e3:.2f} | {pe:.1%} ({pn:.1%}) | {rm / 1e3:.2f} | "
+              f"{re_:.1%} ({rn:.1%}) |")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    a1.loglog(cpu[1:], np.maximum(jam_err[1:], 1e-7), "s-", label="peak, $K_{Ic}$ = 0")
+    for (col, mark), colour in zip((("peak", "o"), ("residual", "^")), ("C1", "C2")):
+        mean, err, noise = stats[col]
+        a1.loglog(ecpu[1:], np.maximum(err[1:], 1e-7), mark + "-", color=colour,
+                  label=f"{col}, ridging (mean of {nseed} fields)")
+        a1.loglog(ecpu[1:], noise[1:], ":", color=colour, label=f"its noise (standard error)")
+    for x, d in zip(cpu[1:], dts[1:]):
+        a1.annotate(f"{d:g} s", (x, 2e-7), fontsize=7, rotation=90)
+    a1.set_xlabel("CPU time per run (s)")
+    a1.set_ylabel("relative error against dt = %g s" % dts[0])
+    a1.legend(fontsize=8)
+    for col, mark in (("peak", "o"), ("residual", "^")):
+        v = [e[col][ok & (e["dt"] == d)] / 1e3 for d in levels]
+        a2.errorbar(levels, [x.mean() for x in v], yerr=[x.std(ddof=1) for x in v],
+                    fmt=mark + "-", capsize=3, label=f"{col} (mean, sd of {nseed} fields)")
+    a2.set_xscale("log")
+    a2.set_xlabel("timestep (s)")
+    a2.set_ylabel("stress on the wall, ridging (kPa)")
+    a2.axvline(0.17, color="gray", ls=":", label="critical timestep (0.17 s)")
+    a2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig("error_runtime.png", dpi=120)
+    print("wrote error_runtime.png")
+
+
 def main():
+    if "--errors" in sys.argv:
+        plot_errors(*sys.argv[sys.argv.index("--errors") + 1:][:2])
+        return 0
+    if "--json" in sys.argv:
+        paths = glob.glob("stress_*.dat")
+        if len(paths) != 1:
+            print(f"--json needs one stress_*.dat here, found {paths}")
+            return 1
+        print(json.dumps(figures(paths[0])))
+        return 0
     ridge, noridge = load("ridge"), load("noridge")
     if ridge is None and noridge is None:
         print("no stress_*.dat: run the decks first")
