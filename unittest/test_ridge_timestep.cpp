@@ -1,0 +1,94 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: the timestep rule of pair_style ridge (doc/Howto_seaice.rst)
+   against fix seaice/timestep and against the energy of a packed field run above and below it.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+const double E = 2.0e7, NU = 0.185, RHO = 916.0, A = 40.0;
+// diameters 40.08 (1 +- 0.005) m on a 40 m triangular lattice: every neighbour pair overlaps
+const double DMIN = 40.08 * 0.995;
+
+// the Howto's rule: dt_crit = 2 / omega with omega^2 = 3 k_t (2 / m) for two of the smallest
+// floes, k_t = E h 2(1-nu)/(2-nu), m = rho pi r^2 h (h cancels)
+double rule_dt()
+{
+  const double ct = 2 * (1 - NU) / (2 - NU), r = 0.5 * DMIN;
+  return 2.0 / std::sqrt(6 * ct * E / (RHO * PI * r * r));
+}
+
+// a periodic, packed field of 64 floes (1 m thick) with friction 0.4, no damping and no
+// failure, set moving by small velocities; v_etot its kinetic (translation and disk rotation)
+// plus contact elastic energy
+std::string packed_field()
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nboundary p p p\nneighbor 4.0 bin\nlattice hex " +
+         num(A) +
+         "\nregion box block 0 8 0 4 -0.5 0.5 units lattice\ncreate_box 1 box\n"
+         "fix th all property/atom d_thickness\ncreate_atoms 1 box\n"
+         "variable d atom 40.08*(1+0.005*sin(7.3*id))\nset group all diameter v_d\n"
+         "set group all d_thickness 1.0\nvariable m atom " +
+         num(RHO) +
+         "*PI*(0.5*v_d)^2\nset group all mass v_m\n"
+         "pair_style ridge\npair_coeff * * " +
+         num(E) + " " + num(NU) +
+         " 0.4 0 0\n"
+         "variable vx atom 0.01*sin(13.1*id)\nvariable vy atom 0.01*cos(5.7*id)\n"
+         "velocity all set v_vx v_vy 0 units box\n"
+         "fix nve all nve/sphere disc\nfix 2d all enforce2d\nfix ts all seaice/timestep 0\n"
+         "compute p all property/atom radius omegaz\n"
+         "variable er atom 0.25*mass*c_p[1]^2*c_p[2]^2\ncompute er all reduce sum v_er\n"
+         "compute ke all ke\ncompute pe all pe\nvariable etot equal c_ke+c_er+c_pe\n"
+         "thermo_style custom step v_etot f_ts[8]\n";
+}
+
+class RidgeTimestep : public Fixture {
+ protected:
+  void fresh()
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+  }
+};
+
+TEST_F(RidgeTimestep, RuleIsTheFixsLimitOfThePackedField)
+{
+  deck(packed_field() + "timestep 0.01\nrun 0\n");
+  // the fix takes the stiffest current pair; the rule, two of the smallest floes: a bound,
+  // reached within the size spread of the field (r from 19.94 to 20.14 m)
+  const double fix = eval("f_ts[8]");
+  EXPECT_GE(fix, rule_dt());
+  EXPECT_LT(fix, 1.01 * rule_dt());
+  EXPECT_EQ(eval("f_ts[3]"), 3.0);    // ridge contacts bind
+}
+
+TEST_F(RidgeTimestep, EnergyStaysBoundedAtHalfTheRuleAndGrowsAtTwice)
+{
+  // at 0.5 dt_rule (the fix's default safety) the energy never rises (friction only takes)
+  deck(packed_field() + "timestep " + num(0.5 * rule_dt()) + "\nthermo 100\nrun 0\n");
+  const double e0 = eval("v_etot");
+  double emax = 0.0;
+  for (int k = 0; k < 10; k++) {
+    deck("run 200\n");
+    emax = std::max(emax, eval("v_etot"));
+  }
+  EXPECT_LT(emax, 1.01 * e0);
+  // at 2 dt_rule it grows by orders of magnitude within a few steps (then floes fly off)
+  fresh();
+  deck(packed_field() + "timestep " + num(2.0 * rule_dt()) + "\nthermo 1\nrun 0\n");
+  const double e1 = eval("v_etot");
+  deck("run 3\n");
+  EXPECT_GT(eval("v_etot"), 100.0 * e1);
+}
+
+}    // namespace
