@@ -223,3 +223,22 @@ def contact_flags(final, pairs, flags, period=(None, None)):
             if abs(dist[order[best]] - want) <= 1e-6 * want:
                 failed[order[best]] = flag
     return i, j, d[0], d[1], failed
+
+
+def steady(t, y, fraction=0.25):
+    """The steady value of a record y(t): its mean over the last `fraction` of the time span,
+    with the standard deviation there and the drift, the mean of the second half of that window
+    minus the mean of its first half.  Returns a dict: mean, std, drift, t_start (where the
+    window starts) and n (its samples)."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    if len(t) < 4:
+        raise ValueError(f"a steady value needs at least 4 samples, got {len(t)}")
+    if not 0 < fraction <= 1:
+        raise ValueError(f"fraction must be in (0, 1], got {fraction}")
+    t0 = t[-1] - fraction * (t[-1] - t[0])
+    w = y[t >= t0]
+    if len(w) < 2:
+        raise ValueError(f"the last {fraction} of the record holds {len(w)} sample")
+    half = len(w) // 2
+    return dict(mean=float(w.mean()), std=float(w.std()),
+                drift=float(w[half:].mean() - w[:half].mean()), t_start=float(t0), n=len(w))
