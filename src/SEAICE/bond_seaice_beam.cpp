@@ -88,7 +88,7 @@ inline v2d vabs(v2d a)
 
 BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
     : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
-      any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr),
+      any_damped(false), any_breaking(false), ledger(false), width(1.0), window(0), youngs(nullptr),
       poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
       sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr)
 {
@@ -249,6 +249,7 @@ void BondSeaiceBeam::init_style()
   // what the kernel needs: dampers, breaking criteria (per type: the pre-check thresholds,
   // half of the smallest strength, below which no criterion can be met)
   any_damped = any_breaking = false;
+  ledger = false;    // until a compute seaice/energy asks again (its init() follows this one)
   smin_half.assign(atom->nbondtypes + 1, 0.0);
   tauc_half.assign(atom->nbondtypes + 1, 0.0);
   for (int t = 1; t <= atom->nbondtypes; t++) {
@@ -359,6 +360,7 @@ namespace {
 template <class T> struct OutT {
   T fa[3], ta[3], tb[3];
   T energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
+  T dissip;    // ENERGY and DAMP: the power of the dampers (W), sum of c rate^2 over channels
 };
 using Out = OutT<double>;
 
@@ -422,6 +424,12 @@ SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, cons
       dpsia[c] += wa[c] * tae - ta[c] * wae;
       dpsib[c] += wb[c] * tbe - tb[c] * wbe;
     }
+    T rate_a[3], rate_b[3];    // the rates of psi themselves, for the dampers' power
+    if (ENERGY)
+      for (int c = 0; c < 3; c++) {
+        rate_a[c] = dpsia[c];
+        rate_b[c] = dpsib[c];
+      }
     // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
     // about e), so that a rigidly turning beam is not damped
     T spin[3];
@@ -437,7 +445,13 @@ SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, cons
       gb[c] += k.cbx * dpsib[c];
     }
     axial += k.cax * ldot;
-    twist += k.ctx * (dot(edot, sab) + dot(wa, ua) + dot(wb, ub));
+    const T taudot = dot(edot, sab) + dot(wa, ua) + dot(wb, ub);
+    twist += k.ctx * taudot;
+    // the dampers' generalised forces (c times the objective rates) times the rates of the
+    // deformations they act on: the power they take out of the particles
+    if (ENERGY)
+      o.dissip = k.cax * ldot * ldot + k.ctx * taudot * taudot +
+                 k.cbx * (dot(dpsia, rate_a) + dot(dpsib, rate_b));
   }
 
   // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
@@ -506,6 +520,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, 
       ga += k.cbx * dpsia;
       gb += k.cbx * dpsib;
       axial += k.cax * ldot;
+      if (ENERGY) o.dissip = k.cax * ldot * ldot + k.cbx * (dpsia * dpsia + dpsib * dpsib);
     }
     // gradient: (I - e e^T) G / L + N e with G = t_a x g_a + t_b x g_b (g along z)
     const double gex = tay * ga + tby * gb, gey = -(tax * ga + tbx * gb);
@@ -798,7 +813,7 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   std::vector<int> broken_n;
   const bool breaking = any_breaking && !update->setupflag;
   const int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
-                  (evflag ? 1 : 0);
+                  ((evflag || ledger) ? 1 : 0);
   switch (key) {
     // clang-format off
     case 0: eval<3, 0, 0, 0>(broken_n); break;
@@ -829,9 +844,14 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   std::vector<tagint> broken;
   std::vector<double> where;
+  std::vector<int> ends;    // ledger: the local (then the other) end of each broken bond
   for (int n : broken_n) {
     const Item &it = items[n];
     const int owner = it.owner, partner = it.partner, a = it.a, b = it.b;
+    if (ledger) {
+      ends.push_back(a < nlocal ? a : b);
+      ends.push_back(a < nlocal ? b : a);
+    }
     broken.push_back(tag[a]);
     broken.push_back(tag[b]);
     for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
@@ -876,6 +896,20 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   state->nbroken += nall_broken;
   hand_over(all);
   state->record_broken(broken, where);
+
+  // ledger: a pair that overlaps as it breaks is now a contact, whose elastic energy the pair
+  // style counts from the next step; the bond's energy less that one is what the break took out
+  Pair *pair = force->pair;
+  if (ledger && pair && pair->single_enable)
+    for (size_t k = 0; k < ends.size(); k += 2) {
+      const int i = ends[k], j = ends[k + 1];
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const int ti = atom->type[i], tj = atom->type[j];
+      double fforce;
+      if (rsq < pair->cutsq[ti][tj])
+        state->ebreak -= pair->single(i, j, ti, tj, rsq, 1.0, 1.0, fforce);
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -895,6 +929,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int stride = (DIM == 2) ? 4 : 12;
+  const double dt = update->setupflag ? 0.0 : update->dt;    // damper work: once per step
   Out o;
 
   // after the kernel: the breaking check, then the forces and tallies
@@ -913,6 +948,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
         bm.twist = o.twist;
         if (breaks(type, bm)) {
           broken_n.push_back(n);
+          if (EVFLAG && ledger) state->ebreak += o.energy;
           return;
         }
       }
@@ -920,6 +956,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
 
     nbond[a] += 1.0;
     nbond[b] += 1.0;
+    if (DAMP && EVFLAG && ledger) state->edamp += o.dissip * dt;
     if (planar) {
       f[a][0] += o.fa[0];
       f[a][1] += o.fa[1];
@@ -1031,7 +1068,10 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
             o.ta[c] = o2.ta[c][lane];
             o.tb[c] = o2.tb[c][lane];
           }
-          if (EVFLAG) o.energy = o2.energy[lane];
+          if (EVFLAG) {
+            o.energy = o2.energy[lane];
+            if (DAMP) o.dissip = o2.dissip[lane];
+          }
           if (BREAK) {
             o.axial = o2.axial[lane];
             o.moment2 = o2.moment2[lane];

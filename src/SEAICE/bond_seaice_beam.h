@@ -48,6 +48,9 @@ class BondSeaiceBeam : public Bond {
   bool loads(int i, int m, Beam &bm, double &util);
   // utilisation of the breaking criterion of a bond of this type: 1 at failure, 0 for never
   double utilisation(int type, const Beam &bm) const;
+  // compute seaice/energy: tally, every step of the coming run, the work of the dampers and
+  // the elastic energy of the bonds that break (into the state fix's edamp and ebreak)
+  void tally_energy() { ledger = true; }
 
  private:
   // per-bond constants of the bonds in the neighbor bond list, made when the list is built
@@ -71,6 +74,7 @@ class BondSeaiceBeam : public Bond {
   int items_n;
   bigint items_lastcall, items_ncalls;
   bool any_damped, any_breaking;
+  bool ledger;    // tally_energy() was asked for this run
   std::vector<double> smin_half, tauc_half;    // per type: pre-check thresholds
 
   double width;    // out-of-plane width of a 2d bond (m)

@@ -73,13 +73,7 @@ FixSeaiceTimestep::FixSeaiceTimestep(LAMMPS *lmp, int narg, char **arg)
         error->all(FLERR,
                    "Illegal fix seaice/timestep action '" + val + "': must be warn, error or none");
     } else {
-      if (val == "disc")
-        icoef = 0.5;
-      else if (val == "sphere")
-        icoef = 0.4;
-      else
-        error->all(FLERR,
-                   "Illegal fix seaice/timestep inertia '" + val + "': must be disc or sphere");
+      icoef = Seaice::inertia_coef(lmp, "fix seaice/timestep", val);
     }
     iarg += 2;
   }

@@ -23,7 +23,7 @@ using namespace FixConst;
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr),
-      nbroken(0), window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+      nbroken(0), edamp(0.0), ebreak(0.0), window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -245,19 +245,23 @@ double FixSeaiceBeamState::compute_scalar()
 
 void FixSeaiceBeamState::write_restart(FILE *fp)
 {
+  double mine[2] = {edamp, ebreak}, all[2];
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    int size = sizeof(double);
-    double n = (double)nbroken;
+    const double v[3] = {(double)nbroken, all[0], all[1]};
+    int size = sizeof(v);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&n, sizeof(double), 1, fp);
+    fwrite(v, sizeof(double), 3, fp);
   }
 }
 
 void FixSeaiceBeamState::restart(char *buf)
 {
-  double n;
-  memcpy(&n, buf, sizeof(double));
-  nbroken = (bigint)n;
+  double v[3];
+  memcpy(v, buf, sizeof(v));
+  nbroken = (bigint)v[0];
+  edamp = (comm->me == 0) ? v[1] : 0.0;    // the sums of all ranks, counted once
+  ebreak = (comm->me == 0) ? v[2] : 0.0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -78,6 +78,8 @@ class FixSeaiceBeamState : public Fix {
   double **ref;      // bond references, NREF per bond slot
   double *nbond;     // intact bonds per atom, both ends (local and ghost atoms)
   bigint nbroken;    // bonds broken so far (all ranks)
+  double edamp;      // energy taken out by the bond dampers on this rank (J; J/m in 2d)
+  double ebreak;     // elastic energy of the bonds that broke on this rank (J; J/m in 2d)
   int window;        // store/local: steps per output window (0: keep nothing)
 
  private:

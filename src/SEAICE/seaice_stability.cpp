@@ -39,6 +39,14 @@ StepLimit Seaice::reduce_max(LAMMPS *lmp, const StepLimit &local)
   return all;
 }
 
+double Seaice::inertia_coef(LAMMPS *lmp, const std::string &style, const std::string &value)
+{
+  if (value == "disc") return 0.5;
+  if (value == "sphere") return 0.4;
+  lmp->error->all(FLERR, "Illegal " + style + " inertia '" + value + "': must be disc or sphere");
+  return 0.0;
+}
+
 void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit,
                           const StepLimit &overlap)
 {

@@ -62,6 +62,8 @@ namespace Seaice {
   // the package's moment of inertia factor: 1/2 for 2d disks (fix nve/sphere disc), 2/5 for
   // spheres
   inline double default_inertia(int dimension) { return dimension == 2 ? 0.5 : 0.4; }
+  // the value of an 'inertia disc|sphere' keyword of style (0.5 or 0.4), else error->all
+  double inertia_coef(LAMMPS *lmp, const std::string &style, const std::string &value);
 
   // Something that limits the timestep (a contact pair style, fix buoyancy/drag): the largest
   // omega^2 of its elements on this rank that touch an atom of groupbit

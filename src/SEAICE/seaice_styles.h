@@ -17,6 +17,7 @@
 #include "bond_seaice_beam.h"
 #include "compute_seaice_beam_local.h"
 #include "compute_seaice_buckling.h"
+#include "compute_seaice_energy.h"
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
 #include "fix_seaice_timestep.h"
@@ -42,7 +43,9 @@
   X(compute, "seaice/buckling", ComputeSeaiceBuckling,                                             \
     "dominant wavelength and amplitude of the deflection of a floating sheet (FFTW)")              \
   X(fix, "seaice/timestep", FixSeaiceTimestep,                                                     \
-    "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")
+    "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")   \
+  X(compute, "seaice/energy", ComputeSeaiceEnergy,                                                 \
+    "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")
 
 namespace LAMMPS_NS {
 class LAMMPS;

@@ -1,0 +1,272 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: tests of compute seaice/energy, the energy ledger.  Each term
+   against its closed form or LAMMPS's own computes; the total constant over a breaking, a
+   floating (side view) and a ridging (plan view) scene, to a tolerance that falls with the
+   timestep; 1 and 2 ranks alike; the dissipation tallies across a restart.
+------------------------------------------------------------------------- */
+
+#include "seaice_test.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace SeaiceTest;
+
+namespace {
+
+const double PI = 3.14159265358979323846;
+
+// the ledger's columns (1-based, as c_led[k])
+enum {
+  TOTAL = 1,
+  KE_TRANS,
+  KE_ROT,
+  BOND,
+  CONTACT,
+  GRAVITY,
+  BUOYANCY,
+  DRAG,
+  FRICTION,
+  CONTACT_DAMPING,
+  RIDGE_INTACT,
+  RIDGE_FAILED,
+  BOND_DAMPING,
+  BOND_BREAKING,
+  NVALUES = BOND_BREAKING
+};
+
+// a 2d side-view box of hex-packed, bonded disks (d = 0.25 m); the regions are given by
+// the caller
+std::string side_box(const std::string &regions, const std::string &bondcoeff)
+{
+  return "units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+         "comm_modify vel yes cutoff 1.0\nboundary f f p\nneighbor 0.05 bin\n"
+         "region box block -5 5 -5 5 -0.5 0.5\n"
+         "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 40\n"
+         "lattice hex 0.25\n" +
+         regions +
+         "set group all diameter 0.2498\nset group all density/disc 917\n"
+         "special_bonds lj 0 1 1\npair_style floe_coulomb\n"
+         "pair_coeff * * 1.0e8 0.3 0.4 0.2\nbond_style seaice_beam\nbond_coeff 1 " +
+         bondcoeff +
+         "\ncreate_bonds many all all 1 0.2475 0.2525\n"
+         "special_bonds lj 0 1 1 coul 1 1 1\n";
+}
+
+// two bonded floes collide at 4 m/s: bonds break (in tension and compression), the pieces
+// rub and bounce (friction and damping of the contacts, damping of the bonds)
+std::string breaking_scene()
+{
+  return side_box("region f1 block -3.0 -0.6 -0.3 0.2 -0.1 0.1 units box\n"
+                  "region f2 block 0.0 2.4 -0.3 0.2 -0.1 0.1 units box\n"
+                  "create_atoms 1 region f1\ncreate_atoms 1 region f2\n"
+                  "group f1 region f1\ngroup f2 region f2\n",
+                  "1.0e8 0.3 1.0 0.1 elastic 2.0e5 4.0e5") +
+         "velocity f1 set 3.0 0.3 0 units box\nvelocity f2 set -1.0 0 0 units box\n"
+         "fix nve all nve/sphere disc\nfix 2d all enforce2d\n";
+}
+
+// a bonded floe thrown into the water, tilted and spinning: gravity, buoyancy, drag
+// (quadratic, linear and rotational), damped bonds
+std::string floating_scene()
+{
+  return side_box("region f1 block -1.5 1.5 0.3 0.8 -0.1 0.1 units box\n"
+                  "create_atoms 1 region f1\n",
+                  "1.0e8 0.3 1.0 0.1 never") +
+         "velocity all set 0.5 -1.0 0 units box\n"
+         "velocity all ramp vy -1.5 0.5 x -1.5 1.5 units box\n"
+         "fix nve all nve/sphere disc\nfix g all gravity 9.81 vector 0 -1 0\n"
+         "fix water all buoyancy/drag side rho_water 1025 drag 1.0 lin_drag 20 rot_drag 0.1\n"
+         "fix 2d all enforce2d\n";
+}
+
+// plan view: 16 floes of 40-60 m on a square lattice converge at up to 2.4 m/s, with random
+// velocities on top: contacts fail and slide (pair ridge), floes turn
+std::string ridging_scene()
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nboundary f f p\nneighbor 5.0 bin\n"
+         "region box block -300 300 -300 300 -0.5 0.5\ncreate_box 1 box\n"
+         "fix th all property/atom d_thickness\nlattice sq 60\n"
+         "region field block -2 2 -2 2 -0.5 0.5\ncreate_atoms 1 region field\n"
+         "variable d atom 50+10*sin(7*id)\nset group all diameter v_d\n"
+         "set group all d_thickness 1.0\nvariable m atom 916*PI*(v_d/2)^2\n"
+         "set group all mass v_m\n"
+         "velocity all create 1.0 4 dist gaussian mom no rot no units box\n"
+         "variable vx atom -x*0.02\nvariable vy atom -y*0.02\n"
+         "velocity all set v_vx v_vy NULL sum yes units box\n"
+         "pair_style ridge\npair_coeff * * 2e7 0.185 0.4 1285e3\n"
+         "fix nve all nve/sphere disc\nfix 2d all enforce2d\ncompute rp all pair ridge\n";
+}
+
+class Ledger : public Fixture {
+ protected:
+  void fresh()
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+  }
+  double led(int k) { return eval("c_led[" + std::to_string(k) + "]"); }
+
+  // runs a scene for a time with the ledger sampled every 1/50 of it (and thermo columns
+  // more at the end): the largest departure of the total from its start, relative to it
+  double departure(const std::string &scene, double dt, double time, const std::string &more = "")
+  {
+    fresh();
+    deck(scene);
+    const int steps = (int)std::lround(time / dt), every = steps / 50;
+    deck("compute led all seaice/energy\nthermo_style custom step c_led[1] " + more +
+         "\ntimestep " + num(dt) + "\nrun 0\n");
+    const double e0 = led(TOTAL);
+    deck("fix v all vector " + std::to_string(every) + " c_led[1]\nthermo " +
+         std::to_string(steps) + "\nrun " + std::to_string(steps) + "\n");
+    double worst = 0.0;
+    for (int k = 1; k <= steps / every; k++)
+      worst = std::max(worst, std::fabs(eval("f_v[" + std::to_string(k) + "]") - e0));
+    return worst / e0;
+  }
+};
+
+// ---------------------------------------------------------------- each term
+
+TEST_F(Ledger, KineticEnergyOfDisksAndSpheres)
+{
+  // three disks moving and spinning: translational as thermo ke, rotational with the disk's
+  // I = m r^2 / 2 (LAMMPS's erotate/sphere uses 2/5 m r^2 also in 2d: 4/5 of it)
+  deck("units si\ndimension 2\natom_style sphere\nboundary f f p\n"
+       "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 3 0 0\ncreate_atoms 1 single 6 0 0\n"
+       "set atom 1 diameter 1.0\nset atom 2 diameter 2.0\nset atom 3 diameter 0.5\n"
+       "set group all density/disc 900\n"
+       "velocity all set 0.3 -0.2 0 units box\nset atom 1 omega 0 0 2.0\n"
+       "set atom 2 omega 0 0 -1.0\nset atom 3 omega 0 0 5.0\n"
+       "compute led all seaice/energy\ncompute ls all seaice/energy inertia sphere\n"
+       "compute er all erotate/sphere\n"
+       "thermo_style custom step ke c_led[1] c_ls[1] c_er\nrun 0\n");
+  double rot = 0.0, trans = 0.0;
+  const double r[3] = {0.5, 1.0, 0.25}, w[3] = {2.0, -1.0, 5.0};
+  for (int i = 0; i < 3; i++) {
+    const double m = 900 * PI * r[i] * r[i];
+    trans += 0.5 * m * (0.3 * 0.3 + 0.2 * 0.2);
+    rot += 0.5 * (0.5 * m * r[i] * r[i]) * w[i] * w[i];
+  }
+  EXPECT_NEAR(led(KE_TRANS), trans, 1e-12 * trans);
+  EXPECT_NEAR(eval("ke"), trans, 1e-12 * trans);
+  EXPECT_NEAR(led(KE_ROT), rot, 1e-12 * rot);
+  EXPECT_NEAR(eval("c_er"), 0.8 * rot, 1e-12 * rot);
+  EXPECT_NEAR(eval("c_ls[3]"), 0.8 * rot, 1e-12 * rot);
+  EXPECT_NEAR(led(TOTAL), trans + rot, 1e-12 * (trans + rot));
+  for (int k = BOND; k <= NVALUES; k++) EXPECT_EQ(led(k), 0.0) << k;
+}
+
+TEST_F(Ledger, PotentialsAreThoseOfTheStyles)
+{
+  // the floating floe at its start: gravity as fix gravity's m g y, buoyancy as fix
+  // buoyancy/drag's potential, bonds and contacts as LAMMPS's ebond and evdwl
+  deck(floating_scene() + "compute led all seaice/energy\n"
+                          "variable mgy atom mass*9.81*y\ncompute mgy all reduce sum v_mgy\n"
+                          "thermo_style custom step ebond evdwl f_g f_water[5] c_mgy c_led[1]\n"
+                          "timestep 1e-5\nrun 2000\n");
+  EXPECT_NEAR(led(GRAVITY), eval("c_mgy"), 1e-10 * std::fabs(eval("c_mgy")));
+  EXPECT_DOUBLE_EQ(led(GRAVITY), eval("f_g"));
+  EXPECT_DOUBLE_EQ(led(BUOYANCY), eval("f_water[5]"));
+  EXPECT_DOUBLE_EQ(led(DRAG), eval("f_water"));
+  EXPECT_DOUBLE_EQ(led(BOND), eval("ebond"));
+  EXPECT_DOUBLE_EQ(led(CONTACT), eval("evdwl"));
+  EXPECT_GT(led(BOND_DAMPING), 0.0);
+}
+
+// ---------------------------------------------------------------- the total is conserved
+
+TEST_F(Ledger, BreakingSceneTotalFallsWithDt)
+{
+  const double e1 = departure(breaking_scene(), 2e-5, 0.4);
+  // every dissipating mechanism of the scene took part
+  EXPECT_GT(eval("f_SEAICE_BEAM_STATE"), 20.0);
+  for (int k : {FRICTION, CONTACT_DAMPING, BOND_DAMPING, BOND_BREAKING})
+    EXPECT_GT(led(k), 0.02 * led(TOTAL)) << k;
+  const double e2 = departure(breaking_scene(), 1e-5, 0.4);
+  EXPECT_LT(e1, 0.006);    // measured 0.0040 and 0.0020
+  EXPECT_LT(e2, 0.65 * e1);
+}
+
+TEST_F(Ledger, FloatingSceneTotalFallsWithDt)
+{
+  const double e1 = departure(floating_scene(), 2e-5, 1.0);
+  for (int k : {GRAVITY, BUOYANCY, DRAG, BOND_DAMPING})
+    EXPECT_GT(std::fabs(led(k)), 1e-4 * led(TOTAL)) << k;
+  EXPECT_GT(led(DRAG), 0.5 * led(TOTAL));
+  const double e2 = departure(floating_scene(), 1e-5, 1.0);
+  EXPECT_LT(e1, 4e-6);    // measured 2.0e-6 and 1.1e-6
+  EXPECT_LT(e2, 0.65 * e1);
+}
+
+TEST_F(Ledger, RidgingSceneTotalFallsWithDt)
+{
+  const double e1 = departure(ridging_scene(), 2e-3, 20.0, "c_rp[5]");
+  EXPECT_GT(eval("c_rp[5]"), 20.0);    // contacts failed
+  EXPECT_GT(led(RIDGE_FAILED), 0.2 * led(TOTAL));
+  EXPECT_GT(led(KE_ROT), 0.0);
+  const double e2 = departure(ridging_scene(), 1e-3, 20.0, "c_rp[5]");
+  EXPECT_LT(e1, 1.5e-3);    // measured 6.8e-4 and 3.4e-4
+  EXPECT_LT(e2, 0.65 * e1);
+}
+
+// ---------------------------------------------------------------- restart, ranks, errors
+
+TEST_F(Ledger, DissipationOfBondsSurvivesRestart)
+{
+  deck(breaking_scene() + "compute led all seaice/energy\nthermo_style custom step c_led[1]\n"
+                          "timestep 2e-5\nthermo 10000\nrun 10000\nrun 0\n");
+  const double damp = led(BOND_DAMPING), brk = led(BOND_BREAKING);
+  deck("write_restart test_ledger.restart\n");
+  ASSERT_GT(damp, 0.0);
+  ASSERT_GT(brk, 0.0);
+  fresh();
+  deck("read_restart test_ledger.restart\nneighbor 0.05 bin\ncomm_modify vel yes cutoff 1.0\n"
+       "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
+       "compute led all seaice/energy\nthermo_style custom step c_led[1]\nrun 0\n");
+  EXPECT_NEAR(led(BOND_DAMPING), damp, 1e-12 * damp);
+  EXPECT_NEAR(led(BOND_BREAKING), brk, 1e-12 * brk);
+  remove("test_ledger.restart");
+}
+
+TEST_F(Ledger, MPITwoRanksGiveTheLedgerOfOne)
+{
+  const std::string d = breaking_scene() +
+                        "compute led all seaice/energy\nthermo_style custom step c_led[1]\n"
+                        "timestep 2e-5\nthermo 5000\nrun 20000\n";
+  deck(d);
+  std::vector<double> two(NVALUES + 1);
+  for (int k = 1; k <= NVALUES; k++) two[k] = led(k);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  delete lmp;
+  lmp = nullptr;
+  if (me == 0) {
+    auto ref = make_lammps(MPI_COMM_SELF);
+    run_deck(ref, d);
+    EXPECT_GT(SeaiceTest::eval(ref, "f_SEAICE_BEAM_STATE"), 0.0);
+    for (int k = 1; k <= NVALUES; k++) {
+      const double one = SeaiceTest::eval(ref, "c_led[" + std::to_string(k) + "]");
+      EXPECT_NEAR(two[k], one, 1e-7 * std::fabs(two[TOTAL])) << "column " << k;
+    }
+    delete ref;
+  }
+  lmp = make_lammps(MPI_COMM_WORLD);
+}
+
+TEST_F(Ledger, Errors)
+{
+  deck(breaking_scene());
+  EXPECT_LMP_ERROR("must use group all", deck("compute led f1 seaice/energy"));
+  EXPECT_LMP_ERROR("keyword 'heat': must be inertia", deck("compute led all seaice/energy heat"));
+  EXPECT_LMP_ERROR("inertia: needs a value", deck("compute led all seaice/energy inertia"));
+  EXPECT_LMP_ERROR("inertia 'cube': must be disc or sphere",
+                   deck("compute led all seaice/energy inertia cube"));
+}
+
+}    // namespace
