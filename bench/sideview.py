@@ -3,6 +3,8 @@
 floes of about 500 disks each crushed into each other) with and without its dampers and its
 breaking criterion: median Bond time per bond-step (ns) over alternating runs.  With --base,
 a second launcher (e.g. an earlier build) runs the same variants, alternating with the first.
+The variant damped-elastic-ledger adds compute seaice/energy (the bonds then tally their
+dampers' work and the energy of broken bonds every step); it runs with --lmp only.
 
   bench/sideview.py --lmp build/lmp_seaice [--base OTHER_LMP] [--steps 6000] [--repeat 5]
       [--variants damped-elastic,damped-never,elastic,never]
@@ -15,14 +17,17 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VARIANTS = {"damped-elastic": ("0.1", "elastic"), "damped-never": ("0.1", "never"),
-            "elastic": ("0.0", "elastic"), "never": ("0.0", "never")}
+VARIANTS = {"damped-elastic": ("0.1", "elastic", "no"), "damped-never": ("0.1", "never", "no"),
+            "elastic": ("0.0", "elastic", "no"), "never": ("0.0", "never", "no"),
+            "damped-elastic-ledger": ("0.1", "elastic", "yes")}
 
 
 def run(lmp, variant, steps, plugin=None):
-    zeta, crit = VARIANTS[variant]
+    zeta, crit, ledger = VARIANTS[variant]
     cmd = lmp.split() + ["-in", os.path.join(HERE, "in.sideview"), "-log", "none",
                          "-var", "steps", str(steps), "-var", "zeta", zeta, "-var", "crit", crit]
+    if ledger == "yes":
+        cmd += ["-var", "ledger", "yes"]
     if plugin:
         cmd += ["-var", "plugin", "yes", "-var", "so", plugin]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
@@ -52,7 +57,7 @@ def main():
     for _ in range(a.repeat):
         for v in variants:
             for who, lmp in (("new", a.lmp), ("base", a.base)):
-                if lmp:
+                if lmp and (who == "new" or VARIANTS[v][2] == "no"):
                     runs.setdefault((who, v), []).append(run(lmp, v, a.steps, a.plugin))
     print(f"{a.steps} steps, {a.repeat} alternating runs, medians (Bond wall and CPU ns per "
           f"bond-step, loop s, bonds broken, neighbor list builds):")
@@ -65,7 +70,7 @@ def main():
             med = {k: statistics.median(x[k] for x in r) for k in r[0]}
             line += (f"  {who}: {med['ns']:6.1f} ns (CPU {med['cpu_ns']:5.1f}) {med['loop']:6.2f} s "
                      f"broken {med['broken']:.0f} builds {med['builds']:.0f}")
-        if a.base:
+        if ("base", v) in runs:
             pairs = list(zip(runs[("new", v)], runs[("base", v)]))
             ratio = statistics.median(b["ns"] / n["ns"] for n, b in pairs)
             cratio = statistics.median(b["cpu_ns"] / n["cpu_ns"] for n, b in pairs)
