@@ -532,6 +532,10 @@ TEST_F(Beam, Errors)
 {
   deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
   EXPECT_LMP_ERROR("keyword 'colour'", deck("bond_style seaice_beam colour 1"));
+  // an unknown keyword at the end is unknown, not one that needs a value
+  EXPECT_LMP_ERROR("keyword 'colour': must be width or store/local",
+                   deck("bond_style seaice_beam colour"));
+  EXPECT_LMP_ERROR("store/local needs a value", deck("bond_style seaice_beam store/local"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("bond_style seaice_beam width -1"));
   EXPECT_LMP_ERROR("criterion 'soft'", deck("bond_coeff 1 1e9 0.3 1.0 0.0 soft"));
   EXPECT_LMP_ERROR("needs sigma_t and tau_c", deck("bond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6"));

@@ -214,6 +214,26 @@ TEST_F(FloeCoulomb, SlidingBlockDeceleratesAtMuG)
   EXPECT_LT(std::fabs(eval("vx[2]")), 1e-4);
 }
 
+TEST_F(FloeCoulomb, AtTheCoulombLimitOnEveryStepOfSliding)
+{
+  // while the block slides, single() reports the Coulomb limit on every step (the capped
+  // spring read back gives mu F_n only to round-off).  Undamped once settled: single() sees the
+  // velocities after the step, and a dashpot's force at them is not the one compute() capped
+  const double mu = 0.3;
+  deck(sliding_block(mu, 2.0));
+  deck("pair_coeff * * 1e7 0.3 " + num(mu) + " 0 0\nrun 5\n");
+  auto pair = lmp->force->pair;
+  for (int step = 0; step < 40; step++) {
+    deck("run 1\n");
+    const double rsq =
+        std::pow(eval("x[2]") - eval("x[1]"), 2) + std::pow(eval("y[2]") - eval("y[1]"), 2);
+    double fforce;
+    pair->single(lmp->atom->map(2), lmp->atom->map(1), 1, 2, rsq, 1.0, 1.0, fforce);
+    ASSERT_NEAR(pair->svector[1] / (mu * pair->svector[0]), 1.0, 1e-9) << step;
+    EXPECT_EQ(pair->svector[6], 1.0) << "step " << step;
+  }
+}
+
 TEST_F(FloeCoulomb, StickSlipAtMuFn)
 {
   // a horizontal pull ramping at 2000 N/s: sliding starts when it reaches mu m g
@@ -544,6 +564,54 @@ TEST_F(FloeCoulomb, HistoryThroughRestart)
   auto q2 = gather("d_floe_heat_fric", 1);
   for (size_t i = 0; i < q1.size(); i++) EXPECT_NEAR(q2[i], q1[i], 1e-9 * (1 + q1[i])) << i;
   remove("test_floe_coulomb.restart");
+}
+
+TEST_F(FloeCoulomb, DissipationThroughRestart)
+{
+  // the global friction and damping energies [1], [2] continue after read_restart: a restarted
+  // run ends with what the run that went on gives
+  const std::string setup = packing2d(8, "0.95+0.1*sin(7.3*id)") +
+                            "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0.1\n"
+                            "compute pe all pair floe_coulomb\n"
+                            "thermo_style custom step c_pe[1] c_pe[2]\nrun 300\n";
+  deck(setup);
+  deck("run 0\n");
+  const double q1 = eval("c_pe[1]"), q2 = eval("c_pe[2]");
+  ASSERT_GT(q1, 0.0);
+  ASSERT_GT(q2, 0.0);
+  deck("write_restart test_floe_coulomb_diss.restart\nrun 200\n");
+  const double r1 = eval("c_pe[1]"), r2 = eval("c_pe[2]");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_floe_coulomb_diss.restart\nneighbor 0.3 bin\n"
+       "compute pe all pair floe_coulomb\nthermo_style custom step c_pe[1] c_pe[2]\nrun 0\n");
+  EXPECT_DOUBLE_EQ(eval("c_pe[1]"), q1);
+  EXPECT_DOUBLE_EQ(eval("c_pe[2]"), q2);
+  deck("fix nve all nve/sphere disc\nfix 2d all enforce2d\nrun 200\n");
+  EXPECT_NEAR(eval("c_pe[1]"), r1, 1e-9 * r1);
+  EXPECT_NEAR(eval("c_pe[2]"), r2, 1e-9 * r2);
+  remove("test_floe_coulomb_diss.restart");
+}
+
+TEST_F(FloeCoulomb, MPIDissipationThroughPeriodicRestart)
+{
+  // restart files written during a run on 2 ranks (restart N) carry the sums of all ranks
+  deck(packing2d(8, "0.95+0.1*sin(7.3*id)") +
+       "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0.1\n"
+       "compute pe all pair floe_coulomb\nthermo_style custom step c_pe[1] c_pe[2]\n"
+       "restart 300 test_floe_coulomb_mpi.*.restart\nrun 300\n");
+  const double q1 = eval("c_pe[1]"), q2 = eval("c_pe[2]");
+  ASSERT_GT(q1, 0.0);
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_floe_coulomb_mpi.300.restart\nneighbor 0.3 bin\n"
+       "compute pe all pair floe_coulomb\nthermo_style custom step c_pe[1] c_pe[2]\nrun 0\n");
+  EXPECT_NEAR(eval("c_pe[1]"), q1, 1e-12 * q1);
+  EXPECT_NEAR(eval("c_pe[2]"), q2, 1e-12 * q2);
+  MPI_Barrier(MPI_COMM_WORLD);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) remove("test_floe_coulomb_mpi.300.restart");
 }
 
 TEST_F(FloeCoulomb, DataFileRoundTrip)

@@ -401,6 +401,30 @@ TEST(RidgeVsFloeCoulomb, WithoutTheCapItIsTheElasticFrictionalContact)
   }
 }
 
+// ---------------------------------------------------------------- pair/local
+
+TEST_F(Ridge, AtTheCoulombLimitOnEveryStepOfSteadySliding)
+{
+  // a failed contact sliding steadily: its force sits at the cap mu (rho_w - rho_i) g (h_i +
+  // h_j) A_h on every step, and single() says so on every step (it flickered 0/1 with the
+  // round-off of the capped spring read back)
+  deck(two_floes(1.9, 0.0, 1.0, 1.0, 0.5, 0.5));
+  deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -0.01 0.3 0\ntimestep 1e-4\n"
+       "run 2\n");
+  ASSERT_EQ(nfailed(), 1.0);
+  auto pair = lmp->force->pair;
+  for (int step = 0; step < 40; step++) {
+    deck("run 1\n");
+    const double dx = eval("x[1]") - eval("x[2]"), dy = eval("y[1]") - eval("y[2]");
+    const double r = std::hypot(dx, dy);
+    double fforce;
+    pair->single(lmp->atom->map(1), lmp->atom->map(2), 1, 1, r * r, 1.0, 1.0, fforce);
+    const double cap = MU * (RHO_W - RHO_I) * G * 1.0 * lens(1.0, 1.0, r);
+    ASSERT_NEAR(std::hypot(pair->svector[2], pair->svector[3]) / cap, 1.0, 1e-9) << step;
+    EXPECT_EQ(pair->svector[7], 1.0) << "step " << step;
+  }
+}
+
 // ---------------------------------------------------------------- restart
 
 TEST_F(Ridge, FailedStateThroughRestart)
@@ -537,6 +561,11 @@ TEST_F(Ridge, Errors)
                                               "pair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
   EXPECT_LMP_ERROR("requires a per-atom floe thickness.*d_hh",
                    deck("pair_style ridge thickness hh\npair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
+  EXPECT_LMP_ERROR("Pair ridge thickness i_h: a thickness \\(m\\) is a floating-point",
+                   deck("pair_style ridge thickness i_h"));
+  EXPECT_LMP_ERROR("d_hi \\(m\\), which is an integer vector i_hi",
+                   deck("fix hi all property/atom i_hi\npair_style ridge thickness hi\n"
+                        "pair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
 }
 
 TEST_F(Ridge, ErrorIn3D)

@@ -136,6 +136,9 @@ void BondSeaiceBeam::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "width") != 0 && strcmp(arg[iarg], "store/local") != 0)
+      error->all(FLERR, "Illegal bond_style seaice_beam keyword '" + std::string(arg[iarg]) +
+                            "': must be width or store/local");
     if (iarg + 1 >= narg)
       error->all(FLERR,
                  std::string("Illegal bond_style seaice_beam: ") + arg[iarg] + " needs a value");
@@ -144,13 +147,12 @@ void BondSeaiceBeam::settings(int narg, char **arg)
       if (width <= 0.0)
         error->all(FLERR, "Illegal bond_style seaice_beam width " + std::string(arg[iarg + 1]) +
                               ": must be > 0");
-    } else if (strcmp(arg[iarg], "store/local") == 0) {
+    } else {
       window = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (window <= 0)
         error->all(FLERR, "Illegal bond_style seaice_beam store/local " +
                               std::string(arg[iarg + 1]) + ": must be a number of steps > 0");
-    } else
-      error->all(FLERR, "Illegal bond_style seaice_beam keyword '" + std::string(arg[iarg]) + "'");
+    }
     iarg += 2;
   }
 }

@@ -18,6 +18,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "seaice_cite.h"
+#include "seaice_thickness.h"
 #include "update.h"
 #include "variable.h"
 
@@ -137,8 +138,7 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
     } else if (strcmp(key, "thickness") == 0) {
       only(key, PLAN);
       need(iarg, 1);
-      thickness_name = arg[iarg + 1];
-      if (utils::strmatch(thickness_name, "^d_")) thickness_name = thickness_name.substr(2);
+      thickness_name = Seaice::thickness_name(lmp, "Fix buoyancy/drag", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(key, "current") == 0) {
       iarg = parse_flow(current, iarg, narg, arg);
@@ -204,7 +204,13 @@ int FixBuoyancyDrag::parse_flow(Flow &flow, int iarg, int narg, char **arg)
       if (flow.value[k] != 0.0) flow.zero = false;
     }
   }
-  return iarg + 1 + dim;
+  // one value too many (3 in 2d) would be read as the next keyword
+  const int next = iarg + 1 + dim;
+  if (next < narg && (utils::is_double(arg[next]) || utils::strmatch(arg[next], "^v_")))
+    error->all(FLERR, std::string("Illegal fix buoyancy/drag ") + arg[iarg] + ": it takes " +
+                          std::to_string(dim) + " values in " + std::to_string(dim) +
+                          "d (one per dimension), not '" + arg[next] + "' as well");
+  return next;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -275,12 +281,7 @@ void FixBuoyancyDrag::init()
   init_flow(wind, "wind");
 
   if (mode == PLAN) {
-    int flag, cols;
-    thickness_index = atom->find_custom(thickness_name.c_str(), flag, cols);
-    if (thickness_index < 0 || flag != 1 || cols != 0)
-      error->all(FLERR, "Fix buoyancy/drag plan requires a per-atom floe thickness: define it "
-                        "with 'fix ID all property/atom d_" +
-                            thickness_name + "' and set it");
+    thickness_index = Seaice::find_thickness(lmp, "Fix buoyancy/drag plan", thickness_name);
   }
 
   // the drag is implicit in dt (a velocity update over one step): a zero timestep has none

@@ -37,6 +37,8 @@ using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
+// the global values that accumulate: [1] friction, [2] damping
+static const Seaice::Counters COUNTERS = {0, 1};
 
 /* ---------------------------------------------------------------------- */
 
@@ -234,6 +236,7 @@ void PairFloeCoulomb::init_style()
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
 
   Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+  Seaice::gather_counters(lmp, pvector, COUNTERS);    // write_restart initializes first
 }
 
 /* ----------------------------------------------------------------------
@@ -332,6 +335,7 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
     scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
     setup_warnings.check(lmp, "floe_coulomb", limit, overlap);
   }
+  if (Seaice::restart_step(lmp)) Seaice::gather_counters(lmp, pvector, COUNTERS);
 }
 
 /* ----------------------------------------------------------------------
@@ -621,7 +625,7 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   svector[3] = out.fs[1];
   svector[4] = out.fs[2];
   svector[5] = g.overlap;
-  svector[6] = out.sliding ? 1.0 : 0.0;
+  svector[6] = Seaice::at_coulomb_limit(svector[1], c.mu * std::fabs(svector[0])) ? 1.0 : 0.0;
   return out.energy;
 }
 
@@ -665,6 +669,7 @@ void PairFloeCoulomb::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
+  Seaice::write_counters(fp, pvector, COUNTERS);    // rank 0 holds the sums
 }
 
 void PairFloeCoulomb::read_restart(FILE *fp)
@@ -672,6 +677,7 @@ void PairFloeCoulomb::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
+  Seaice::read_counters(lmp, fp, pvector, COUNTERS);
 }
 
 void PairFloeCoulomb::write_data(FILE *fp)

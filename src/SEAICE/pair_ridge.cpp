@@ -24,10 +24,10 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "output.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_pair_common.h"
+#include "seaice_thickness.h"
 #include "update.h"
 
 #include <algorithm>
@@ -37,6 +37,9 @@
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
+
+// the global values that accumulate: [1], [2] dissipated energies, [5] failures so far
+static const Seaice::Counters COUNTERS = {0, 1, 4};
 
 static const char HISTORY_ID[] = "NEIGH_HISTORY_RIDGE";
 
@@ -51,6 +54,7 @@ struct PairRidge::Pairwise {
   double qintact;    // dissipated before failure: friction and damping (J)
   double qfailed;    // dissipated by post-failure sliding and released at failure (J)
   double area;       // horizontal overlap area A_h (m^2), after failure
+  double ft, limit;  // the force that the Coulomb limit caps and that limit (N)
   bool failed, just_failed, sliding;
 };
 
@@ -141,8 +145,7 @@ void PairRidge::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "thickness") == 0) {
       if (iarg + 1 >= narg) error->all(FLERR, "Illegal pair_style ridge: thickness needs a name");
-      thickness_name = arg[iarg + 1];
-      if (utils::strmatch(thickness_name, "^d_")) thickness_name = thickness_name.substr(2);
+      thickness_name = Seaice::thickness_name(lmp, "Pair ridge", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "rho_water") == 0) {
       rho_w = value(iarg);
     } else if (strcmp(arg[iarg], "g") == 0) {
@@ -222,12 +225,7 @@ void PairRidge::init_style()
   if (comm->ghost_velocity == 0)
     error->all(FLERR, "Pair ridge requires ghost atoms to store velocities: use "
                       "'comm_modify vel yes'");
-  int flag, cols;
-  ithickness = atom->find_custom(thickness_name.c_str(), flag, cols);
-  if (ithickness < 0 || flag != 1 || cols != 0)
-    error->all(FLERR, "Pair ridge requires a per-atom floe thickness: define it with 'fix ID "
-                      "all property/atom d_" +
-                          thickness_name + "' and set it");
+  ithickness = Seaice::find_thickness(lmp, "Pair ridge", thickness_name);
   int bad = 0;
   double *h = atom->dvector[ithickness];
   for (int i = 0; i < atom->nlocal; i++)
@@ -244,7 +242,7 @@ void PairRidge::init_style()
   if (heat) heat_tally.attach(lmp, "ridge");
 
   Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
-  gather_counters();    // the write_restart command initializes first
+  Seaice::gather_counters(lmp, pvector, COUNTERS);    // write_restart initializes first
 }
 
 /* ----------------------------------------------------------------------
@@ -344,6 +342,8 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
     p.energy = out.energy;
     p.qintact = out.pfric + out.pdamp;
     p.sliding = out.sliding;
+    p.ft = std::hypot(out.fs[0], out.fs[1]);
+    p.limit = mu * std::fabs(out.ccel * g.r);
 
     // failure when the contact force reaches K_Ic h_min^(3/2).  Without update (a run's
     // setup, single()) the contact is not marked, but its force is the one it fails to on the
@@ -366,6 +366,7 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
       if (tally) p.qfailed = out.energy - e2;
       p.energy = e2;
       p.sliding = true;
+      p.ft = p.limit = cap;
     }
   } else {
     // post-failure: Coulomb sliding of the overlap; the slip follows the relative velocity of
@@ -379,12 +380,15 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
     double ft[2] = {-c.kt * shear[0], -c.kt * shear[1]};
     const double f2 = ft[0] * ft[0] + ft[1] * ft[1];
     p.sliding = f2 > cap * cap;
+    p.ft = sqrt(f2);
+    p.limit = cap;
     if (p.sliding) {
-      const double scale = cap / sqrt(f2);
+      const double scale = cap / p.ft;
       for (int k = 0; k < 2; k++) {
         ft[k] *= scale;
         if (update) shear[k] *= scale;
       }
+      p.ft = cap;
     }
     p.f[0] = ft[0];
     p.f[1] = ft[1];
@@ -431,7 +435,7 @@ void PairRidge::compute(int eflag, int vflag)
     setup_warnings.check(lmp, "ridge", limit, overlap);
   }
   // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
-  if (output->next_restart == update->ntimestep && !update->setupflag) gather_counters();
+  if (Seaice::restart_step(lmp)) Seaice::gather_counters(lmp, pvector, COUNTERS);
 }
 
 /* ----------------------------------------------------------------------
@@ -474,21 +478,6 @@ Seaice::StepLimit PairRidge::stable_step(int groupbit, double icoef)
   Seaice::StepLimit limit, overlap;
   scan(groupbit, icoef, limit, overlap);
   return limit;
-}
-
-/* ----------------------------------------------------------------------
-   the cumulative counters [1], [2], [5] (each rank tallies its own share, compute pair sums
-   them): their sums go onto rank 0, which writes restart files (collective)
-------------------------------------------------------------------------- */
-
-void PairRidge::gather_counters()
-{
-  double local[3] = {pvector[0], pvector[1], pvector[4]}, all[3];
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  const bool me0 = (comm->me == 0);
-  pvector[0] = me0 ? all[0] : 0.0;
-  pvector[1] = me0 ? all[1] : 0.0;
-  pvector[4] = me0 ? all[2] : 0.0;
 }
 
 template <int EVFLAG> void PairRidge::eval()
@@ -618,7 +607,7 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
   svector[4] = radsum - r;
   svector[5] = p.failed ? 1.0 : 0.0;
   svector[6] = p.failed ? overlap_area(atom->radius[i], atom->radius[j], r) : 0.0;
-  svector[7] = p.sliding ? 1.0 : 0.0;
+  svector[7] = Seaice::at_coulomb_limit(p.ft, p.limit) ? 1.0 : 0.0;
   return p.energy;
 }
 
@@ -680,15 +669,11 @@ void PairRidge::read_restart_settings(FILE *fp)
   beyond_contact = persist;
 }
 
-// the counters that accumulate: [1], [2] dissipated energies, [5] failures so far
-static const int COUNTERS[] = {0, 1, 4};
-
 void PairRidge::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
-  // rank 0 holds the sums (gather_counters before every restart file)
-  for (int k : COUNTERS) fwrite(&pvector[k], sizeof(double), 1, fp);
+  Seaice::write_counters(fp, pvector, COUNTERS);    // rank 0 holds the sums
 }
 
 void PairRidge::read_restart(FILE *fp)
@@ -696,10 +681,7 @@ void PairRidge::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
-  double v[3] = {0.0, 0.0, 0.0};
-  if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
-  MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
-  for (int k = 0; k < 3; k++) pvector[COUNTERS[k]] = (comm->me == 0) ? v[k] : 0.0;
+  Seaice::read_counters(lmp, fp, pvector, COUNTERS);
 }
 
 void PairRidge::write_data(FILE *fp)

@@ -65,7 +65,6 @@ class PairRidge : public Pair, public Seaice::StableStepSource {
   Seaice::SetupWarnings setup_warnings;
 
   void scan(int groupbit, double icoef, Seaice::StepLimit &limit, Seaice::StepLimit &overlap);
-  void gather_counters();
 
   void allocate();
   void refresh_thickness();

@@ -79,6 +79,14 @@ namespace Seaice {
     }
   }
 
+  // single()'s "at the Coulomb limit": a tangential force ft within a relative 1e-10 of the
+  // limit (N).  A sliding step leaves the stored spring at the limit; read back without the
+  // next step's slip it gives the limit again only to round-off, either side of it.
+  SEAICE_INLINE bool at_coulomb_limit(double ft, double limit)
+  {
+    return ft > 0.0 && ft >= (1.0 - 1e-10) * limit;
+  }
+
   // One contact, DIM = 2 or 3 (in 2d the z components are zero and skipped).  shear = the
   // stored spring (m); update: advance it (false in a run's setup and in single());
   // tally: the dissipated works; energy: the elastic energy.

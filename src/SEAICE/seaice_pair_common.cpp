@@ -14,8 +14,10 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "output.h"
 #include "pair.h"
 #include "seaice_compat.h"
+#include "update.h"
 
 #include <algorithm>
 #include <vector>
@@ -133,6 +135,34 @@ void Seaice::stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, 
     return false;
   };
   if (!find(i, j, 1.0)) find(j, i, -1.0);
+}
+
+void Seaice::gather_counters(LAMMPS *lmp, double *pvector, Counters which)
+{
+  std::vector<double> local, all(which.size());
+  for (int k : which) local.push_back(pvector[k]);
+  MPI_Allreduce(local.data(), all.data(), (int)local.size(), MPI_DOUBLE, MPI_SUM, lmp->world);
+  int n = 0;
+  for (int k : which) pvector[k] = (lmp->comm->me == 0) ? all[n++] : 0.0;
+}
+
+bool Seaice::restart_step(LAMMPS *lmp)
+{
+  return lmp->output->next_restart == lmp->update->ntimestep && !lmp->update->setupflag;
+}
+
+void Seaice::write_counters(FILE *fp, const double *pvector, Counters which)
+{
+  for (int k : which) fwrite(&pvector[k], sizeof(double), 1, fp);
+}
+
+void Seaice::read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which)
+{
+  for (int k : which) {
+    double v = 0.0;
+    if (lmp->comm->me == 0) utils::sfread(FLERR, &v, sizeof(double), 1, fp, nullptr, lmp->error);
+    pvector[k] = v;    // rank 0 holds the sums, the other ranks start from 0
+  }
 }
 
 void Seaice::max_radius_per_type(LAMMPS *lmp, double *maxrad)

@@ -65,6 +65,16 @@ namespace Seaice {
   void read_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
   void write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all);
 
+  // cumulative global values pvector[k], k in which (each rank tallies its own share, compute
+  // pair sums them): gather() puts their sums on rank 0, which writes restart files
+  // (collective: at init, and in compute() on a step that writes a restart file); write() and
+  // read() carry them through the file, onto rank 0
+  using Counters = std::initializer_list<int>;
+  void gather_counters(LAMMPS *lmp, double *pvector, Counters which);
+  bool restart_step(LAMMPS *lmp);
+  void write_counters(FILE *fp, const double *pvector, Counters which);
+  void read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which);
+
   // the largest radius of each type on all ranks (maxrad[1..ntypes])
   void max_radius_per_type(LAMMPS *lmp, double *maxrad);
 
