@@ -484,6 +484,19 @@ TEST_F(Beam, BondsPerAtomAndBrokenBondRecords)
   EXPECT_EQ(fix->size_local_rows, 0);
 }
 
+TEST_F(Beam, DumpLocalOfBrokenBondsAtAnotherNIsAnError)
+{
+  // store/local 100 with a dump local every 10 steps wrote each broken bond 10 times
+  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
+  deck("bond_style seaice_beam store/local 100\nbond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6 1e12\n"
+       "dump broken all local 10 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
+       "f_SEAICE_BEAM_STATE[2]\n");
+  EXPECT_LMP_ERROR("Dump local and fix not computed at compatible times", deck("run 10"));
+  deck("undump broken\ndump broken all local 100 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
+       "f_SEAICE_BEAM_STATE[2]\nrun 0\n");
+  remove("test_beam_broken.dump");
+}
+
 TEST_F(Beam, BondsMadeDuringARunTakeTheirStateThen)
 {
   // fix bond/create joins two touching particles: the new bond is unstressed when made,
@@ -526,6 +539,39 @@ TEST_F(Beam, RestartKeepsReferencesAndOrientations)
   remove("test_beam.restart");
 }
 
+TEST_F(Beam, StateFixForThermoBeforeTheFirstRun)
+{
+  // f_SEAICE_BEAM_STATE in a thermo_style or a variable right after read_restart or
+  // read_data, before any run ("Could not find thermo custom fix ID"); after read_restart the
+  // count of broken bonds and the per-atom state come back at the first run
+  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
+  deck("run 0\nset atom 4 x 3.01\nrun 1\nrun 0\n");
+  ASSERT_EQ(eval("v_nbroken"), 1.0);
+  // per-type masses (unused: the per-atom masses govern) so that write_data writes valid ones
+  deck("mass * 1.0\nwrite_restart test_beam_state.restart\nwrite_data test_beam_state.data\n");
+  const auto x1 = gather("x", 3);
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_beam_state.restart\nneighbor 0.2 bin\n"
+       "compute nbond all reduce sum f_SEAICE_BEAM_STATE\n"
+       "thermo_style custom step ebond f_SEAICE_BEAM_STATE c_nbond\n"
+       "variable nb equal f_SEAICE_BEAM_STATE\nrun 0\n");
+  EXPECT_EQ(eval("v_nb"), 1.0);
+  EXPECT_EQ(eval("c_nbond"), 4.0);    // 2 intact bonds, both ends
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+       "comm_modify vel yes cutoff 3.0\nneighbor 0.2 bin\npair_style floe_coulomb\n"
+       "bond_style seaice_beam\n"
+       "read_data test_beam_state.data\n"
+       "thermo_style custom step ebond f_SEAICE_BEAM_STATE\n"
+       "variable nb equal f_SEAICE_BEAM_STATE\nrun 0\n");
+  EXPECT_EQ(eval("v_nb"), 0.0);    // a data file does not carry it
+  EXPECT_EQ(gather("x", 3), x1);
+  remove("test_beam_state.restart");
+  remove("test_beam_state.data");
+}
+
 // ---------------------------------------------------------------- errors
 
 TEST_F(Beam, Errors)
@@ -553,6 +599,16 @@ TEST_F(Beam, ErrorUserFixWithTheStateID)
   std::string d = chain(2, 2, "1e9 0.3 1.0 0.0 never");
   d.insert(d.find("bond_style seaice_beam"), "fix SEAICE_BEAM_STATE all nve\n");
   EXPECT_LMP_ERROR("fix ID SEAICE_BEAM_STATE is reserved.*nve.*must be renamed", deck(d));
+}
+
+TEST_F(Beam, ErrorOnABondedParticleOfRadiusZero)
+{
+  // a point particle in a bond (its section, 0, divides): an error naming it, not NaN
+  deck(chain(2, 3, "1e9 0.3 1.0 0.1 never"));
+  deck("set atom 2 diameter 0.0\nset atom 2 mass 1.0\nfix nve all nve\n");
+  EXPECT_LMP_ERROR("Bond seaice_beam: atom 2 of bond [12]-[23] has radius 0 and mass 1: a "
+                   "beam bond needs particles of radius > 0",
+                   deck("run 10"));
 }
 
 TEST_F(Beam, ErrorWithoutNewtonBond)

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -90,7 +91,8 @@ BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
     : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
       any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr),
       poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
-      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr)
+      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr),
+      state_before_restart_data(false)
 {
   Seaice::cite(lmp);
 #if SEAICE_LAMMPS_MODERN
@@ -216,6 +218,7 @@ void BondSeaiceBeam::coeff(int narg, char **arg)
     sigma_c[i] = sc;
     setflag[i] = 1;
   }
+  if (domain->box_exist) attach_state();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -237,15 +240,11 @@ void BondSeaiceBeam::init_style()
     error->warning(FLERR, "Bond seaice_beam: pair style " + std::string(force->pair_style) +
                               " also acts on bonded pairs; pair_style floe_coulomb does not");
 
-  const int ifix = modify->find_fix(STATE_ID);
-  if (ifix < 0)
-    state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
-  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
-    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
-                          " is reserved for the bond style's internal state; the fix of style " +
-                          modify->fix[ifix]->style + " with that ID must be renamed");
-  else
-    state = (FixSeaiceBeamState *)modify->fix[ifix];
+  if (state_before_restart_data) {    // made again: LAMMPS hands it the restart file's state
+    modify->delete_fix(STATE_ID);
+    state_before_restart_data = false;
+  }
+  attach_state();
   state->window = window;
 
   // what the kernel needs: dampers, breaking criteria (per type: the pre-check thresholds,
@@ -294,6 +293,24 @@ void BondSeaiceBeam::init_style()
     error->warning(FLERR, "Bond seaice_beam: the communication cutoff " + std::to_string(cutoff) +
                               " is shorter than the longest bond at its breaking stretch, " +
                               std::to_string(reach) + ": set comm_modify cutoff");
+}
+
+/* ----------------------------------------------------------------------
+   the internal state fix, made as soon as there is a box (bond_coeff, read_restart) so that
+   thermo, variables and dumps can name f_SEAICE_BEAM_STATE before the first run
+------------------------------------------------------------------------- */
+
+void BondSeaiceBeam::attach_state()
+{
+  const int ifix = modify->find_fix(STATE_ID);
+  if (ifix < 0)
+    state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
+  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
+    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
+                          " is reserved for the bond style's internal state; the fix of style " +
+                          modify->fix[ifix]->style + " with that ID must be renamed");
+  else
+    state = (FixSeaiceBeamState *)modify->fix[ifix];
 }
 
 double BondSeaiceBeam::equilibrium_distance(int type)
@@ -607,6 +624,15 @@ void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
     make_reference(a, b, ref);
     ref[Ref::TAG] = (double)tag[it.partner];
   }
+  // the section and the dampers come from the radii and masses: none may be 0
+  for (int k : {a, b})
+    if (!(atom->radius[k] > 0.0) || !(atom->rmass[k] > 0.0)) {
+      char what[64];
+      snprintf(what, sizeof(what), "radius %g and mass %g", atom->radius[k], atom->rmass[k]);
+      error->one(FLERR, "Bond seaice_beam: atom " + std::to_string(tag[k]) + " of bond " +
+                            std::to_string(tag[a]) + "-" + std::to_string(tag[b]) + " has " + what +
+                            ": a beam bond needs particles of radius > 0 and mass > 0");
+    }
   it.a = a;
   it.b = b;
   Beam bm;
@@ -1199,6 +1225,12 @@ void BondSeaiceBeam::read_restart(FILE *fp)
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mode[1], n, MPI_INT, 0, world);
   for (int i = 1; i <= n; i++) setflag[i] = 1;
+  // read_restart reads the styles before the fixes' and the atoms' data: a state fix made
+  // now gets none of them, so it is made again at the first init (until then it counts 0)
+  if (modify->find_fix(STATE_ID) < 0) {
+    attach_state();
+    state_before_restart_data = true;
+  }
 }
 
 void BondSeaiceBeam::write_data(FILE *fp)

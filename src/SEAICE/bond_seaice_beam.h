@@ -79,8 +79,10 @@ class BondSeaiceBeam : public Bond {
   int *mode;
   double *maxlength;
   class FixSeaiceBeamState *state;
+  bool state_before_restart_data;    // made by read_restart, before the file's fix data
 
   void allocate();
+  void attach_state();
   void make_reference(int, int, double *);
   void section(int, int, int, double, Beam &) const;
   void constants(int, int, int, double, bool, Item &, Beam &);

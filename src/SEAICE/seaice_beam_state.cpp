@@ -13,6 +13,7 @@
 #include "seaice_compat.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -23,7 +24,8 @@ using namespace FixConst;
 
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr),
-      nbroken(0), window(0), maxbond(0), nmax_rot(0), last_update(-1), local(nullptr), nmax_local(0)
+      nbroken(0), window(0), maxbond(0), nmax_atom(0), nmax_rot(0), last_update(-1), local(nullptr),
+      nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -49,7 +51,6 @@ FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
   size_local_rows = 0;
 }
 
@@ -72,10 +73,21 @@ int FixSeaiceBeamState::setmask()
 
 void FixSeaiceBeamState::init()
 {
-  if (atom->bond_per_atom > maxbond)
-    error->all(FLERR, "Bond style seaice_beam: the number of bonds per atom grew from " +
-                          std::to_string(maxbond) + " to " + std::to_string(atom->bond_per_atom) +
-                          " after the bond style was defined");
+  // the local array holds one window of store/local N steps: dump local must write it every
+  // N steps (LAMMPS rejects a dump local whose N is not a multiple of local_freq)
+  local_freq = (window > 0) ? window : 1;
+  // more bond slots per atom since the fix was made (read_data counts them after its Bond
+  // Coeffs, or a read_data add): the references move to the new stride
+  if (atom->bond_per_atom > maxbond) {
+    const int n = atom->bond_per_atom;
+    double **old = ref;
+    ref = nullptr;
+    memory->create(ref, nmax_atom, n * NREF, "seaice_beam:ref");
+    for (int i = 0; i < nmax_atom; i++)
+      for (int k = 0; k < n * NREF; k++) ref[i][k] = (k < maxbond * NREF) ? old[i][k] : 0.0;
+    memory->destroy(old);
+    maxbond = n;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -268,6 +280,9 @@ void FixSeaiceBeamState::grow_arrays(int nmax)
   vector_atom = nbond;
   memory->grow(quat, nmax, 4, "seaice_beam:quat");
   memory->grow(ref, nmax, (maxbond > 0 ? maxbond : 1) * NREF, "seaice_beam:ref");
+  // defined values for atoms that arrive without set_arrays() (those read from a restart file)
+  for (int i = nmax_atom; i < nmax; i++) set_arrays(i);
+  nmax_atom = std::max(nmax_atom, nmax);
 }
 
 void FixSeaiceBeamState::copy_arrays(int i, int j, int /*delflag*/)

@@ -81,7 +81,7 @@ class FixSeaiceBeamState : public Fix {
   int window;        // store/local: steps per output window (0: keep nothing)
 
  private:
-  int maxbond, nmax_rot;
+  int maxbond, nmax_atom, nmax_rot;
   bigint last_update;
   std::vector<double> records;    // 6 values per bond broken in this window on this rank
   double **local;                 // their view for dump local
