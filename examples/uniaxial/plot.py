@@ -3,13 +3,14 @@
 fraction of failed contacts and overlap (ridged) area against strain, stress drops, and the
 last state's floes coloured by their frictional heat with their contacts, intact or failed.
 
-  python3 plot.py [DIR ...] [--check | --json] [--csv CSV]
+  python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, snap_NAME.dump, final_NAME.dump,
 pairs_NAME.dump, flags_NAME.dump, field.data.in of in.uniaxial) or a folder of run folders (a
 sweep's kic.runs).  K_Ic is read from NAME = k<K_Ic> or from the folder name kic=<K_Ic>.
-Without --check: writes stress_strain.png, failed_overlap.png, snapshots.png and the figures
-of every run as CSV (--csv, default uniaxial.csv) into the current folder.  With --json: the
+Without --check: writes stress_strain.png, failed_overlap.png, snapshots.png (named P*.png
+with --prefix P) and the figures of every run as CSV (--csv, default uniaxial.csv) into the
+current folder.  With --json: the
 figures of the one run in DIR (a sweep's analyze step).  With --check: exits 1 unless the
 runs show what the experiment is about (the short variants: in.uniaxial*, -var short 1):
 no failure without ridging, failures with it; the stress without ridging above STRESS_RATIO
@@ -124,7 +125,7 @@ def _say(cond, what):
     return bool(cond)
 
 
-def plots(runs):
+def plots(runs, prefix=""):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -140,7 +141,7 @@ def plots(runs):
     ax.set_ylabel("stress on the moving wall (Pa)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig("stress_strain.png", dpi=130)
+    fig.savefig(prefix + "stress_strain.png", dpi=130)
     plt.close(fig)
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
@@ -153,7 +154,7 @@ def plots(runs):
     a2.set_ylabel("overlap area / floe area (-)")
     a1.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig("failed_overlap.png", dpi=130)
+    fig.savefig(prefix + "failed_overlap.png", dpi=130)
     plt.close(fig)
 
     n = len(runs)
@@ -167,16 +168,18 @@ def plots(runs):
     for ax in axes.ravel()[n:]:
         ax.axis("off")
     fig.tight_layout()
-    fig.savefig("snapshots.png", dpi=110)
+    fig.savefig(prefix + "snapshots.png", dpi=110)
     plt.close(fig)
 
 
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
-    csv_path = "uniaxial.csv"
-    if "--csv" in argv:
-        csv_path = argv[argv.index("--csv") + 1]
-        args.remove(csv_path)
+    opt = {}
+    for key, default in (("--csv", "uniaxial.csv"), ("--prefix", "")):
+        opt[key] = argv[argv.index(key) + 1] if key in argv else default
+        if key in argv:
+            args.remove(opt[key])
+    csv_path = opt["--csv"]
     found = find_runs(args or ["."])
     if not found:
         print("no stress_*.dat: run in.uniaxial first")
@@ -187,14 +190,15 @@ def main(argv):
         return 0
     if "--check" in argv:
         return check(runs)
-    plots(runs)
+    plots(runs, opt["--prefix"])
     keys = list(dict.fromkeys(k for f, *_ in runs for k in f))
     with open(csv_path, "w", newline="") as out:
         w = csv.DictWriter(out, keys)
         w.writeheader()
         for f, *_ in runs:
             w.writerow(f)
-    print(f"wrote stress_strain.png, failed_overlap.png, snapshots.png, {csv_path}")
+    print(f"wrote {opt['--prefix']}stress_strain.png, failed_overlap.png, snapshots.png, "
+          f"{csv_path}")
     return 0
 
 
