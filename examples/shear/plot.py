@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""Simple shear of a floe field over K_Ic (Fig. S4): shear and normal stress on the moving row
+against shear strain, the fraction of failed contacts, and the orientation of the failed and
+the intact contacts of the last state (orientation tensor Q = <n n>: its major axis angle from
++x and its anisotropy lambda1 - lambda2).  The top row moves along +x, so the shear's
+compression axis lies at -45 degrees (135) and its extension axis at +45.
+
+  python3 plot.py [DIR ...] [--check | --json] [--csv CSV]
+
+Each DIR (default .) is a run folder (stress_NAME.dat, final_NAME.dump, pairs_NAME.dump,
+flags_NAME.dump, field.data.in of in.shear) or a folder of run folders (a sweep's kic.runs).
+K_Ic is read from NAME = k<K_Ic> or from the folder name kic=<K_Ic>.  Without --check: writes
+shear_stress.png, snapshots.png and the figures as CSV (--csv, default shear.csv) into the
+current folder.  With --json: the figures of the one run in DIR.  With --check: exits 1 unless
+the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
+failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
+the failed contacts' major axis in the compression quadrant (-90, 0) degrees, within
+ANGLE_TOL of -45, with an anisotropy of at least MIN_ANISOTROPY.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
+
+STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging shear stress, at least
+ANGLE_TOL = 30.0        # degrees from the compression axis (-45)
+MIN_ANISOTROPY = 0.1
+STEADY = 0.5            # the steady part of the record: the last half of the shear strain
+
+
+def find_runs(dirs):
+    """(K_Ic, folder, name) of every run in dirs (run folders or folders of them), by K_Ic."""
+    out = []
+    for d in dirs:
+        for path in (glob.glob(os.path.join(d, "stress_*.dat"))
+                     or glob.glob(os.path.join(d, "*", "stress_*.dat"))):
+            folder = os.path.dirname(path)
+            name = os.path.basename(path)[len("stress_"):-len(".dat")]
+            m = re.fullmatch(r"k([-+.e0-9]+)", name) or re.search(
+                r"kic=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
+            if not m:
+                raise ValueError(f"{path}: no K_Ic in the name k<K_Ic> or the folder kic=<K_Ic>")
+            out.append((float(m.group(1)), folder, name))
+    return sorted(out)
+
+
+def figures(kic, folder, name):
+    t = lammpsio.read_avetime(os.path.join(folder, f"stress_{name}.dat"))
+    gamma, tau, sigma = t["v_gamma"], t["v_tau"], t["v_sigma"]
+    failed, ncont = t["c_rp[3]"], t["c_rp[4]"]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        ffail = np.where(ncont > 0, failed / ncont, np.nan)
+    lx = build.read_include(os.path.join(folder, "field.data.in"))["field_lx"]
+    final = snapshot.read_dump(os.path.join(folder, f"final_{name}.dump"))[-1][1]
+    heat = final["c_q[1]"] + final["c_q[2]"]
+    con = analysis.contact_flags(
+        final, lammpsio.read_local(os.path.join(folder, f"pairs_{name}.dump")),
+        lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (lx, None))
+    i, j, dx, dy, flag = con
+    steady = gamma >= STEADY * gamma[-1]
+    fig = dict(kic=kic, floes=len(final["x"]), gamma_end=float(gamma[-1]),
+               tau_steady=float(np.median(tau[steady])), tau_peak=float(tau.max()),
+               sigma_steady=float(np.median(sigma[steady])),
+               failed_fraction_steady=float(np.nanmedian(ffail[steady])),
+               contacts_end=int(ncont[-1]), failures=int(t["c_rp[5]"][-1]),
+               drops=len(analysis.stress_drops(tau[gamma > 0.02], 0.1)))
+    for what, sel in (("failed", flag == 1), ("intact", flag == 0)):
+        _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
+        fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,
+                    f"{what}_anisotropy": aniso})
+    rec = dict(gamma=gamma, tau=tau, sigma=sigma, ffail=ffail, lx=lx)
+    return fig, rec, final, heat, con
+
+
+def check(runs):
+    ok = True
+    zero = [r for r in runs if r[0]["kic"] == 0]
+    ridged = [r for r in runs if r[0]["kic"] > 0]
+    for fig, *_ in runs:
+        print(f"K_Ic {fig['kic']:.4g}: gamma {fig['gamma_end']:.3f}, shear stress (steady) "
+              f"{fig['tau_steady']:.4g} Pa, normal {fig['sigma_steady']:.4g} Pa, failed fraction "
+              f"{fig['failed_fraction_steady']:.3f}, failed contacts' axis "
+              f"{fig['failed_angle']:.1f} deg (anisotropy {fig['failed_anisotropy']:.3f}), "
+              f"intact {fig['intact_angle']:.1f} deg ({fig['intact_anisotropy']:.3f})")
+    for fig, *_ in zero:
+        ok &= _say(fig["failures"] == 0, "no failure without ridging")
+    for fig, *_ in ridged:
+        ok &= _say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+        a, an = fig["failed_angle"], fig["failed_anisotropy"]
+        ok &= _say(-90 < a < 0 and abs(a + 45) < ANGLE_TOL and an >= MIN_ANISOTROPY,
+                   f"failed contacts along the compression axis: {a:.1f} deg (-45 +- "
+                   f"{ANGLE_TOL:g}), anisotropy {an:.3f} >= {MIN_ANISOTROPY}")
+    for fz, *_ in zero:
+        for fr, *_ in ridged:
+            ok &= _say(fz["tau_steady"] > STRESS_RATIO * fr["tau_steady"],
+                       f"shear stress {fz['tau_steady']:.4g} Pa without ridging > "
+                       f"{STRESS_RATIO:g} x {fr['tau_steady']:.4g} Pa with K_Ic = {fr['kic']:.4g}")
+    print("check:", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+def _say(cond, what):
+    print(f"  {'ok  ' if cond else 'FAIL'} {what}")
+    return bool(cond)
+
+
+def plots(runs):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    label = [f"K_Ic = {f['kic']:.4g} Pa m$^{{1/2}}$" if f["kic"] else "K_Ic = 0 (no ridging)"
+             for f, *_ in runs]
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(14, 4))
+    for (f, r, *_), lab in zip(runs, label):
+        a1.plot(r["gamma"], np.maximum(r["tau"], 1.0), lw=0.8, label=lab)
+        a2.plot(r["gamma"], r["sigma"], lw=0.8, label=lab)
+        a3.plot(r["gamma"], r["ffail"], lw=0.8, label=lab)
+    a1.set_yscale("log")
+    a1.set_ylabel("shear stress on the moving row (Pa)")
+    a2.set_yscale("symlog", linthresh=1e3)
+    a2.set_ylabel("normal stress on the moving row (Pa)")
+    a3.set_ylabel("failed contacts / contacts (-)")
+    for a in (a1, a2, a3):
+        a.set_xlabel("shear strain (-)")
+    a1.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("shear_stress.png", dpi=130)
+    plt.close(fig)
+
+    n = len(runs)
+    cols = 2 if n > 1 else 1
+    rows = math.ceil(n / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 6 * rows), squeeze=False)
+    for ax, (f, r, final, heat, con), lab in zip(axes.ravel(), runs, label):
+        disks = snapshot.plan_view(ax, final, heat, con, None,
+                                   f"{lab}, shear strain {f['gamma_end']:.2f}; failed contacts' "
+                                   f"axis {f['failed_angle']:.0f} deg")
+        ax.set_xlim(0, r["lx"])
+        fig.colorbar(disks, ax=ax, shrink=0.7, label="frictional heat per floe (J)")
+    for ax in axes.ravel()[n:]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig("snapshots.png", dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    args = [a for a in argv if not a.startswith("--")]
+    csv_path = "shear.csv"
+    if "--csv" in argv:
+        csv_path = argv[argv.index("--csv") + 1]
+        args.remove(csv_path)
+    found = find_runs(args or ["."])
+    if not found:
+        print("no stress_*.dat: run in.shear first")
+        return 1
+    runs = [figures(*r) for r in found]
+    if "--json" in argv:
+        print(json.dumps(runs[0][0], indent=1))
+        return 0
+    if "--check" in argv:
+        return check(runs)
+    plots(runs)
+    keys = list(dict.fromkeys(k for f, *_ in runs for k in f))
+    with open(csv_path, "w", newline="") as out:
+        w = csv.DictWriter(out, keys)
+        w.writeheader()
+        for f, *_ in runs:
+            w.writerow(f)
+    print(f"wrote shear_stress.png, snapshots.png, {csv_path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
