@@ -18,39 +18,19 @@ the intact (load-bearing) contacts' major axis within ANGLE_TOL of the compressi
 degrees), with an anisotropy of at least MIN_ANISOTROPY.  The failed contacts' axis is
 printed, not checked: in the full runs it is not along the compression axis (README).
 """
-import csv
-import glob
 import json
-import math
 import os
-import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
+from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging shear stress, at least
 ANGLE_TOL = 30.0        # degrees from the compression axis (-45)
 MIN_ANISOTROPY = 0.05   # measured on the short variants: 0.078 (K_Ic = 0), 0.156 (1.285e6)
 STEADY = 0.5            # the steady part of the record: the last half of the shear strain
-
-
-def find_runs(dirs):
-    """(K_Ic, folder, name) of every run in dirs (run folders or folders of them), by K_Ic."""
-    out = []
-    for d in dirs:
-        for path in (glob.glob(os.path.join(d, "stress_*.dat"))
-                     or glob.glob(os.path.join(d, "*", "stress_*.dat"))):
-            folder = os.path.dirname(path)
-            name = os.path.basename(path)[len("stress_"):-len(".dat")]
-            m = re.fullmatch(r"k([-+.e0-9]+)", name) or re.search(
-                r"kic=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
-            if not m:
-                raise ValueError(f"{path}: no K_Ic in the name k<K_Ic> or the folder kic=<K_Ic>")
-            out.append((float(m.group(1)), folder, name))
-    return sorted(out)
 
 
 def figures(kic, folder, name):
@@ -139,21 +119,10 @@ def plots(runs):
     fig.savefig("shear_stress.png", dpi=130)
     plt.close(fig)
 
-    n = len(runs)
-    cols = 2 if n > 1 else 1
-    rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 6 * rows), squeeze=False)
-    for ax, (f, r, final, heat, con), lab in zip(axes.ravel(), runs, label):
-        disks = snapshot.plan_view(ax, final, heat, con, None,
-                                   f"{lab}, shear strain {f['gamma_end']:.2f}; failed contacts' "
-                                   f"axis {f['failed_angle']:.0f} deg")
-        ax.set_xlim(0, r["lx"])
-        fig.colorbar(disks, ax=ax, shrink=0.7, label="frictional heat per floe (J)")
-    for ax in axes.ravel()[n:]:
-        ax.axis("off")
-    fig.tight_layout()
-    fig.savefig("snapshots.png", dpi=110)
-    plt.close(fig)
+    snapshot.plan_view_panels("snapshots.png", [
+        (final, heat, con, (0, r["lx"]), None, f"{lab}, shear strain {f['gamma_end']:.2f}; "
+         f"failed contacts' axis {f['failed_angle']:.0f} deg")
+        for (f, r, final, heat, con), lab in zip(runs, label)])
 
 
 def main(argv):
@@ -162,7 +131,7 @@ def main(argv):
     if "--csv" in argv:
         csv_path = argv[argv.index("--csv") + 1]
         args.remove(csv_path)
-    found = find_runs(args or ["."])
+    found = sweep.find_runs(args or ["."])
     if not found:
         print("no stress_*.dat: run in.shear first")
         return 1
@@ -173,12 +142,7 @@ def main(argv):
     if "--check" in argv:
         return check(runs)
     plots(runs)
-    keys = list(dict.fromkeys(k for f, *_ in runs for k in f))
-    with open(csv_path, "w", newline="") as out:
-        w = csv.DictWriter(out, keys)
-        w.writeheader()
-        for f, *_ in runs:
-            w.writerow(f)
+    lammpsio.write_rows(csv_path, [f for f, *_ in runs])
     print(f"wrote shear_stress.png, snapshots.png, {csv_path}")
     return 0
 

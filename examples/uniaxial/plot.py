@@ -17,39 +17,18 @@ no failure without ridging, failures with it; the stress without ridging above S
 times the stress of every run with it at the same strain; the fraction of failed contacts
 falling with K_Ic.  Runs that are not there yet are left out of the comparisons.
 """
-import csv
-import glob
 import json
-import math
 import os
-import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
+from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging stress at the same strain, at least
 DROP = 0.1              # a stress drop: a fall of at least 10% of the stress where it starts
 STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
-
-
-def find_runs(dirs):
-    """(K_Ic, folder, name) of every run in dirs (run folders or folders of them), by K_Ic."""
-    out = []
-    for d in dirs:
-        # the runs in d, or, where it has none, in its sub-folders
-        for path in (glob.glob(os.path.join(d, "stress_*.dat"))
-                     or glob.glob(os.path.join(d, "*", "stress_*.dat"))):
-            folder = os.path.dirname(path)
-            name = os.path.basename(path)[len("stress_"):-len(".dat")]
-            m = re.fullmatch(r"k([-+.e0-9]+)", name) or re.search(
-                r"kic=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
-            if not m:
-                raise ValueError(f"{path}: no K_Ic in the name k<K_Ic> or the folder kic=<K_Ic>")
-            out.append((float(m.group(1)), folder, name))
-    return sorted(out)
 
 
 def figures(kic, folder, name):
@@ -157,19 +136,9 @@ def plots(runs, prefix=""):
     fig.savefig(prefix + "failed_overlap.png", dpi=130)
     plt.close(fig)
 
-    n = len(runs)
-    cols = 2 if n > 1 else 1
-    rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 6.2 * rows), squeeze=False)
-    for ax, (f, r, final, heat, con), lab in zip(axes.ravel(), runs, label):
-        disks = snapshot.plan_view(ax, final, heat, con, (0, r["ly"]),
-                                   f"{lab}, strain {f['strain_end']:.2f}")
-        fig.colorbar(disks, ax=ax, shrink=0.7, label="frictional heat per floe (J)")
-    for ax in axes.ravel()[n:]:
-        ax.axis("off")
-    fig.tight_layout()
-    fig.savefig(prefix + "snapshots.png", dpi=110)
-    plt.close(fig)
+    snapshot.plan_view_panels(prefix + "snapshots.png", [
+        (final, heat, con, None, (0, r["ly"]), f"{lab}, strain {f['strain_end']:.2f}")
+        for (f, r, final, heat, con), lab in zip(runs, label)])
 
 
 def main(argv):
@@ -180,7 +149,7 @@ def main(argv):
         if key in argv:
             args.remove(opt[key])
     csv_path = opt["--csv"]
-    found = find_runs(args or ["."])
+    found = sweep.find_runs(args or ["."])
     if not found:
         print("no stress_*.dat: run in.uniaxial first")
         return 1
@@ -191,12 +160,7 @@ def main(argv):
     if "--check" in argv:
         return check(runs)
     plots(runs, opt["--prefix"])
-    keys = list(dict.fromkeys(k for f, *_ in runs for k in f))
-    with open(csv_path, "w", newline="") as out:
-        w = csv.DictWriter(out, keys)
-        w.writeheader()
-        for f, *_ in runs:
-            w.writerow(f)
+    lammpsio.write_rows(csv_path, [f for f, *_ in runs])
     print(f"wrote {opt['--prefix']}stress_strain.png, failed_overlap.png, snapshots.png, "
           f"{csv_path}")
     return 0

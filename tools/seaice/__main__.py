@@ -29,6 +29,11 @@ def _cmd_build_floes(a):
                              rho_water=a.rho_water, poly=a.poly, seed=a.seed,
                              box=_numbers(a.box, 4, "--box") if a.box else None,
                              ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type)
+    return _write_scene(scene, a)
+
+
+def _write_scene(scene, a):
+    """Write a scene's data file (a.output) and include file (a.include or OUTPUT.in)."""
     include = a.include or a.output + ".in"
     scene.write_data(a.output)
     scene.write_include(include, os.path.basename(a.output))
@@ -54,12 +59,7 @@ def _cmd_build_field(a):
                     dmin=a.dmin, dmax=a.dmax, dist=a.dist, alpha=a.alpha,
                     thickness=(thick[0], thick[-1]), periodic=periodic, walls=walls,
                     wall_width=a.wall_width, rho_ice=a.rho_ice, gap=a.gap, seed=a.seed)
-    include = a.include or a.output + ".in"
-    f.write_data(a.output)
-    f.write_include(include, os.path.basename(a.output))
-    print(f.report())
-    print(f"wrote {a.output} and {include}")
-    return 0
+    return _write_scene(f, a)
 
 
 def _print_figures(figures, as_json):

@@ -124,3 +124,12 @@ def read_local(path):
     ncol = len(lines[heads[-1]].split()) - 2
     rows = [line.split() for line in lines[heads[-1] + 1:] if line.strip()]
     return np.array(rows, dtype=float).reshape(-1, ncol)
+
+
+def write_rows(path, rows):
+    """A CSV table of dicts (one row each; the columns: every key, in the order first seen)."""
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    with open(path, "w", newline="") as out:
+        w = csv.DictWriter(out, keys)
+        w.writeheader()
+        w.writerows(rows)

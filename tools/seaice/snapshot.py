@@ -103,3 +103,29 @@ def plan_view(ax, frame, heat, contacts, ylim=None, title=None):
     if title:
         ax.set_title(title, fontsize=9)
     return disks
+
+
+def plan_view_panels(output, panels, dpi=110):
+    """Plan-view snapshots two to a row, written to `output` (PNG): panels is a list of
+    (frame, heat, contacts, xlim, ylim, title) for plan_view (xlim, ylim: None for the floes'
+    extent), each with a colour bar of the frictional heat."""
+    import math
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    cols = 2 if len(panels) > 1 else 1
+    rows = math.ceil(len(panels) / cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, 6.2 * rows), squeeze=False)
+    for ax, (frame, heat, contacts, xlim, ylim, title) in zip(axes.ravel(), panels):
+        disks = plan_view(ax, frame, heat, contacts, ylim, title)
+        if xlim:
+            ax.set_xlim(*xlim)
+        fig.colorbar(disks, ax=ax, shrink=0.7, label="frictional heat per floe (J)")
+    for ax in axes.ravel()[len(panels):]:
+        ax.axis("off")
+    fig.tight_layout()
+    fig.savefig(output, dpi=dpi)
+    plt.close(fig)

@@ -330,3 +330,25 @@ def dry_run(sweep, stream=sys.stdout):
     """Print the folder and command line of every case still to do."""
     for case, cmd in sweep.commands():
         stream.write(f"{sweep.folder(case)}: {shlex.join(cmd)}\n")
+
+
+def find_runs(dirs, stem="stress_", param="kic"):
+    """(value, folder, name) of every run in `dirs`, sorted: a run is a file STEM<name>.dat in
+    a folder of dirs or, where a folder has none, in its sub-folders (a sweep's GRID.runs).
+    The value of `param` comes from the name, written p<value> by the deck (its first letter
+    then the number: k1.285e6), or from the folder's name PARAM=<value> (a sweep's case)."""
+    import glob
+    import re
+    out = []
+    for d in dirs:
+        for path in (glob.glob(os.path.join(d, stem + "*.dat"))
+                     or glob.glob(os.path.join(d, "*", stem + "*.dat"))):
+            folder = os.path.dirname(path)
+            name = os.path.basename(path)[len(stem):-len(".dat")]
+            m = re.fullmatch(re.escape(param[0]) + r"([-+.e0-9]+)", name) or re.search(
+                re.escape(param) + r"=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
+            if not m:
+                raise ValueError(f"{path}: no {param} in the name {param[0]}<value> or the "
+                                 f"folder {param}=<value>")
+            out.append((float(m.group(1)), folder, name))
+    return sorted(out)

@@ -108,3 +108,26 @@ class ReadLocal(unittest.TestCase):
         np.testing.assert_array_equal(lammpsio.read_local(f.name), [[3, 4], [5, 6]])
         import os
         os.unlink(f.name)
+
+
+class RunsAndRows(unittest.TestCase):
+    def test_find_runs_and_write_rows(self):
+        import os
+        import tempfile
+        from seaice import lammpsio, sweep
+        with tempfile.TemporaryDirectory() as d:
+            for sub, name in (("", "k1.285e6"), ("", "k0"), ("g.runs/kic=128500.0", "run")):
+                os.makedirs(os.path.join(d, sub), exist_ok=True)
+                open(os.path.join(d, sub, f"stress_{name}.dat"), "w").close()
+            self.assertEqual([(k, n) for k, _, n in sweep.find_runs([d])],
+                             [(0.0, "k0"), (1.285e6, "k1.285e6")])  # sub-folders not searched
+            self.assertEqual([(k, n) for k, _, n in sweep.find_runs([os.path.join(d, "g.runs")])],
+                             [(128500.0, "run")])
+            open(os.path.join(d, "stress_bad.dat"), "w").close()
+            with self.assertRaisesRegex(ValueError, "no kic in the name"):
+                sweep.find_runs([d])
+            path = os.path.join(d, "t.csv")
+            lammpsio.write_rows(path, [{"a": 1, "b": 2}, {"a": 3, "c": 4}])
+            t = lammpsio.read_csv(path)
+            self.assertEqual(list(t), ["a", "b", "c"])
+            np.testing.assert_array_equal(t["a"], [1, 3])

@@ -6,7 +6,6 @@ import math
 import os
 import pathlib
 import re
-import subprocess
 import sys
 import tempfile
 import unittest
@@ -16,6 +15,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from seaice import build
 from seaice.__main__ import main
+from tests.lammps_run import run_deck
 
 SIN60 = math.sqrt(3) / 2
 
@@ -200,9 +200,7 @@ class TestFiles(unittest.TestCase):
     @unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
     def test_lammps_reads_and_floats_it(self):
         s = self.build_cli()
-        deck = os.path.join(self.tmp.name, "in.read")
-        with open(deck, "w") as f:
-            f.write("""variable plugin index no
+        run, log = run_deck(self.tmp.name, """variable plugin index no
 if "${plugin} == yes" then "plugin load ${so}"
 units si
 dimension 2
@@ -219,11 +217,6 @@ fix water all buoyancy/drag side rho_water ${rho_water}
 run 0
 print "FY1 $(fcm(floe1,y)) FY2 $(fcm(floe2,y))"
 """)
-        cmd = [os.environ["SEAICE_LMP"], "-in", "in.read", "-log", "log.lammps"]
-        if os.environ.get("SEAICE_PLUGIN"):
-            cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
-        run = subprocess.run(cmd, cwd=self.tmp.name, capture_output=True, text=True)
-        log = pathlib.Path(self.tmp.name, "log.lammps").read_text()
         self.assertEqual(run.returncode, 0, run.stdout[-2000:] + run.stderr[-2000:])
         self.assertNotIn("ERROR", log)
         self.assertRegex(log, rf"\n\s*{len(s.x)} atoms\n")

@@ -5,7 +5,6 @@ import io
 import os
 import pathlib
 import re
-import subprocess
 import tempfile
 import unittest
 
@@ -13,6 +12,7 @@ import numpy as np
 
 from seaice import field
 from seaice.__main__ import main
+from tests.lammps_run import run_deck
 
 
 def brute_overlaps(f):
@@ -187,9 +187,7 @@ class Files(unittest.TestCase):
         (no overlap, also across the periodic y boundary), the masses rho_i pi r^2 h and the
         thicknesses of the file; neighbor bins with a large skin work (29Sep2021 bins z)."""
         self.build("--thickness", "0.5,1.5")
-        deck = os.path.join(self.tmp.name, "in.read")
-        with open(deck, "w") as f:
-            f.write("""variable plugin index no
+        run, log = run_deck(self.tmp.name, """variable plugin index no
 if "${plugin} == yes" then "plugin load ${so}"
 units si
 dimension 2
@@ -211,11 +209,6 @@ thermo_style custom step c_r[4] c_m[1] c_m[2] c_m[3]
 run 0
 print "NFIELD $(count(field)) NWALL $(count(walls)) CONTACTS $(c_r[4]) MASS $(c_m[1]:%.15g) FLOE $(c_m[2]:%.15g) H $(c_m[3]:%.15g)"
 """)
-        cmd = [os.environ["SEAICE_LMP"], "-in", "in.read", "-log", "log.lammps"]
-        if os.environ.get("SEAICE_PLUGIN"):
-            cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
-        run = subprocess.run(cmd, cwd=self.tmp.name, capture_output=True, text=True)
-        log = pathlib.Path(self.tmp.name, "log.lammps").read_text()
         self.assertEqual(run.returncode, 0, run.stdout[-2000:] + run.stderr[-2000:])
         self.assertNotIn("ERROR", log)
         f = re.search(r"NFIELD (\d+) NWALL (\d+) CONTACTS (\S+) MASS (\S+) FLOE (\S+) H (\S+)",
