@@ -3,52 +3,32 @@
 fraction of failed contacts and overlap (ridged) area against strain, stress drops, and the
 last state's floes coloured by their frictional heat with their contacts, intact or failed.
 
-  python3 plot.py [DIR ...] [--check | --json] [--csv CSV]
+  python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, snap_NAME.dump, final_NAME.dump,
 pairs_NAME.dump, flags_NAME.dump, field.data.in of in.uniaxial) or a folder of run folders (a
 sweep's kic.runs).  K_Ic is read from NAME = k<K_Ic> or from the folder name kic=<K_Ic>.
-Without --check: writes stress_strain.png, failed_overlap.png, snapshots.png and the figures
-of every run as CSV (--csv, default uniaxial.csv) into the current folder.  With --json: the
+Without --check: writes stress_strain.png, failed_overlap.png, snapshots.png (named P*.png
+with --prefix P) and the figures of every run as CSV (--csv, default uniaxial.csv) into the
+current folder.  With --json: the
 figures of the one run in DIR (a sweep's analyze step).  With --check: exits 1 unless the
 runs show what the experiment is about (the short variants: in.uniaxial*, -var short 1):
 no failure without ridging, failures with it; the stress without ridging above STRESS_RATIO
 times the stress of every run with it at the same strain; the fraction of failed contacts
 falling with K_Ic.  Runs that are not there yet are left out of the comparisons.
 """
-import csv
-import glob
 import json
-import math
 import os
-import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
+from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging stress at the same strain, at least
 DROP = 0.1              # a stress drop: a fall of at least 10% of the stress where it starts
 STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
-
-
-def find_runs(dirs):
-    """(K_Ic, folder, name) of every run in dirs (run folders or folders of them), by K_Ic."""
-    out = []
-    for d in dirs:
-        # the runs in d, or, where it has none, in its sub-folders
-        for path in (glob.glob(os.path.join(d, "stress_*.dat"))
-                     or glob.glob(os.path.join(d, "*", "stress_*.dat"))):
-            folder = os.path.dirname(path)
-            name = os.path.basename(path)[len("stress_"):-len(".dat")]
-            m = re.fullmatch(r"k([-+.e0-9]+)", name) or re.search(
-                r"kic=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
-            if not m:
-                raise ValueError(f"{path}: no K_Ic in the name k<K_Ic> or the folder kic=<K_Ic>")
-            out.append((float(m.group(1)), folder, name))
-    return sorted(out)
 
 
 def figures(kic, folder, name):
@@ -124,7 +104,7 @@ def _say(cond, what):
     return bool(cond)
 
 
-def plots(runs):
+def plots(runs, prefix=""):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -140,7 +120,7 @@ def plots(runs):
     ax.set_ylabel("stress on the moving wall (Pa)")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig("stress_strain.png", dpi=130)
+    fig.savefig(prefix + "stress_strain.png", dpi=130)
     plt.close(fig)
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
@@ -153,31 +133,23 @@ def plots(runs):
     a2.set_ylabel("overlap area / floe area (-)")
     a1.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig("failed_overlap.png", dpi=130)
+    fig.savefig(prefix + "failed_overlap.png", dpi=130)
     plt.close(fig)
 
-    n = len(runs)
-    cols = 2 if n > 1 else 1
-    rows = math.ceil(n / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(6 * cols, 6.2 * rows), squeeze=False)
-    for ax, (f, r, final, heat, con), lab in zip(axes.ravel(), runs, label):
-        disks = snapshot.plan_view(ax, final, heat, con, (0, r["ly"]),
-                                   f"{lab}, strain {f['strain_end']:.2f}")
-        fig.colorbar(disks, ax=ax, shrink=0.7, label="frictional heat per floe (J)")
-    for ax in axes.ravel()[n:]:
-        ax.axis("off")
-    fig.tight_layout()
-    fig.savefig("snapshots.png", dpi=110)
-    plt.close(fig)
+    snapshot.plan_view_panels(prefix + "snapshots.png", [
+        (final, heat, con, None, (0, r["ly"]), f"{lab}, strain {f['strain_end']:.2f}")
+        for (f, r, final, heat, con), lab in zip(runs, label)])
 
 
 def main(argv):
     args = [a for a in argv if not a.startswith("--")]
-    csv_path = "uniaxial.csv"
-    if "--csv" in argv:
-        csv_path = argv[argv.index("--csv") + 1]
-        args.remove(csv_path)
-    found = find_runs(args or ["."])
+    opt = {}
+    for key, default in (("--csv", "uniaxial.csv"), ("--prefix", "")):
+        opt[key] = argv[argv.index(key) + 1] if key in argv else default
+        if key in argv:
+            args.remove(opt[key])
+    csv_path = opt["--csv"]
+    found = sweep.find_runs(args or ["."])
     if not found:
         print("no stress_*.dat: run in.uniaxial first")
         return 1
@@ -187,14 +159,10 @@ def main(argv):
         return 0
     if "--check" in argv:
         return check(runs)
-    plots(runs)
-    keys = list(dict.fromkeys(k for f, *_ in runs for k in f))
-    with open(csv_path, "w", newline="") as out:
-        w = csv.DictWriter(out, keys)
-        w.writeheader()
-        for f, *_ in runs:
-            w.writerow(f)
-    print(f"wrote stress_strain.png, failed_overlap.png, snapshots.png, {csv_path}")
+    plots(runs, opt["--prefix"])
+    lammpsio.write_rows(csv_path, [f for f, *_ in runs])
+    print(f"wrote {opt['--prefix']}stress_strain.png, failed_overlap.png, snapshots.png, "
+          f"{csv_path}")
     return 0
 
 
