@@ -15,7 +15,10 @@ on a floe at rest is the drag law of fix buoyancy/drag plan with v = 0,
 so the wind force on the field per unit length of coast is rho_a u^2 (c_skin A + c_form
 (h - h_d) P) with A and P the floes' area and perimeter per unit length of coast.  That is the
 wind stress tau = rho_a C u^2 times the fetch L times the ice concentration c = A / L, with the
-field's effective coefficient C = c_skin + c_form (h - h_d) P / A (per unit ice area).
+field's effective coefficient C = c_skin + c_form (h - h_d) P / A (per unit ice area).  The
+fetch is the length of the field's lattice, from x = 0 to the coast's column (xcoast, nx
+lattice cells: the ice before it is compacted); fetch_end, that length less the distance the
+upwind edge has moved downwind (after compaction).
 
 Without options: writes wind.png (the force on the coast and the drag on the floes against
 time, with the expected force).  --check exits 1 unless the steady force on the coast is within
@@ -32,10 +35,10 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from seaice import analysis, lammpsio  # noqa: E402
 
-# steady force on the coast against the wind force: the full run is within 0.01%, its force
-# swings by 0.4% about the mean; the short variant by 1% (a mode of the packed field that the
-# contact damping leaves ringing); 2% keeps the check clear of that swing and fails on a lost
-# contact or a wrong drag law
+# steady force on the coast against the wind force: the means of every run measured (README)
+# are within 4e-4 of it, while the force itself swings by up to 3% about them (modes of the
+# packed field that the contact damping leaves ringing); 2% fails on the skin drag left out
+# (6%), a contact lost or a drag law off by a factor, and stays clear of the swing
 TOLERANCE = 0.02
 DRIFT = 0.01
 
@@ -57,9 +60,9 @@ def figures(run="."):
     rho_u2 = p["rho_a"] * p["u"] ** 2
     freeboard = p["h"] * (1 - p["draft"])
     wind = rho_u2 * (p["ca_skin"] * area + p["ca_form"] * freeboard * perim)
-    fetch = p["xcoast"] - t["v_xup"][0]
+    fetch = p["xcoast"]    # the field's lattice runs from x = 0 to the coast's at xcoast
     c_eff = p["ca_skin"] + p["ca_form"] * freeboard * perim / area
-    return dict(u=p["u"], fetch=fetch, fetch_end=p["xcoast"] - t["v_xup"][-1],
+    return dict(u=p["u"], fetch=fetch, fetch_end=fetch - (t["v_xup"][-1] - t["v_xup"][0]),
                 concentration=area / fetch, C_eff=c_eff, tau=rho_u2 * c_eff,
                 wind=wind, coast=coast["mean"], coast_std=coast["std"],
                 coast_drift=coast["drift"], drag=drag["mean"], ocean=drag["mean"] - wind,
