@@ -41,6 +41,7 @@ seaice_test(test_pair_floe_coulomb)
 seaice_test(test_pair_ridge)
 seaice_test(test_fix_seaice_timestep)
 seaice_test(test_compute_seaice_energy)
+seaice_test(test_extreme_cases)
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
