@@ -7,8 +7,14 @@ height 2r and width 1 m: A = 2r, I = (2r)^3/12, shear factor 5/6; G = E / (2(1+n
   three-point, load P at mid-span:  w(x) = P x (3L^2 - 4x^2) / (48EI) + P x / (2 k G A),
                                     x <= L/2 (and symmetric)
   python3 plot.py [--check]   writes beam.png; --check: deflections within 2% of the curves
+  python3 plot.py --json      prints {"cantilever_error": ..., ...} (for seaice sweep)
+  python3 plot.py --errors    error_runtime.png: the cantilever's error against CPU time of
+                              the timestep and simulated-time ladders (timestep.csv,
+                              settle.csv; seaice plot runtime)
 """
+import json
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -35,7 +41,17 @@ def threepoint(x, p=400.0, length=40.0):
 
 
 def main():
-    ok, curves = True, []
+    if "--errors" in sys.argv:
+        here = os.path.dirname(os.path.abspath(__file__))
+        seaice = os.path.join(here, "..", "..", "tools", "bin", "seaice")
+        return subprocess.call([sys.executable, seaice, "plot", "runtime",
+                                os.path.join(here, "timestep.csv"),
+                                os.path.join(here, "settle.csv"), "--y", "cantilever_error", "--label",
+                                "dt", "--label", "time", "--name", "timestep ladder (dt, s)",
+                                "--name", "simulated time ladder (s)", "--ylabel",
+                                "max deflection error / peak deflection", "-o",
+                                os.path.join(here, "error_runtime.png")])
+    ok, curves, errors = True, [], {}
     for name, law in (("cantilever", cantilever), ("threepoint", threepoint)):
         if not os.path.exists(f"{name}.dump"):
             continue
@@ -43,14 +59,19 @@ def main():
         x = x - x[0]
         exact = law(x)
         peak = np.abs(exact).max()
-        err = np.abs(y - exact).max() / peak
-        print(f"{name}: max deflection {np.abs(y).max():.6g} m, analytic {peak:.6g} m, "
-              f"max error {err:.2e} of the peak")
+        err = float(np.abs(y - exact).max() / peak)
+        errors[f"{name}_error"] = err if np.isfinite(err) else 1e300
+        if "--json" not in sys.argv:
+            print(f"{name}: max deflection {np.abs(y).max():.6g} m, analytic {peak:.6g} m, "
+                  f"max error {err:.2e} of the peak")
         ok &= err < 0.02
         curves.append((name, x, y, law))
     if not curves:
         print("no dump files: run the decks first")
         return 1
+    if "--json" in sys.argv:
+        print(json.dumps(errors))
+        return 0
     if "--check" in sys.argv:
         return 0 if ok else 1
 

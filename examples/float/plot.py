@@ -6,8 +6,15 @@ fraction rho_i/rho_w of its area:  (r^2 acos((r-d)/r) - (r-d) sqrt(2rd-d^2)) / (
 
   python3 plot.py [draft.dump] [--check]   writes draft.png; --check exits 1 when a draft
                                            is off the analytic one by more than 1e-6 relative
+  python3 plot.py [draft.dump] --json      prints {"draft_error": ...} (for seaice sweep)
+  python3 plot.py --errors                 error_runtime.png: error against CPU time of the
+                                           timestep and simulated-time ladders (timestep.csv,
+                                           settle.csv; seaice plot runtime)
 """
+import json
 import math
+import os
+import subprocess
 import sys
 
 import numpy as np
@@ -39,9 +46,22 @@ def read_dump(path, rho_w=1025.0):
 
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
+    if "--errors" in sys.argv:
+        here = os.path.dirname(os.path.abspath(__file__))
+        seaice = os.path.join(here, "..", "..", "tools", "bin", "seaice")
+        return subprocess.call([sys.executable, seaice, "plot", "runtime",
+                                os.path.join(here, "timestep.csv"),
+                                os.path.join(here, "settle.csv"), "--y", "draft_error", "--label",
+                                "dt", "--label", "time", "--name", "timestep ladder (dt, s)",
+                                "--name", "simulated time ladder (s)", "--ylabel",
+                                "max relative draft error", "-o",
+                                os.path.join(here, "error_runtime.png")])
     ratio, draft = read_dump(args[0] if args else "draft.dump")
     expect = np.array([draft_for(q) for q in ratio])
-    err = np.max(np.abs(draft / expect - 1.0))
+    err = float(np.max(np.abs(draft / expect - 1.0)))
+    if "--json" in sys.argv:
+        print(json.dumps({"draft_error": err if np.isfinite(err) else 1e300}))
+        return 0
     print(f"max relative draft error: {err:.3e} over {len(ratio)} disks")
     if "--check" in sys.argv:
         sys.exit(0 if err < 1e-6 else 1)
@@ -64,4 +84,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

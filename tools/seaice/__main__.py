@@ -99,6 +99,14 @@ def _cmd_plot_stress(a):
     return 0
 
 
+def _cmd_plot_runtime(a):
+    from . import plot
+    rows = plot.runtime(a.csv, a.output, a.y, a.label, a.name, a.ylabel, a.title)
+    for path, r in zip(a.csv, rows):
+        print(path + ": " + ", ".join(f"{v:g}: {c:.3g} s, {e:.3g}" for v, c, e in r))
+    return 0
+
+
 def _cmd_plot_fit(a):
     from . import plot
     f = plot.fit(a.csv, a.output, a.x, a.y, a.xlabel, a.ylabel, a.confidence, a.title)
@@ -119,6 +127,7 @@ def _parser():
         "  seaice fit powerlaw results.csv --x hmin --y peak\n"
         "  seaice plot stress a/stress.txt b/stress.txt --x v_strain --y v_stress -o s.png\n"
         "  seaice plot fit results.csv --x hmin --y peak -o peak.png\n"
+        "  seaice plot runtime timestep.csv --y draft_error --label dt -o error_runtime.png\n"
         "More in tools/README.md."))
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -287,6 +296,22 @@ def _parser():
     pf.add_argument("--confidence", type=float, default=0.95, help="of the interval (0.95)")
     pf.add_argument("--title", help="title above the plot")
     pf.set_defaults(func=_cmd_plot_fit)
+    pr = pl.add_parser("runtime", formatter_class=fmt, help="error against CPU time of sweeps",
+                       description=(
+        "Plot an error column against the CPU time (cpu_s) of one or more sweeps' tables on\n"
+        "log-log axes, each point annotated with its value of a column (--label, one per\n"
+        "table, e.g. dt); cases that failed are listed in the legend.\n\n"
+        "example: seaice plot runtime timestep.csv --y draft_error --label dt \\\n"
+        "             --ylabel 'relative draft error' -o error_runtime.png"))
+    pr.add_argument("csv", nargs="+", metavar="CSV", help="a sweep's table (results.csv)")
+    pr.add_argument("-o", "--output", required=True, help="image to write")
+    pr.add_argument("--y", required=True, help="column of the error (> 0)")
+    pr.add_argument("--label", action="append", required=True,
+                    help="column annotating the points of each CSV, in order")
+    pr.add_argument("--name", action="append", help="legend entry of each CSV, in order")
+    pr.add_argument("--ylabel", help="y axis label with its unit (default: the column name)")
+    pr.add_argument("--title", help="title above the plot")
+    pr.set_defaults(func=_cmd_plot_runtime)
     return p
 
 

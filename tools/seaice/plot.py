@@ -57,3 +57,38 @@ def fit(table, output, x, y, xlabel=None, ylabel=None, confidence=0.95, title=No
     fig.savefig(output, dpi=150)
     plt.close(fig)
     return f
+
+
+def runtime(tables, output, y, labels, names=None, ylabel=None, title=None):
+    """Error against CPU time of sweeps (their results.csv): for each table, y against cpu_s
+    on log-log axes, each point annotated with its value of the column labels[k] (e.g. dt);
+    cases that did not finish (status not ok) are listed in the legend.  Returns, per
+    table, the finished rows as (label value, cpu_s, y), in the order of the label."""
+    if len(labels) != len(tables):
+        raise ValueError(f"{len(labels)} --label columns for {len(tables)} tables")
+    names = list(names or tables)
+    fig, ax = plt.subplots(figsize=(6.0, 4.4))
+    out = []
+    for path, key, name in zip(tables, labels, names):
+        t = lammpsio.read_table(path)
+        ok = lammpsio.column(t, "status", path) == "ok"
+        lab, cpu, err = (lammpsio.column(t, c, path) for c in (key, "cpu_s", y))
+        good = ok & np.isfinite(err) & (err > 0)
+        order = np.argsort(lab[good])    # the line follows the ladder
+        xs, ys, ls = cpu[good][order], err[good][order], lab[good][order]
+        failed = ", ".join(f"{v:g}" for v in np.sort(lab[~ok]))
+        line, = ax.loglog(xs, ys, "o-", label=name + (f" (failed: {key} = {failed})"
+                                                       if failed else ""))
+        for xv, yv, lv in zip(xs, ys, ls):
+            ax.annotate(f"{lv:g}", (xv, yv), textcoords="offset points", xytext=(4, 4),
+                        fontsize=7, color=line.get_color())
+        out.append(list(zip(ls, xs, ys)))
+    ax.set_xlabel("CPU time (s)")
+    ax.set_ylabel(ylabel or y)
+    if title:
+        ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(output, dpi=150)
+    plt.close(fig)
+    return out

@@ -59,6 +59,25 @@ class TestPlot(unittest.TestCase):
                                         "-o", out]), 0)
         self.assert_png(out)
 
+    def test_runtime(self):
+        path = os.path.join(self.dir, "timestep.csv")
+        with open(path, "w") as f:
+            f.write("case,dt,status,cpu_s,err\n")
+            f.write("a,1e-3,ok,1.0,1e-6\nb,2e-3,ok,0.5,4e-6\nc,4e-3,exit 1,0.2,\n")
+        out = os.path.join(self.dir, "rt.png")
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            rc = main(["plot", "runtime", path, "--y", "err", "--label", "dt", "-o", out])
+        self.assertEqual(rc, 0)
+        self.assert_png(out)
+        # the finished cases, in the order of the label; the failed one left out
+        self.assertIn("0.001: 1 s, 1e-06, 0.002: 0.5 s, 4e-06\n", buf.getvalue())
+        # one --label per table
+        with contextlib.redirect_stderr(io.StringIO()) as err:
+            rc = main(["plot", "runtime", path, path, "--y", "err", "--label", "dt", "-o", out])
+        self.assertNotEqual(rc, 0)
+        self.assertIn("1 --label columns for 2 tables", err.getvalue())
+
 
 if __name__ == "__main__":
     unittest.main()
