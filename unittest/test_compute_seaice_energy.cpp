@@ -217,11 +217,12 @@ TEST_F(Ledger, RidgingSceneTotalFallsWithDt)
 
 // ---------------------------------------------------------------- restart, ranks, errors
 
-TEST_F(Ledger, DissipationOfBondsSurvivesRestart)
+TEST_F(Ledger, DissipationSurvivesRestart)
 {
   deck(breaking_scene() + "compute led all seaice/energy\nthermo_style custom step c_led[1]\n"
                           "timestep 2e-5\nthermo 10000\nrun 10000\nrun 0\n");
-  const double damp = led(BOND_DAMPING), brk = led(BOND_BREAKING);
+  const double damp = led(BOND_DAMPING), brk = led(BOND_BREAKING), fric = led(FRICTION),
+               cdamp = led(CONTACT_DAMPING);
   deck("write_restart test_ledger.restart\n");
   ASSERT_GT(damp, 0.0);
   ASSERT_GT(brk, 0.0);
@@ -231,6 +232,8 @@ TEST_F(Ledger, DissipationOfBondsSurvivesRestart)
        "compute led all seaice/energy\nthermo_style custom step c_led[1]\nrun 0\n");
   EXPECT_NEAR(led(BOND_DAMPING), damp, 1e-12 * damp);
   EXPECT_NEAR(led(BOND_BREAKING), brk, 1e-12 * brk);
+  EXPECT_NEAR(led(FRICTION), fric, 1e-12 * fric);
+  EXPECT_NEAR(led(CONTACT_DAMPING), cdamp, 1e-12 * cdamp);
   remove("test_ledger.restart");
 }
 
