@@ -103,13 +103,13 @@ std::string submerged(bool block)
   return s;
 }
 
-// two bonded floes (2 rows of 0.25 m disks, 0.2 mm apart) colliding at 4 m/s; strengths
+// two bonded floes (2 rows of 0.25 m disks, 0.25 m apart) colliding at 4 m/s; strengths
 // scale with E
 std::string breaking_floes(double e)
 {
   return box2d(20, true) +
          "lattice hex 0.25\nregion f1 block -2.4 -0.1 -0.3 0.0 -0.1 0.1 units box\n"
-         "region f2 block 0.05 2.4 -0.3 0.0 -0.1 0.1 units box\n"
+         "region f2 block 0.2 2.4 -0.3 0.0 -0.1 0.1 units box\n"
          "create_atoms 1 region f1\ncreate_atoms 1 region f2\n"
          "group f1 region f1\ngroup f2 region f2\n"
          "set group all diameter 0.2498\nset group all density/disc 917\n"
