@@ -74,7 +74,7 @@ class BondSeaiceBeam : public Bond {
   int items_n;
   bigint items_lastcall, items_ncalls;
   bool any_damped, any_breaking;
-  bool ledger;    // tally_energy() was asked for this run
+  bool ledger;                                 // tally_energy() was asked for this run
   std::vector<double> smin_half, tauc_half;    // per type: pre-check thresholds
 
   double width;    // out-of-plane width of a 2d bond (m)
