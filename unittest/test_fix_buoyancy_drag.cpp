@@ -456,6 +456,26 @@ TEST_F(BuoyancyDrag, InfinitePerAtomCurrentIsAnError)
   EXPECT_LMP_ERROR("non-finite velocity at atom 1 on step 0", deck("run 0"));
 }
 
+TEST_F(BuoyancyDrag, InfiniteForceStopsTheRun)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "variable big equal exp(1000)\n"
+                                  "fix push all addforce v_big 0 0\n"
+                                  "fix bd all buoyancy/drag side\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite force on step 0: the run has "
+                   "blown up",
+                   deck("run 10"));
+}
+
+TEST_F(BuoyancyDrag, NaNVelocityStopsTheRun)
+{
+  deck(side2d(0.0, 1.0, 500.0) + "variable nan equal exp(1000)-exp(1000)\n"
+                                  "fix bd all buoyancy/drag side\n"
+                                  "run 0\n"
+                                  "velocity all set v_nan 0 0\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0",
+                   deck("run 10"));
+}
+
 TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)
 {
   deck(side2d(0.0, 1.0, 500.0) + "group one id 1\nfix bd all buoyancy/drag side\n");

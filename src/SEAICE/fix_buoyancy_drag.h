@@ -78,6 +78,7 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   void eval_flow(Flow &, const char *);
   double flow_at(const Flow &, int, int) const;
   void finish_tally(double, double);
+  void check_finite();
   void side_view();
   void plan_view();
 };
