@@ -28,6 +28,7 @@ from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging stress at the same strain, at least
 DROP = 0.1              # a stress drop: a fall of at least 10% of the stress where it starts
+JAMMED = 0.15           # strain from which drops are counted (K_Ic = 0 jams at about 0.12)
 STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
 
 
@@ -49,7 +50,7 @@ def figures(kic, folder, name):
     con = analysis.contact_flags(
         final, lammpsio.read_local(os.path.join(folder, f"pairs_{name}.dump")),
         lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (None, ly))
-    loaded = strain > 0.02  # after the first contacts with the walls
+    loaded = strain >= JAMMED  # stress drops: counted once the field carries load
     drops = analysis.stress_drops(stress[loaded], DROP)
     fig = dict(kic=kic, floes=len(final["x"]), strain_end=float(strain[-1]),
                stress_peak=float(stress.max()), strain_peak=float(strain[np.argmax(stress)]),
