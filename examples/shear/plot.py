@@ -5,7 +5,7 @@ the intact contacts of the last state (orientation tensor Q = <n n>: its major a
 +x and its anisotropy lambda1 - lambda2).  The top row moves along +x, so the shear's
 compression axis lies at -45 degrees (135) and its extension axis at +45.
 
-  python3 plot.py [DIR ...] [--check | --json] [--csv CSV]
+  python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, final_NAME.dump, pairs_NAME.dump,
 flags_NAME.dump, field.data.in of in.shear) or a folder of run folders (a sweep's kic.runs).
@@ -18,7 +18,6 @@ the intact (load-bearing) contacts' major axis within ANGLE_TOL of the compressi
 degrees), with an anisotropy of at least MIN_ANISOTROPY.  The failed contacts' axis is
 printed, not checked: in the full runs it is not along the compression axis (README).
 """
-import json
 import os
 import sys
 
@@ -72,36 +71,30 @@ def check(runs):
               f"{fig['failed_angle']:.1f} deg (anisotropy {fig['failed_anisotropy']:.3f}), "
               f"intact {fig['intact_angle']:.1f} deg ({fig['intact_anisotropy']:.3f})")
     for fig, *_ in zero:
-        ok &= _say(fig["failures"] == 0, "no failure without ridging")
+        ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
     for fig, *_ in ridged:
-        ok &= _say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+        ok &= sweep.say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
     for fig, *_ in runs:
         a, an = fig["intact_angle"], fig["intact_anisotropy"]
-        ok &= _say(abs(a + 45) < ANGLE_TOL and an >= MIN_ANISOTROPY,
+        ok &= sweep.say(abs(a + 45) < ANGLE_TOL and an >= MIN_ANISOTROPY,
                    f"K_Ic {fig['kic']:.4g}: intact contacts along the compression axis: {a:.1f} "
                    f"deg (-45 +- {ANGLE_TOL:g}), anisotropy {an:.3f} >= {MIN_ANISOTROPY}")
     for fz, *_ in zero:
         for fr, *_ in ridged:
-            ok &= _say(fz["tau_steady"] > STRESS_RATIO * fr["tau_steady"],
+            ok &= sweep.say(fz["tau_steady"] > STRESS_RATIO * fr["tau_steady"],
                        f"shear stress {fz['tau_steady']:.4g} Pa without ridging > "
                        f"{STRESS_RATIO:g} x {fr['tau_steady']:.4g} Pa with K_Ic = {fr['kic']:.4g}")
     print("check:", "passed" if ok else "FAILED")
     return 0 if ok else 1
 
 
-def _say(cond, what):
-    print(f"  {'ok  ' if cond else 'FAIL'} {what}")
-    return bool(cond)
-
-
-def plots(runs):
+def plots(runs, prefix=""):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    label = [f"K_Ic = {f['kic']:.4g} Pa m$^{{1/2}}$" if f["kic"] else "K_Ic = 0 (no ridging)"
-             for f, *_ in runs]
+    label = [snapshot.kic_label(f["kic"]) for f, *_ in runs]
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(14, 4))
     for (f, r, *_), lab in zip(runs, label):
         a1.plot(r["gamma"], np.maximum(r["tau"], 1.0), lw=0.8, label=lab)
@@ -116,35 +109,18 @@ def plots(runs):
         a.set_xlabel("shear strain (-)")
     a1.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig("shear_stress.png", dpi=130)
+    fig.savefig(prefix + "shear_stress.png", dpi=130)
     plt.close(fig)
 
-    snapshot.plan_view_panels("snapshots.png", [
+    snapshot.plan_view_panels(prefix + "snapshots.png", [
         (final, heat, con, (0, r["lx"]), None, f"{lab}, shear strain {f['gamma_end']:.2f}; "
          f"failed contacts' axis {f['failed_angle']:.0f} deg")
         for (f, r, final, heat, con), lab in zip(runs, label)])
+    return [prefix + n for n in ("shear_stress.png", "snapshots.png")]
 
 
 def main(argv):
-    args = [a for a in argv if not a.startswith("--")]
-    csv_path = "shear.csv"
-    if "--csv" in argv:
-        csv_path = argv[argv.index("--csv") + 1]
-        args.remove(csv_path)
-    found = sweep.find_runs(args or ["."])
-    if not found:
-        print("no stress_*.dat: run in.shear first")
-        return 1
-    runs = [figures(*r) for r in found]
-    if "--json" in argv:
-        print(json.dumps(runs[0][0], indent=1))
-        return 0
-    if "--check" in argv:
-        return check(runs)
-    plots(runs)
-    lammpsio.write_rows(csv_path, [f for f, *_ in runs])
-    print(f"wrote shear_stress.png, snapshots.png, {csv_path}")
-    return 0
+    return sweep.example_main(argv, figures, check, plots, "shear.csv", "in.shear")
 
 
 if __name__ == "__main__":

@@ -17,7 +17,6 @@ no failure without ridging, failures with it; the stress without ridging above S
 times the stress of every run with it at the same strain; the fraction of failed contacts
 falling with K_Ic.  Runs that are not there yet are left out of the comparisons.
 """
-import json
 import os
 import sys
 
@@ -77,32 +76,29 @@ def check(runs):
     zero = [r for r in runs if r[0]["kic"] == 0]
     ridged = sorted((r for r in runs if r[0]["kic"] > 0), key=lambda r: r[0]["kic"])
     for fig, rec, *_ in runs:
-        print(f"K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, stress {fig['stress_end']:.4g}"
+        print(f"K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, stress "
+              f"{fig['stress_end']:.4g}"
               f" Pa (peak {fig['stress_peak']:.4g}), failed fraction "
               f"{fig['failed_fraction_end']:.3f} of {fig['contacts_end']} contacts, failures "
               f"{fig['failures']}, overlap {fig['overlap_end']:.4f}, drops {fig['drops']}")
     for fig, *_ in zero:
-        ok &= _say(fig["failures"] == 0, "no failure without ridging")
+        ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
     for fig, *_ in ridged:
-        ok &= _say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+        ok &= sweep.say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
     for fz, rz, *_ in zero:
         for fr, rr, *_ in ridged:
             e = min(rz["strain"][-1], rr["strain"][-1])
             sz = float(np.interp(e, rz["strain"], rz["stress"]))
             sr = float(np.interp(e, rr["strain"], rr["stress"]))
-            ok &= _say(sz > STRESS_RATIO * sr, f"stress at strain {e:.3f}: {sz:.4g} Pa without "
-                       f"ridging > {STRESS_RATIO:g} x {sr:.4g} Pa with K_Ic = {fr['kic']:.4g}")
+            ok &= sweep.say(sz > STRESS_RATIO * sr,
+                            f"stress at strain {e:.3f}: {sz:.4g} Pa without ridging > "
+                            f"{STRESS_RATIO:g} x {sr:.4g} Pa with K_Ic = {fr['kic']:.4g}")
     for (fa, *_), (fb, *_) in zip(ridged, ridged[1:]):
-        ok &= _say(fa["failed_fraction_end"] > fb["failed_fraction_end"],
+        ok &= sweep.say(fa["failed_fraction_end"] > fb["failed_fraction_end"],
                    f"failed fraction {fa['failed_fraction_end']:.3f} (K_Ic {fa['kic']:.4g}) > "
                    f"{fb['failed_fraction_end']:.3f} (K_Ic {fb['kic']:.4g})")
     print("check:", "passed" if ok else "FAILED")
     return 0 if ok else 1
-
-
-def _say(cond, what):
-    print(f"  {'ok  ' if cond else 'FAIL'} {what}")
-    return bool(cond)
 
 
 def plots(runs, prefix=""):
@@ -111,8 +107,7 @@ def plots(runs, prefix=""):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    label = [f"K_Ic = {f['kic']:.4g} Pa m$^{{1/2}}$" if f["kic"] else "K_Ic = 0 (no ridging)"
-             for f, *_ in runs]
+    label = [snapshot.kic_label(f["kic"]) for f, *_ in runs]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for (f, r, *_), lab in zip(runs, label):
         ax.plot(r["strain"], np.maximum(r["stress"], 1e-1), lw=0.8, label=lab)
@@ -140,31 +135,11 @@ def plots(runs, prefix=""):
     snapshot.plan_view_panels(prefix + "snapshots.png", [
         (final, heat, con, None, (0, r["ly"]), f"{lab}, strain {f['strain_end']:.2f}")
         for (f, r, final, heat, con), lab in zip(runs, label)])
+    return [prefix + n for n in ("stress_strain.png", "failed_overlap.png", "snapshots.png")]
 
 
 def main(argv):
-    args = [a for a in argv if not a.startswith("--")]
-    opt = {}
-    for key, default in (("--csv", "uniaxial.csv"), ("--prefix", "")):
-        opt[key] = argv[argv.index(key) + 1] if key in argv else default
-        if key in argv:
-            args.remove(opt[key])
-    csv_path = opt["--csv"]
-    found = sweep.find_runs(args or ["."])
-    if not found:
-        print("no stress_*.dat: run in.uniaxial first")
-        return 1
-    runs = [figures(*r) for r in found]
-    if "--json" in argv:
-        print(json.dumps(runs[0][0], indent=1))
-        return 0
-    if "--check" in argv:
-        return check(runs)
-    plots(runs, opt["--prefix"])
-    lammpsio.write_rows(csv_path, [f for f, *_ in runs])
-    print(f"wrote {opt['--prefix']}stress_strain.png, failed_overlap.png, snapshots.png, "
-          f"{csv_path}")
-    return 0
+    return sweep.example_main(argv, figures, check, plots, "uniaxial.csv", "in.uniaxial")
 
 
 if __name__ == "__main__":

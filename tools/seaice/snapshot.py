@@ -129,3 +129,8 @@ def plan_view_panels(output, panels, dpi=110):
     fig.tight_layout()
     fig.savefig(output, dpi=dpi)
     plt.close(fig)
+
+
+def kic_label(kic):
+    """Legend text of a run with fracture toughness kic (Pa m^1/2)."""
+    return f"K_Ic = {kic:.4g} Pa m$^{{1/2}}$" if kic else "K_Ic = 0 (no ridging)"

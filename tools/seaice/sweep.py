@@ -352,3 +352,39 @@ def find_runs(dirs, stem="stress_", param="kic"):
                                  f"folder {param}=<value>")
             out.append((float(m.group(1)), folder, name))
     return sorted(out)
+
+
+def example_main(argv, figures, check, plots, csv_default, deck):
+    """The command line of an example's plot.py: [DIR ...] [--check | --json] [--csv CSV]
+    [--prefix P].  The runs of the DIRs (find_runs; default .) go through figures(value,
+    folder, name) -> (figures dict, ...); --json prints the first run's figures, --check returns
+    check(runs), else plots(runs, P) writes the figures (returns their file names) and the
+    figures of all runs go to CSV.  Returns the exit code."""
+    import json
+    from . import lammpsio
+    args = [a for a in argv if not a.startswith("--")]
+    opt = {"--csv": csv_default, "--prefix": ""}
+    for key in opt:
+        if key in argv:
+            opt[key] = argv[argv.index(key) + 1]
+            args.remove(opt[key])
+    found = find_runs(args or ["."])
+    if not found:
+        print(f"no stress_*.dat: run {deck} first")
+        return 1
+    runs = [figures(*r) for r in found]
+    if "--json" in argv:
+        print(json.dumps(runs[0][0], indent=1))
+        return 0
+    if "--check" in argv:
+        return check(runs)
+    written = plots(runs, opt["--prefix"])
+    lammpsio.write_rows(opt["--csv"], [r[0] for r in runs])
+    print("wrote " + ", ".join(list(written) + [opt["--csv"]]))
+    return 0
+
+
+def say(cond, what):
+    """Print one line of an example's --check ('ok' or 'FAIL', then what); returns cond."""
+    print(f"  {'ok  ' if cond else 'FAIL'} {what}")
+    return bool(cond)

@@ -207,7 +207,8 @@ variable mfloe atom 917*PI*c_p[1]^2*c_p[2]
 compute m all reduce sum v_mass v_mfloe c_p[2]
 thermo_style custom step c_r[4] c_m[1] c_m[2] c_m[3]
 run 0
-print "NFIELD $(count(field)) NWALL $(count(walls)) CONTACTS $(c_r[4]) MASS $(c_m[1]:%.15g) FLOE $(c_m[2]:%.15g) H $(c_m[3]:%.15g)"
+print "NFIELD $(count(field)) NWALL $(count(walls)) CONTACTS $(c_r[4]) &
+MASS $(c_m[1]:%.15g) FLOE $(c_m[2]:%.15g) H $(c_m[3]:%.15g)"
 """)
         self.assertEqual(run.returncode, 0, run.stdout[-2000:] + run.stderr[-2000:])
         self.assertNotIn("ERROR", log)
