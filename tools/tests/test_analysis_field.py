@@ -131,3 +131,38 @@ class RunsAndRows(unittest.TestCase):
             t = lammpsio.read_csv(path)
             self.assertEqual(list(t), ["a", "b", "c"])
             np.testing.assert_array_equal(t["a"], [1, 3])
+
+
+class ExampleMain(unittest.TestCase):
+    def test_modes(self):
+        import contextlib
+        import io
+        import json
+        import os
+        import tempfile
+        from seaice import lammpsio, sweep
+        with tempfile.TemporaryDirectory() as d:
+            for name in ("k0", "k2"):
+                open(os.path.join(d, f"stress_{name}.dat"), "w").close()
+            figs = lambda k, folder, name: ({"kic": k, "name": name},)  # noqa: E731
+            seen = {}
+
+            def plots(runs, prefix):
+                seen["plots"] = (len(runs), prefix)
+                return [prefix + "a.png"]
+            out = io.StringIO()
+            csv_path = os.path.join(d, "f.csv")
+            with contextlib.redirect_stdout(out):
+                self.assertEqual(sweep.example_main([d, "--json"], figs, None, plots, csv_path,
+                                                    "in.x"), 0)
+                self.assertEqual(sweep.example_main([d, "--check"], figs, lambda r: 7, plots,
+                                                    csv_path, "in.x"), 7)
+                self.assertEqual(sweep.example_main([d, "--prefix", "p_"], figs, None, plots,
+                                                    csv_path, "in.x"), 0)
+                self.assertEqual(sweep.example_main([os.path.join(d, "none")], figs, None,
+                                                    plots, csv_path, "in.x"), 1)
+            self.assertEqual(json.loads(out.getvalue().split("}")[0] + "}"),
+                             {"kic": 0.0, "name": "k0"})
+            self.assertEqual(seen["plots"], (2, "p_"))
+            np.testing.assert_array_equal(lammpsio.read_csv(csv_path)["kic"], [0, 2])
+            self.assertIn("run in.x first", out.getvalue())
