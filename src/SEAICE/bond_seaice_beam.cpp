@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -88,9 +89,10 @@ inline v2d vabs(v2d a)
 
 BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
     : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
-      any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr),
+      any_damped(false), any_breaking(false), ledger(false), width(1.0), window(0), youngs(nullptr),
       poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
-      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr)
+      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr),
+      state_before_restart_data(false)
 {
   Seaice::cite(lmp);
 #if SEAICE_LAMMPS_MODERN
@@ -136,6 +138,9 @@ void BondSeaiceBeam::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
+    if (strcmp(arg[iarg], "width") != 0 && strcmp(arg[iarg], "store/local") != 0)
+      error->all(FLERR, "Illegal bond_style seaice_beam keyword '" + std::string(arg[iarg]) +
+                            "': must be width or store/local");
     if (iarg + 1 >= narg)
       error->all(FLERR,
                  std::string("Illegal bond_style seaice_beam: ") + arg[iarg] + " needs a value");
@@ -144,13 +149,12 @@ void BondSeaiceBeam::settings(int narg, char **arg)
       if (width <= 0.0)
         error->all(FLERR, "Illegal bond_style seaice_beam width " + std::string(arg[iarg + 1]) +
                               ": must be > 0");
-    } else if (strcmp(arg[iarg], "store/local") == 0) {
+    } else {
       window = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (window <= 0)
         error->all(FLERR, "Illegal bond_style seaice_beam store/local " +
                               std::string(arg[iarg + 1]) + ": must be a number of steps > 0");
-    } else
-      error->all(FLERR, "Illegal bond_style seaice_beam keyword '" + std::string(arg[iarg]) + "'");
+    }
     iarg += 2;
   }
 }
@@ -214,6 +218,7 @@ void BondSeaiceBeam::coeff(int narg, char **arg)
     sigma_c[i] = sc;
     setflag[i] = 1;
   }
+  if (domain->box_exist) attach_state();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -235,20 +240,17 @@ void BondSeaiceBeam::init_style()
     error->warning(FLERR, "Bond seaice_beam: pair style " + std::string(force->pair_style) +
                               " also acts on bonded pairs; pair_style floe_coulomb does not");
 
-  const int ifix = modify->find_fix(STATE_ID);
-  if (ifix < 0)
-    state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
-  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
-    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
-                          " is reserved for the bond style's internal state; the fix of style " +
-                          modify->fix[ifix]->style + " with that ID must be renamed");
-  else
-    state = (FixSeaiceBeamState *)modify->fix[ifix];
+  if (state_before_restart_data) {    // made again: LAMMPS hands it the restart file's state
+    modify->delete_fix(STATE_ID);
+    state_before_restart_data = false;
+  }
+  attach_state();
   state->window = window;
 
   // what the kernel needs: dampers, breaking criteria (per type: the pre-check thresholds,
   // half of the smallest strength, below which no criterion can be met)
   any_damped = any_breaking = false;
+  ledger = false;    // until a compute seaice/energy asks again (its init() follows this one)
   smin_half.assign(atom->nbondtypes + 1, 0.0);
   tauc_half.assign(atom->nbondtypes + 1, 0.0);
   for (int t = 1; t <= atom->nbondtypes; t++) {
@@ -292,6 +294,24 @@ void BondSeaiceBeam::init_style()
     error->warning(FLERR, "Bond seaice_beam: the communication cutoff " + std::to_string(cutoff) +
                               " is shorter than the longest bond at its breaking stretch, " +
                               std::to_string(reach) + ": set comm_modify cutoff");
+}
+
+/* ----------------------------------------------------------------------
+   the internal state fix, made as soon as there is a box (bond_coeff, read_restart) so that
+   thermo, variables and dumps can name f_SEAICE_BEAM_STATE before the first run
+------------------------------------------------------------------------- */
+
+void BondSeaiceBeam::attach_state()
+{
+  const int ifix = modify->find_fix(STATE_ID);
+  if (ifix < 0)
+    state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
+  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
+    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
+                          " is reserved for the bond style's internal state; the fix of style " +
+                          modify->fix[ifix]->style + " with that ID must be renamed");
+  else
+    state = (FixSeaiceBeamState *)modify->fix[ifix];
 }
 
 double BondSeaiceBeam::equilibrium_distance(int type)
@@ -359,6 +379,7 @@ namespace {
 template <class T> struct OutT {
   T fa[3], ta[3], tb[3];
   T energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
+  T dissip;    // ENERGY and DAMP: the power of the dampers (W), sum of c rate^2 over channels
 };
 using Out = OutT<double>;
 
@@ -422,6 +443,12 @@ SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, cons
       dpsia[c] += wa[c] * tae - ta[c] * wae;
       dpsib[c] += wb[c] * tbe - tb[c] * wbe;
     }
+    T rate_a[3], rate_b[3];    // the rates of psi themselves, for the dampers' power
+    if (ENERGY)
+      for (int c = 0; c < 3; c++) {
+        rate_a[c] = dpsia[c];
+        rate_b[c] = dpsib[c];
+      }
     // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
     // about e), so that a rigidly turning beam is not damped
     T spin[3];
@@ -437,7 +464,13 @@ SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, cons
       gb[c] += k.cbx * dpsib[c];
     }
     axial += k.cax * ldot;
-    twist += k.ctx * (dot(edot, sab) + dot(wa, ua) + dot(wb, ub));
+    const T taudot = dot(edot, sab) + dot(wa, ua) + dot(wb, ub);
+    twist += k.ctx * taudot;
+    // the dampers' generalised forces (c times the objective rates) times the rates of the
+    // deformations they act on: the power they take out of the particles
+    if (ENERGY)
+      o.dissip = k.cax * ldot * ldot + k.ctx * taudot * taudot +
+                 k.cbx * (dot(dpsia, rate_a) + dot(dpsib, rate_b));
   }
 
   // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
@@ -506,6 +539,7 @@ SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, 
       ga += k.cbx * dpsia;
       gb += k.cbx * dpsib;
       axial += k.cax * ldot;
+      if (ENERGY) o.dissip = k.cax * ldot * ldot + k.cbx * (dpsia * dpsia + dpsib * dpsib);
     }
     // gradient: (I - e e^T) G / L + N e with G = t_a x g_a + t_b x g_b (g along z)
     const double gex = tay * ga + tby * gb, gey = -(tax * ga + tbx * gb);
@@ -605,6 +639,15 @@ void BondSeaiceBeam::make_item(int n, Item &it, double *dir)
     make_reference(a, b, ref);
     ref[Ref::TAG] = (double)tag[it.partner];
   }
+  // the section and the dampers come from the radii and masses: none may be 0
+  for (int k : {a, b})
+    if (!(atom->radius[k] > 0.0) || !(atom->rmass[k] > 0.0)) {
+      char what[64];
+      snprintf(what, sizeof(what), "radius %g and mass %g", atom->radius[k], atom->rmass[k]);
+      error->one(FLERR, "Bond seaice_beam: atom " + std::to_string(tag[k]) + " of bond " +
+                            std::to_string(tag[a]) + "-" + std::to_string(tag[b]) + " has " + what +
+                            ": a beam bond needs particles of radius > 0 and mass > 0");
+    }
   it.a = a;
   it.b = b;
   Beam bm;
@@ -798,7 +841,7 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   std::vector<int> broken_n;
   const bool breaking = any_breaking && !update->setupflag;
   const int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
-                  (evflag ? 1 : 0);
+                  ((evflag || ledger) ? 1 : 0);
   switch (key) {
     // clang-format off
     case 0: eval<3, 0, 0, 0>(broken_n); break;
@@ -829,9 +872,14 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   std::vector<tagint> broken;
   std::vector<double> where;
+  std::vector<int> ends;    // ledger: the local (then the other) end of each broken bond
   for (int n : broken_n) {
     const Item &it = items[n];
     const int owner = it.owner, partner = it.partner, a = it.a, b = it.b;
+    if (ledger) {
+      ends.push_back(a < nlocal ? a : b);
+      ends.push_back(a < nlocal ? b : a);
+    }
     broken.push_back(tag[a]);
     broken.push_back(tag[b]);
     for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
@@ -876,6 +924,20 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   state->nbroken += nall_broken;
   hand_over(all);
   state->record_broken(broken, where);
+
+  // ledger: a pair that overlaps as it breaks is now a contact, whose elastic energy the pair
+  // style counts from the next step; the bond's energy less that one is what the break took out
+  Pair *pair = force->pair;
+  if (ledger && pair && pair->single_enable)
+    for (size_t k = 0; k < ends.size(); k += 2) {
+      const int i = ends[k], j = ends[k + 1];
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const int ti = atom->type[i], tj = atom->type[j];
+      double fforce;
+      if (rsq < pair->cutsq[ti][tj])
+        state->ebreak -= pair->single(i, j, ti, tj, rsq, 1.0, 1.0, fforce);
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -895,6 +957,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int stride = (DIM == 2) ? 4 : 12;
+  const double dt = update->setupflag ? 0.0 : update->dt;    // damper work: once per step
   Out o;
 
   // after the kernel: the breaking check, then the forces and tallies
@@ -913,6 +976,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
         bm.twist = o.twist;
         if (breaks(type, bm)) {
           broken_n.push_back(n);
+          if (EVFLAG && ledger) state->ebreak += o.energy;
           return;
         }
       }
@@ -920,6 +984,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
 
     nbond[a] += 1.0;
     nbond[b] += 1.0;
+    if (DAMP && EVFLAG && ledger) state->edamp += o.dissip * dt;
     if (planar) {
       f[a][0] += o.fa[0];
       f[a][1] += o.fa[1];
@@ -1031,7 +1096,10 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
             o.ta[c] = o2.ta[c][lane];
             o.tb[c] = o2.tb[c][lane];
           }
-          if (EVFLAG) o.energy = o2.energy[lane];
+          if (EVFLAG) {
+            o.energy = o2.energy[lane];
+            if (DAMP) o.dissip = o2.dissip[lane];
+          }
           if (BREAK) {
             o.axial = o2.axial[lane];
             o.moment2 = o2.moment2[lane];
@@ -1197,6 +1265,12 @@ void BondSeaiceBeam::read_restart(FILE *fp)
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mode[1], n, MPI_INT, 0, world);
   for (int i = 1; i <= n; i++) setflag[i] = 1;
+  // read_restart reads the styles before the fixes' and the atoms' data: a state fix made
+  // now gets none of them, so it is made again at the first init (until then it counts 0)
+  if (modify->find_fix(STATE_ID) < 0) {
+    attach_state();
+    state_before_restart_data = true;
+  }
 }
 
 void BondSeaiceBeam::write_data(FILE *fp)
