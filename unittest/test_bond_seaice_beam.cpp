@@ -572,6 +572,61 @@ TEST_F(Beam, StateFixForThermoBeforeTheFirstRun)
   remove("test_beam_state.data");
 }
 
+// ---------------------------------------------------------------- bonds and the cutoff
+
+// four particles in a row, bonds 1-2, 3-4 (length 1) and 2-3 (length 3, across the middle of
+// the box, where 2 ranks meet); communication cutoff 3.1
+std::string long_bond(const std::string &coeff)
+{
+  return "units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+         "comm_modify vel yes cutoff 3.1\nneighbor 0.2 bin\nboundary f f p\n"
+         "region box block -10 10 -3 3 -0.5 0.5\n"
+         "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
+         "create_atoms 1 single -2.5 0 0\ncreate_atoms 1 single -1.5 0 0\n"
+         "create_atoms 1 single 1.5 0 0\ncreate_atoms 1 single 2.5 0 0\n"
+         "set group all diameter 1.0\nset group all density/disc 900\n"
+         "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+         "bond_style seaice_beam\nbond_coeff 1 " +
+         coeff +
+         "\ncreate_bonds single/bond 1 1 2\ncreate_bonds single/bond 1 3 4\n"
+         "create_bonds single/bond 1 2 3\ntimestep 1e-3\n";
+}
+
+// the warnings come from the bonds, whatever the number of ranks: at setup from the longest
+// bond at its breaking stretch (on 2 ranks the far partner was not looked up: no warning), and
+// during a run when a 'never' bond has been stretched beyond the cutoff
+class LongBond : public Beam {
+ protected:
+  void check()
+  {
+    const std::string setup = screen_of(long_bond("1e9 0.3 1.0 0.0 elastic 1e8 1e12") + "run 0\n");
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    const std::string run = screen_of(long_bond("1e5 0.3 1.0 0.0 never") +
+                                      "group right id 3 4\nfix m right move linear 1 0 0\n"
+                                      "run 300\n");
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (me != 0) return;    // the screen is rank 0's
+    EXPECT_THAT(setup, ::testing::HasSubstr("communication cutoff 3.100000 is shorter than the "
+                                            "longest bond at its breaking stretch, 3.300000"));
+    EXPECT_THAT(run, ::testing::Not(::testing::HasSubstr("breaking stretch")));
+    EXPECT_THAT(run, ::testing::HasSubstr("a bond is 3.2"));
+    EXPECT_THAT(run, ::testing::HasSubstr("longer than the communication cutoff 3.100000"));
+    EXPECT_EQ(run.find("a bond is"), run.rfind("a bond is"));    // once
+  }
+};
+
+TEST_F(LongBond, WarningsFromTheBonds)
+{
+  check();
+}
+
+TEST_F(LongBond, MPIWarningsFromTheBondsOnTwoRanks)
+{
+  check();
+}
+
 // ---------------------------------------------------------------- errors
 
 TEST_F(Beam, Errors)

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -92,7 +93,7 @@ BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
       any_damped(false), any_breaking(false), width(1.0), window(0), youngs(nullptr),
       poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
       sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr),
-      state_before_restart_data(false)
+      state_before_restart_data(false), comm_cutoff(0.0), stretch_warned(false)
 {
   Seaice::cite(lmp);
 #if SEAICE_LAMMPS_MODERN
@@ -262,9 +263,18 @@ void BondSeaiceBeam::init_style()
   items_n = -1;    // the per-bond constants are made again in the next setup
 
   // longest bond of each type (the reference length, or the current one): for the
-  // communication cutoff that LAMMPS derives from equilibrium_distance()
+  // communication cutoff that LAMMPS derives from equilibrium_distance().  The same on any
+  // number of ranks: a partner that is not here (no ghosts before the first run, or beyond
+  // them) is looked up on its rank
   std::vector<double> local(atom->nbondtypes + 1, 0.0);
+  std::vector<tagint> wanted;             // partners not here
+  std::vector<std::pair<int, int>> at;    // their bonds: atom, slot
   double **x = atom->x;
+  auto length_to = [&](int i, const double *xj) {
+    double del[3] = {x[i][0] - xj[0], x[i][1] - xj[1], x[i][2] - xj[2]};
+    domain->minimum_image(del);
+    return sqrt(dot(del, del));
+  };
   for (int i = 0; i < atom->nlocal; i++)
     for (int m = 0; m < atom->num_bond[i]; m++) {
       const int type = atom->bond_type[i][m];
@@ -272,13 +282,38 @@ void BondSeaiceBeam::init_style()
       const double *ref = &state->ref[i][Ref::NREF * m];
       double len = (ref[Ref::TAG] != 0.0) ? ref[Ref::LENGTH] : 0.0;
       const int j = atom->map(atom->bond_atom[i][m]);
-      if (j >= 0) {
-        double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-        domain->minimum_image(del);
-        len = std::max(len, sqrt(dot(del, del)));
+      if (j >= 0)
+        len = std::max(len, length_to(i, x[j]));
+      else {
+        wanted.push_back(atom->bond_atom[i][m]);
+        at.emplace_back(i, m);
       }
       local[type] = std::max(local[type], len);
     }
+  int nwanted = wanted.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nwanted, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  const int total = displs[nprocs - 1] + counts[nprocs - 1];
+  if (total > 0) {
+    std::vector<tagint> all(total);
+    MPI_Allgatherv(wanted.data(), nwanted, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                   MPI_LMP_TAGINT, world);
+    const double none = -std::numeric_limits<double>::max();
+    std::vector<double> pos(3 * (size_t)total, none);
+    for (int k = 0; k < total; k++) {
+      const int j = atom->map(all[k]);
+      if (j >= 0 && j < atom->nlocal)
+        for (int d = 0; d < 3; d++) pos[3 * k + d] = x[j][d];
+    }
+    MPI_Allreduce(MPI_IN_PLACE, pos.data(), 3 * total, MPI_DOUBLE, MPI_MAX, world);
+    for (int k = 0; k < nwanted; k++) {
+      const double *xj = &pos[3 * (displs[comm->me] + k)];
+      if (xj[0] == none) continue;    // not on any rank
+      const int i = at[k].first, type = atom->bond_type[i][at[k].second];
+      local[type] = std::max(local[type], length_to(i, xj));
+    }
+  }
   MPI_Allreduce(local.data(), maxlength, atom->nbondtypes + 1, MPI_DOUBLE, MPI_MAX, world);
 
   // ghosts must reach the far end of the longest bond until it breaks (elastic: at the
@@ -287,12 +322,44 @@ void BondSeaiceBeam::init_style()
   for (int t = 1; t <= atom->nbondtypes; t++)
     reach =
         std::max(reach, maxlength[t] * (1.0 + (mode[t] == NEVER ? 0.0 : sigma_t[t] / youngs[t])));
-  const double cutoff =
+  comm_cutoff =
       std::max(comm->cutghostuser, force->pair ? force->pair->cutforce + neighbor->skin : 0.0);
-  if (comm->me == 0 && reach > cutoff)
-    error->warning(FLERR, "Bond seaice_beam: the communication cutoff " + std::to_string(cutoff) +
+  stretch_warned = false;
+  if (comm->me == 0 && reach > comm_cutoff)
+    error->warning(FLERR, "Bond seaice_beam: the communication cutoff " +
+                              std::to_string(comm_cutoff) +
                               " is shorter than the longest bond at its breaking stretch, " +
                               std::to_string(reach) + ": set comm_modify cutoff");
+}
+
+/* ----------------------------------------------------------------------
+   at each neighbor list build of a run: once, a warning when a bond has grown longer than the
+   communication cutoff (a 'never' bond has no breaking stretch to bound it), before its atoms
+   go missing on different ranks; the same on any number of ranks
+------------------------------------------------------------------------- */
+
+void BondSeaiceBeam::check_stretch()
+{
+  double **x = atom->x;
+  int **bondlist = neighbor->bondlist;
+  double longest = 0.0;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int i = bondlist[n][0], j = bondlist[n][1];
+    const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    longest = std::max(longest, dot(del, del));
+  }
+  double all;
+  MPI_Allreduce(&longest, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  all = sqrt(all);
+  if (all <= comm_cutoff) return;
+  stretch_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, "Bond seaice_beam: a bond is " + std::to_string(all) + " long on step " +
+                              std::to_string(update->ntimestep) +
+                              ", longer than the communication cutoff " +
+                              std::to_string(comm_cutoff) +
+                              ": its atoms go missing when they lie on different ranks; set "
+                              "comm_modify cutoff");
 }
 
 /* ----------------------------------------------------------------------
@@ -816,6 +883,8 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   state->update_orientations();
+
+  if (!stretch_warned && neighbor->ago == 0 && !update->setupflag) check_stretch();
 
   // the per-bond constants: made again when the bond list may have changed
   if (update->setupflag || items_n != neighbor->nbondlist || items_list != neighbor->bondlist ||

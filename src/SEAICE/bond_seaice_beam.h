@@ -80,9 +80,12 @@ class BondSeaiceBeam : public Bond {
   double *maxlength;
   class FixSeaiceBeamState *state;
   bool state_before_restart_data;    // made by read_restart, before the file's fix data
+  double comm_cutoff;                // the ghost cutoff (init)
+  bool stretch_warned;               // a bond grew longer than it in this run
 
   void allocate();
   void attach_state();
+  void check_stretch();
   void make_reference(int, int, double *);
   void section(int, int, int, double, Beam &) const;
   void constants(int, int, int, double, bool, Item &, Beam &);
