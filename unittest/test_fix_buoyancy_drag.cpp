@@ -444,7 +444,7 @@ TEST_F(BuoyancyDrag, ZeroTimestepIsAnError)
 TEST_F(BuoyancyDrag, InfiniteCurrentIsAnError)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable u equal exp(1000)\n"
-                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+                                 "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
   EXPECT_LMP_ERROR("current: variable u evaluates to a non-finite velocity on step 0",
                    deck("run 0"));
 }
@@ -452,7 +452,7 @@ TEST_F(BuoyancyDrag, InfiniteCurrentIsAnError)
 TEST_F(BuoyancyDrag, InfinitePerAtomCurrentIsAnError)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable u atom exp(1000*id)\n"
-                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+                                 "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
   EXPECT_LMP_ERROR("non-finite velocity at atom 1 on step 0", deck("run 0"));
 }
 
@@ -464,6 +464,14 @@ TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)
   out = screen_of("fix bd2 one buoyancy/drag side\nrun 0\n");
   EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Fix buoyancy/drag bd2 and fix bd act on the "
                                         "same 1 atoms: their buoyancy is counted twice"));
+}
+
+TEST_F(BuoyancyDrag, ErrorInOtherUnits)
+{
+  deck("units metal\ndimension 2\natom_style sphere\nregion box block 0 10 0 10 -0.5 0.5\n"
+       "create_box 1 box\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag requires 'units si'.*not units metal",
+                   deck("fix bd all buoyancy/drag side"));
 }
 
 TEST_F(BuoyancyDrag, Errors)
@@ -502,8 +510,9 @@ TEST_F(BuoyancyDrag, Errors)
   // a thickness stored as an integer vector: said so, not asked for as d_i_h
   EXPECT_LMP_ERROR("thickness i_h: a thickness \\(m\\) is a floating-point per-atom vector",
                    deck("fix bd all buoyancy/drag plan thickness i_h"));
-  EXPECT_LMP_ERROR("floe thickness d_thickness \\(m\\), which is an integer vector i_thickness",
-                   deck("fix hi all property/atom i_thickness\nfix bd all buoyancy/drag plan\nrun 0"));
+  EXPECT_LMP_ERROR(
+      "floe thickness d_thickness \\(m\\), which is an integer vector i_thickness",
+      deck("fix hi all property/atom i_thickness\nfix bd all buoyancy/drag plan\nrun 0"));
   EXPECT_LMP_ERROR("1 point particles", deck("unfix nve\nset atom 1 diameter 0.0\n"
                                              "fix bd all buoyancy/drag side\nrun 0"));
 }

@@ -274,8 +274,7 @@ class RidgeMixing : public Ridge {
       deck("run 1\n");
       EXPECT_EQ(nfailed(), factor > 1.0 ? 1.0 : 0.0) << what << ", F / F_max = " << factor;
       if (factor > 1.0) {
-        const double fpost =
-            c.mu * (RHO_W - RHO_I) * G * (h1 + h2) * lens(r, r, 2 * r - overlap);
+        const double fpost = c.mu * (RHO_W - RHO_I) * G * (h1 + h2) * lens(r, r, 2 * r - overlap);
         EXPECT_NEAR(std::hypot(fx(1), fy(1)) / fpost, 1.0, 1e-9) << what;
       } else {
         EXPECT_NEAR(-fx(1) / fmax, factor, 1e-9) << what;
@@ -311,8 +310,8 @@ TEST_F(RidgeMixing, MixedFrictionIsTheSmaller)
 TEST_F(RidgeMixing, MixedToughnessIsTheSmaller)
 {
   // zeta 0 in the failure test (a static overlap: no damper force anyway)
-  expect_failure("pair_coeff 1 1 2e7 0.1 0.3 1e6\npair_coeff 2 2 8e7 0.4 0.6 2e6\n",
-                 mixed_floes, "mixed");
+  expect_failure("pair_coeff 1 1 2e7 0.1 0.3 1e6\npair_coeff 2 2 8e7 0.4 0.6 2e6\n", mixed_floes,
+                 "mixed");
   // the toughness alone: E, nu, mu alike
   expect_failure("pair_coeff 1 1 2e7 0.2 0.4 2e6\npair_coeff 2 2 2e7 0.2 0.4 1e6\n",
                  {2e7, 0.2, 0.4, 1e6, 0.0, 0.0}, "K_Ic only");
@@ -496,8 +495,7 @@ TEST_F(Ridge, WarnsAtSetupForTooLargeATimestepAndStartOverlaps)
 TEST_F(Ridge, FloesAtTheSamePositionAreAnError)
 {
   deck(two_floes(0.0, 0.0, 1.0, 1.0, 0.5, 0.5));
-  EXPECT_LMP_ERROR("Pair ridge: atoms 1 and 2 are at the same position on step 0",
-                   deck("run 0"));
+  EXPECT_LMP_ERROR("Pair ridge: atoms 1 and 2 are at the same position on step 0", deck("run 0"));
 }
 
 // ---------------------------------------------------------------- counters through restart
@@ -545,6 +543,15 @@ TEST_F(Ridge, MPICountersThroughPeriodicRestart)
 }
 
 // ---------------------------------------------------------------- errors
+
+TEST_F(Ridge, ErrorInOtherUnits)
+{
+  // rho_water and g default to SI: units metal ran on with them (and lost atoms)
+  deck("units metal\ndimension 2\natom_style sphere\nregion box block 0 10 0 10 -0.5 0.5\n"
+       "create_box 1 box\n");
+  EXPECT_LMP_ERROR("Pair ridge requires 'units si' \\(its coefficients are SI\\), not units metal",
+                   deck("pair_style ridge"));
+}
 
 TEST_F(Ridge, Errors)
 {

@@ -47,6 +47,7 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), epending(0.0), vec_step(-1)
 {
   Seaice::cite(lmp);
+  Seaice::require_si(lmp, "Fix buoyancy/drag");
   if (narg < 4)
     error->all(FLERR,
                "Illegal fix buoyancy/drag command: expected 'side' or 'plan' after the style name");

@@ -69,6 +69,7 @@ PairRidge::PairRidge(LAMMPS *lmp)
       hall(nullptr)
 {
   Seaice::cite(lmp);
+  Seaice::require_si(lmp, "Pair ridge");
   single_enable = 1;
   no_virial_fdotr_compute = 1;
   finitecutflag = 1;

@@ -7,7 +7,12 @@
 #define LMP_SEAICE_CITE_H
 
 #include "citeme.h"
+#include "error.h"
 #include "lammps.h"
+#include "update.h"
+
+#include <cstring>
+#include <string>
 
 namespace LAMMPS_NS {
 namespace Seaice {
@@ -24,6 +29,17 @@ namespace Seaice {
         " note = {model code: doi:10.5281/zenodo.3471354}\n"
         "}\n\n";
     if (lmp->citeme) lmp->citeme->add(text);
+  }
+
+  // styles with SI built in (defaults of rho_w, g, the drag laws' constants) need units si:
+  // in other units a deck runs on with wrong values (and loses atoms)
+  inline void require_si(LAMMPS *lmp, const char *style)
+  {
+    if (strcmp(lmp->update->unit_style, "si") != 0)
+      lmp->error->all(FLERR, std::string(style) +
+                                 " requires 'units si' (its coefficients are "
+                                 "SI), not units " +
+                                 lmp->update->unit_style);
   }
 
 }    // namespace Seaice
