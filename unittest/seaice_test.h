@@ -95,6 +95,15 @@ inline double eval(LAMMPS_NS::LAMMPS *lmp, const std::string &expr)
   return lmp->input->variable->compute_equal(expr);
 }
 
+// a file that all ranks have finished with, removed by rank 0
+inline void remove_shared(const char *path)
+{
+  MPI_Barrier(MPI_COMM_WORLD);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) remove(path);
+}
+
 class Fixture : public ::testing::Test {
  protected:
   LAMMPS_NS::LAMMPS *lmp = nullptr;

@@ -608,10 +608,7 @@ TEST_F(FloeCoulomb, MPIDissipationThroughPeriodicRestart)
        "compute pe all pair floe_coulomb\nthermo_style custom step c_pe[1] c_pe[2]\nrun 0\n");
   EXPECT_NEAR(eval("c_pe[1]"), q1, 1e-12 * q1);
   EXPECT_NEAR(eval("c_pe[2]"), q2, 1e-12 * q2);
-  MPI_Barrier(MPI_COMM_WORLD);
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) remove("test_floe_coulomb_mpi.300.restart");
+  remove_shared("test_floe_coulomb_mpi.300.restart");
 }
 
 TEST_F(FloeCoulomb, DataFileRoundTrip)

@@ -536,10 +536,7 @@ TEST_F(Ridge, MPICountersThroughPeriodicRestart)
        "compute rp all pair ridge\nthermo_style custom step c_rp[2] c_rp[5]\nrun 0\n");
   EXPECT_EQ(eval("c_rp[5]"), n5);
   EXPECT_NEAR(eval("c_rp[2]"), q2, 1e-12 * q2);
-  MPI_Barrier(MPI_COMM_WORLD);
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) remove("test_ridge_mpi.12000.restart");
+  remove_shared("test_ridge_mpi.12000.restart");
 }
 
 // ---------------------------------------------------------------- errors
