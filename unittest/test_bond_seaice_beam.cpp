@@ -491,7 +491,7 @@ TEST_F(Beam, DumpLocalOfBrokenBondsAtAnotherNIsAnError)
   deck("bond_style seaice_beam store/local 100\nbond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6 1e12\n"
        "dump broken all local 10 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
        "f_SEAICE_BEAM_STATE[2]\n");
-  EXPECT_LMP_ERROR("Dump local and fix not computed at compatible times", deck("run 10"));
+  EXPECT_LMP_ERROR("Dump local and fix.* not computed at compatible times", deck("run 10"));
   deck("undump broken\ndump broken all local 100 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
        "f_SEAICE_BEAM_STATE[2]\nrun 0\n");
   remove("test_beam_broken.dump");

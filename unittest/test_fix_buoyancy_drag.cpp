@@ -492,9 +492,9 @@ TEST_F(BuoyancyDrag, Errors)
   EXPECT_LMP_ERROR("'current' needs 2 values", deck("fix bd all buoyancy/drag side current 1"));
   // three values in 2d: the third is not taken for a keyword
   EXPECT_LMP_ERROR("current: it takes 2 values in 2d \\(one per dimension\\), not '0' as well",
-                   deck("fix bd all buoyancy/drag side current 1 0 0"));
+                   deck("fix bd3 all buoyancy/drag side current 1 0 0"));
   EXPECT_LMP_ERROR("takes 2 values in 2d.*not 'v_w' as well",
-                   deck("fix bd all buoyancy/drag plan wind 1 0 v_w"));
+                   deck("fix bdw all buoyancy/drag plan wind 1 0 v_w"));
   EXPECT_LMP_ERROR("draft value 1.5: must be in \\(0,1\\]",
                    deck("fix bd all buoyancy/drag plan draft 1.5"));
   EXPECT_LMP_ERROR("Variable nope for fix buoyancy/drag current does not exist",
@@ -509,7 +509,7 @@ TEST_F(BuoyancyDrag, Errors)
                         "fix bd all buoyancy/drag plan thickness d_h\nrun 0"));
   // a thickness stored as an integer vector: said so, not asked for as d_i_h
   EXPECT_LMP_ERROR("thickness i_h: a thickness \\(m\\) is a floating-point per-atom vector",
-                   deck("fix bd all buoyancy/drag plan thickness i_h"));
+                   deck("fix bdi all buoyancy/drag plan thickness i_h"));
   EXPECT_LMP_ERROR(
       "floe thickness d_thickness \\(m\\), which is an integer vector i_thickness",
       deck("fix hi all property/atom i_thickness\nfix bd all buoyancy/drag plan\nrun 0"));
