@@ -444,7 +444,7 @@ TEST_F(BuoyancyDrag, ZeroTimestepIsAnError)
 TEST_F(BuoyancyDrag, InfiniteCurrentIsAnError)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable u equal exp(1000)\n"
-                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+                                 "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
   EXPECT_LMP_ERROR("current: variable u evaluates to a non-finite velocity on step 0",
                    deck("run 0"));
 }
@@ -452,7 +452,7 @@ TEST_F(BuoyancyDrag, InfiniteCurrentIsAnError)
 TEST_F(BuoyancyDrag, InfinitePerAtomCurrentIsAnError)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable u atom exp(1000*id)\n"
-                                  "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
+                                 "fix bd all buoyancy/drag side lin_drag 10 current v_u 0\n");
   EXPECT_LMP_ERROR("non-finite velocity at atom 1 on step 0", deck("run 0"));
 }
 
@@ -486,6 +486,14 @@ TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)
                                         "same 1 atoms: their buoyancy is counted twice"));
 }
 
+TEST_F(BuoyancyDrag, ErrorInOtherUnits)
+{
+  deck("units metal\ndimension 2\natom_style sphere\nregion box block 0 10 0 10 -0.5 0.5\n"
+       "create_box 1 box\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag requires 'units si'.*not units metal",
+                   deck("fix bd all buoyancy/drag side"));
+}
+
 TEST_F(BuoyancyDrag, Errors)
 {
   deck(side2d(0.0, 0.5, 10.0));
@@ -504,9 +512,9 @@ TEST_F(BuoyancyDrag, Errors)
   EXPECT_LMP_ERROR("'current' needs 2 values", deck("fix bd all buoyancy/drag side current 1"));
   // three values in 2d: the third is not taken for a keyword
   EXPECT_LMP_ERROR("current: it takes 2 values in 2d \\(one per dimension\\), not '0' as well",
-                   deck("fix bd all buoyancy/drag side current 1 0 0"));
+                   deck("fix bd3 all buoyancy/drag side current 1 0 0"));
   EXPECT_LMP_ERROR("takes 2 values in 2d.*not 'v_w' as well",
-                   deck("fix bd all buoyancy/drag plan wind 1 0 v_w"));
+                   deck("fix bdw all buoyancy/drag plan wind 1 0 v_w"));
   EXPECT_LMP_ERROR("draft value 1.5: must be in \\(0,1\\]",
                    deck("fix bd all buoyancy/drag plan draft 1.5"));
   EXPECT_LMP_ERROR("Variable nope for fix buoyancy/drag current does not exist",
@@ -521,9 +529,10 @@ TEST_F(BuoyancyDrag, Errors)
                         "fix bd all buoyancy/drag plan thickness d_h\nrun 0"));
   // a thickness stored as an integer vector: said so, not asked for as d_i_h
   EXPECT_LMP_ERROR("thickness i_h: a thickness \\(m\\) is a floating-point per-atom vector",
-                   deck("fix bd all buoyancy/drag plan thickness i_h"));
-  EXPECT_LMP_ERROR("floe thickness d_thickness \\(m\\), which is an integer vector i_thickness",
-                   deck("fix hi all property/atom i_thickness\nfix bd all buoyancy/drag plan\nrun 0"));
+                   deck("fix bdi all buoyancy/drag plan thickness i_h"));
+  EXPECT_LMP_ERROR(
+      "floe thickness d_thickness \\(m\\), which is an integer vector i_thickness",
+      deck("fix hi all property/atom i_thickness\nfix bd all buoyancy/drag plan\nrun 0"));
   EXPECT_LMP_ERROR("1 point particles", deck("unfix nve\nset atom 1 diameter 0.0\n"
                                              "fix bd all buoyancy/drag side\nrun 0"));
 }
