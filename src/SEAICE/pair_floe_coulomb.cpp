@@ -42,8 +42,8 @@ static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
 
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : Pair(lmp), width(1.0), heat(0), dissipation(1), hertz(0), youngs(nullptr), poisson(nullptr),
-      friction(nullptr), zeta_n(nullptr), zeta_t(nullptr), kfac(nullptr), ktfac(nullptr),
-      dampn(nullptr), dampt(nullptr), damped(nullptr), maxrad(nullptr), dt(0.0),
+      friction(nullptr), zeta_n(nullptr), zeta_t(nullptr), ntp1(0), any_damped(true),
+      any_friction(true), maxrad(nullptr), dt(0.0),
       freeze_group_bit(0), fix_history(nullptr),
       heat_tally("SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"), bonds_broken_seen(0)
 {
@@ -76,9 +76,7 @@ PairFloeCoulomb::~PairFloeCoulomb()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    for (double **a : {youngs, poisson, friction, zeta_n, zeta_t, kfac, ktfac, dampn, dampt})
-      memory->destroy(a);
-    memory->destroy(damped);
+    for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) memory->destroy(a);
     delete[] maxrad;
   }
 }
@@ -98,11 +96,8 @@ void PairFloeCoulomb::allocate()
   memory->create(friction, n, n, "pair:friction");
   memory->create(zeta_n, n, n, "pair:zeta_n");
   memory->create(zeta_t, n, n, "pair:zeta_t");
-  memory->create(kfac, n, n, "pair:kfac");
-  memory->create(ktfac, n, n, "pair:ktfac");
-  memory->create(dampn, n, n, "pair:dampn");
-  memory->create(dampt, n, n, "pair:dampt");
-  memory->create(damped, n, n, "pair:damped");
+  ntp1 = n;
+  laws.assign(n * n, TypeLaw());
   maxrad = new double[n];
   for (int i = 0; i < n; i++) maxrad[i] = 0.0;
 }
@@ -234,6 +229,7 @@ void PairFloeCoulomb::init_style()
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
 
   Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+  any_damped = any_friction = false;           // init_one() sets them
 }
 
 /* ----------------------------------------------------------------------
@@ -255,22 +251,25 @@ double PairFloeCoulomb::init_one(int i, int j)
   if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
   for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
   const double nu = poisson[i][j];
+  TypeLaw l;
   if (hertz) {
     // E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)) of two like particles
     const double estar = youngs[i][j] / (2.0 * (1.0 - nu * nu));
     const double gstar = youngs[i][j] / (2.0 * (1.0 + nu)) / (2.0 * (2.0 - nu));
-    kfac[i][j] = kfac[j][i] = 4.0 / 3.0 * estar;
-    ktfac[i][j] = ktfac[j][i] = 8.0 * gstar;
-    dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
-    dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j];
+    l.kfac = 4.0 / 3.0 * estar;
+    l.ktfac = 8.0 * gstar;
+    l.dampn = 2.0 * zeta_n[i][j];
+    l.dampt = 2.0 * zeta_t[i][j];
   } else {
-    kfac[i][j] = kfac[j][i] =
-        (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
-    ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
-    dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
-    dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+    l.kfac = (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
+    l.ktfac = 2.0 * (1.0 - nu) / (2.0 - nu);
+    l.dampn = 2.0 * zeta_n[i][j];
+    l.dampt = 2.0 * zeta_t[i][j] * sqrt(l.ktfac);
   }
-  damped[i][j] = damped[j][i] = (zeta_n[i][j] > 0.0 || zeta_t[i][j] > 0.0);
+  l.mu = friction[i][j];
+  laws[i * ntp1 + j] = laws[j * ntp1 + i] = l;
+  any_damped = any_damped || zeta_n[i][j] > 0.0 || zeta_t[i][j] > 0.0;
+  any_friction = any_friction || l.mu > 0.0;
   return maxrad[i] + maxrad[j];
 }
 
@@ -280,52 +279,75 @@ double PairFloeCoulomb::init_one(int i, int j)
    types are in kfac, ktfac, dampn, dampt (init_one)
 ------------------------------------------------------------------------- */
 
-template <int DIM>
-SEAICE_INLINE void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
-                                        double overlap, Seaice::ContactLaw &c) const
+template <int DIM, int HERTZ, int DAMP>
+SEAICE_INLINE void PairFloeCoulomb::law(const TypeLaw &l, double radi, double radj, double meff,
+                                        double overlap, Seaice::ContactLaw &c)
 {
-  c.mu = friction[itype][jtype];
-  if (DIM == 3 && hertz) {
+  c.mu = l.mu;
+  if (DIM == 3 && HERTZ) {
     // Hertz: F_n = 4/3 E* sqrt(R* delta) delta, k_t = 8 G* sqrt(R* delta) (Mindlin); the
     // dampers from the tangent stiffness 2 E* sqrt(R* delta)
     const double a = sqrt(std::max(overlap, 0.0) * radi * radj / (radi + radj));
-    c.kn = kfac[itype][jtype] * a;
+    c.kn = l.kfac * a;
     c.en = 0.8 * c.kn;
-    c.kt = ktfac[itype][jtype] * a;
-    if (damped[itype][jtype]) {
-      c.gn = dampn[itype][jtype] * sqrt(meff * 1.5 * c.kn);
-      c.gt = dampt[itype][jtype] * sqrt(meff * c.kt);
+    c.kt = l.ktfac * a;
+    if (DAMP) {
+      c.gn = l.dampn * sqrt(meff * 1.5 * c.kn);
+      c.gt = l.dampt * sqrt(meff * c.kt);
     } else
       c.gn = c.gt = 0.0;
     return;
   }
-  c.kn = (DIM == 2) ? kfac[itype][jtype] : kfac[itype][jtype] * 2.0 * radi * radj / (radi + radj);
+  c.kn = (DIM == 2) ? l.kfac : l.kfac * 2.0 * radi * radj / (radi + radj);
   c.en = c.kn;
-  c.kt = c.kn * ktfac[itype][jtype];
-  if (damped[itype][jtype]) {
+  c.kt = c.kn * l.ktfac;
+  if (DAMP) {
     const double s = sqrt(meff * c.kn);
-    c.gn = dampn[itype][jtype] * s;
-    c.gt = dampt[itype][jtype] * s;
+    c.gn = l.dampn * s;
+    c.gt = l.dampt * s;
   } else
     c.gn = c.gt = 0.0;
 }
 
+// the law of the pair's types, with its dampers when it has any (outside the kernel)
+template <int DIM>
+void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double meff,
+                          double overlap, Seaice::ContactLaw &c) const
+{
+  const TypeLaw &l = type_law(itype, jtype);
+  if (DIM == 3 && hertz)
+    law<3, 1, 1>(l, radi, radj, meff, overlap, c);
+  else
+    law<DIM, 0, 1>(l, radi, radj, meff, overlap, c);
+}
+
 /* ---------------------------------------------------------------------- */
+
+template <int DIM, int HERTZ>
+PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally)
+{
+  static const Eval table[8] = {
+      &PairFloeCoulomb::eval<DIM, HERTZ, 0, 0, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 0, 0, 1>,
+      &PairFloeCoulomb::eval<DIM, HERTZ, 0, 1, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 0, 1, 1>,
+      &PairFloeCoulomb::eval<DIM, HERTZ, 1, 0, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 1, 0, 1>,
+      &PairFloeCoulomb::eval<DIM, HERTZ, 1, 1, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 1, 1, 1>};
+  return table[4 * damp + 2 * fric + tally];
+}
 
 void PairFloeCoulomb::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (domain->dimension == 2) {
-    if (evflag)
-      eval<2, 1>();
-    else
-      eval<2, 0>();
-  } else {
-    if (evflag)
-      eval<3, 1>();
-    else
-      eval<3, 0>();
-  }
+  // the features of this scene and step: dampers, friction, the dissipation tally (not in a
+  // run's setup, which does not advance the springs)
+  const int damp = any_damped, fric = any_friction, tally = dissipation && !update->setupflag;
+  Eval eval;
+  if (domain->dimension == 2)
+    eval = kernel<2, 0>(damp, fric, tally);
+  else if (hertz)
+    eval = kernel<3, 1>(damp, fric, tally);
+  else
+    eval = kernel<3, 0>(damp, fric, tally);
+  (this->*eval)();
   // at a run's setup: the timestep against the stiffest contact, and start overlaps
   if (update->setupflag) {
     Seaice::StepLimit limit, overlap;
@@ -387,24 +409,15 @@ Seaice::StepLimit PairFloeCoulomb::stable_step(int groupbit, double icoef)
   return limit;
 }
 
-template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
+// The kernel.  The per-atom arrays are read through their flat storage (x[0] etc., 3 values
+// per atom) and the forces on i are summed in registers, written once per atom i.
+template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
-
-  double **x = atom->x;
-  double **v = atom->v;
-  double **f = atom->f;
-  double **omega = atom->omega;
-  double **torque = atom->torque;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
-  int *type = atom->type;
-  int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const bool tally = dissipation && update_history;
-  const bool tally_heat = heat && update_history;
-  const bool energy = EVFLAG && eflag_either;
+  const bool tally_heat = TALLY && heat;
+  const bool energy = evflag && eflag_either;
 
   if (tally_heat) heat_tally.begin(lmp);
 
@@ -419,116 +432,131 @@ template <int DIM, int EVFLAG> void PairFloeCoulomb::eval()
   }
 
   const int inum = list->inum;
-  int *ilist = list->ilist;
-  int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  int **firsttouch = fix_history->firstflag;
-  double **firstshear = fix_history->firstvalue;
   double efric = 0.0, edamp = 0.0;
-  Seaice::ContactLaw c;
-  Seaice::ContactGeometry g = {};    // in 2d del[2] and vtr[2] stay 0
-  Seaice::ContactForce out;
+  if (inum > 0) {
+    const double *__restrict x = atom->x[0];
+    const double *__restrict v = atom->v[0];
+    const double *__restrict omega = atom->omega[0];
+    double *__restrict f = atom->f[0];
+    double *__restrict torque = atom->torque[0];
+    const double *__restrict radius = atom->radius;
+    const double *__restrict rmass = atom->rmass;
+    const int *__restrict type = atom->type;
+    const int *__restrict mask = atom->mask;
+    const int freeze = freeze_group_bit;
+    const int *ilist = list->ilist;
+    const int *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    int **firsttouch = fix_history->firstflag;
+    double **firstshear = fix_history->firstvalue;
+    Seaice::ContactLaw c;
+    Seaice::ContactGeometry g = {};    // in 2d del[2] and vtr[2] stay 0
+    Seaice::ContactForce out;
 
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double radi = radius[i];
-    int *touch = firsttouch[i];
-    double *allshear = firstshear[i];
-    int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-    const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const TypeLaw *lawrow = &laws[type[i] * ntp1];
+      const double radi = radius[i];
+      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+      const double mi = rmass[i];
+      const bool frozen_i = mask[i] & freeze;
+      int *__restrict touch = firsttouch[i];
+      double *__restrict allshear = firstshear[i];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
+      double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0};
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double *shear = &allshear[3 * jj];
-      if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
-        touch[jj] = 0;
-        shear[0] = shear[1] = shear[2] = 0.0;
-        continue;
-      }
-      double rsq = 0.0;
-      for (int k = 0; k < DIM; k++) {
-        g.del[k] = x[i][k] - x[j][k];
-        rsq += g.del[k] * g.del[k];
-      }
-      const double radj = radius[j];
-      const double radsum = radi + radj;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        double *shear = &allshear[3 * jj];
+        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        double rsq = 0.0;
+        for (int k = 0; k < DIM; k++) {
+          g.del[k] = xi[k] - x[3 * j + k];
+          rsq += g.del[k] * g.del[k];
+        }
+        const double radj = radius[j];
+        const double radsum = radi + radj;
 
-      if (rsq >= radsum * radsum) {
-        if (!touch[jj]) continue;    // not touching before either: its spring is already 0
-        // a contact that just ended: the energy left in its tangential spring is dissipated
-        if (tally) {
-          const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-          if (s2 > 0.0) {
-            law<DIM>(itype, type[j], radi, radj, 1.0, 0.0, c);
-            const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-            efric += share * q;
-            if (tally_heat) heat_tally.add(i, j, 0, q);
+        if (rsq >= radsum * radsum) {
+          if (!touch[jj]) continue;    // not touching before either: its spring is already 0
+          // a contact that just ended: the energy left in its tangential spring is dissipated
+          if (TALLY) {
+            const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+            if (s2 > 0.0) {
+              law<DIM, HERTZ, 0>(lawrow[type[j]], radi, radj, 1.0, 0.0, c);
+              const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+              efric += share * q;
+              if (tally_heat) heat_tally.add(i, j, 0, q);
+            }
+          }
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
+        g.r = sqrt(rsq);
+        g.rinv = 1.0 / g.r;
+        g.rsqinv = g.rinv * g.rinv;
+        g.overlap = radsum - g.r;
+        Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
+                                      radj, g);
+
+        double meff = 0.0;    // only the dampers need it
+        if (DAMP) {
+          const double mj = rmass[j];
+          meff = mi * mj / (mi + mj);
+          if (frozen_i) meff = mj;
+          if (mask[j] & freeze) meff = mi;
+        }
+
+        touch[jj] = 1;
+        law<DIM, HERTZ, DAMP>(lawrow[type[j]], radi, radj, meff, g.overlap, c);
+        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, shear, update_history, dt, TALLY, energy,
+                                               out);
+
+        double fij[3] = {0.0, 0.0, 0.0};
+        for (int k = 0; k < DIM; k++) {
+          fij[k] = g.del[k] * out.ccel + out.fs[k];
+          fi[k] += fij[k];
+        }
+        const bool jown = newton_pair || j < nlocal;
+        if (jown)
+          for (int k = 0; k < DIM; k++) f[3 * j + k] -= fij[k];
+        if (FRIC) {
+          double tor[3] = {0.0, 0.0, 0.0};
+          tor[2] = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
+          if (DIM == 3) {
+            tor[0] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
+            tor[1] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
+          }
+          for (int k = 3 - DIM; k < 3; k++) ti[k] -= radi * tor[k];
+          if (jown)
+            for (int k = 3 - DIM; k < 3; k++) torque[3 * j + k] -= radj * tor[k];
+        }
+
+        // a pair with a ghost j and newton off is computed on both ranks: count half here
+        if (TALLY) {
+          const double share = jown ? 1.0 : 0.5;
+          efric += share * out.pfric;
+          edamp += share * out.pdamp;
+          if (tally_heat) {
+            heat_tally.add(i, j, 0, out.pfric);
+            heat_tally.add(i, j, 1, out.pdamp);
           }
         }
-        touch[jj] = 0;
-        shear[0] = shear[1] = shear[2] = 0.0;
-        continue;
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2],
+                       g.del[0], g.del[1], g.del[2]);
       }
-      if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
-      g.r = sqrt(rsq);
-      g.rinv = 1.0 / g.r;
-      g.rsqinv = g.rinv * g.rinv;
-      g.overlap = radsum - g.r;
-      Seaice::contact_geometry<DIM>(i, j, radi, radj, v, omega, g);
-
-      double meff = 0.0;    // only the dampers need it
-      if (damped[itype][type[j]]) {
-        const double mi = rmass[i], mj = rmass[j];
-        meff = mi * mj / (mi + mj);
-        if (mask[i] & freeze_group_bit) meff = mj;
-        if (mask[j] & freeze_group_bit) meff = mi;
-      }
-
-      touch[jj] = 1;
-      law<DIM>(itype, type[j], radi, radj, meff, radsum - g.r, c);
-      Seaice::contact_force<DIM>(c, g, shear, update_history, dt, tally, energy, out);
-
-      double fij[3] = {0.0, 0.0, 0.0};
-      for (int k = 0; k < DIM; k++) {
-        fij[k] = g.del[k] * out.ccel + out.fs[k];
-        f[i][k] += fij[k];
-      }
-      const bool jown = newton_pair || j < nlocal;
-      if (jown)
-        for (int k = 0; k < DIM; k++) f[j][k] -= fij[k];
-      if (DIM == 2) {
-        const double tor3 = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
-        torque[i][2] -= radi * tor3;
-        if (jown) torque[j][2] -= radj * tor3;
-      } else {
-        const double tor1 = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
-        const double tor2 = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
-        const double tor3 = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
-        torque[i][0] -= radi * tor1;
-        torque[i][1] -= radi * tor2;
-        torque[i][2] -= radi * tor3;
-        if (jown) {
-          torque[j][0] -= radj * tor1;
-          torque[j][1] -= radj * tor2;
-          torque[j][2] -= radj * tor3;
-        }
-      }
-
-      // a pair with a ghost j and newton off is computed on both ranks: count half here
-      if (tally) {
-        const double share = jown ? 1.0 : 0.5;
-        efric += share * out.pfric;
-        edamp += share * out.pdamp;
-        if (tally_heat) {
-          heat_tally.add(i, j, 0, out.pfric);
-          heat_tally.add(i, j, 1, out.pdamp);
-        }
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2], g.del[0],
-                     g.del[1], g.del[2]);
+      for (int k = 0; k < DIM; k++) f[3 * i + k] += fi[k];
+      if (FRIC)
+        for (int k = 3 - DIM; k < 3; k++) torque[3 * i + k] += ti[k];
     }
   }
 
@@ -606,11 +634,13 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   Seaice::ContactLaw c;
   Seaice::ContactForce out;
   if (domain->dimension == 2) {
-    Seaice::contact_geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
+    Seaice::contact_geometry<2>(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], radi, radj,
+                                g);
     law<2>(itype, jtype, radi, radj, meff, g.overlap, c);
     Seaice::contact_force<2>(c, g, shear, false, dt, false, true, out);
   } else {
-    Seaice::contact_geometry<3>(i, j, radi, radj, atom->v, atom->omega, g);
+    Seaice::contact_geometry<3>(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], radi, radj,
+                                g);
     law<3>(itype, jtype, radi, radj, meff, g.overlap, c);
     Seaice::contact_force<3>(c, g, shear, false, dt, false, true, out);
   }

@@ -50,8 +50,13 @@ class PairFloeCoulomb : public Pair, public Seaice::StableStepSource {
   int dissipation;    // tally the dissipated energy at all
   int hertz;          // 3d Hertz-Mindlin instead of the linear contact
   double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
-  double **kfac, **ktfac, **dampn, **dampt;    // derived per type pair in init_one()
-  int **damped;                                // zeta_n or zeta_t > 0
+  // the law of a type pair as the kernel reads it (init_one()): k_n, k_t and dashpot factors
+  struct TypeLaw {
+    double kfac, ktfac, dampn, dampt, mu;
+  };
+  std::vector<TypeLaw> laws;        // [itype * ntp1 + jtype]
+  int ntp1;                         // ntypes + 1
+  bool any_damped, any_friction;    // features of the scene's type pairs (init_one())
   double *maxrad;                              // largest radius per type (cutoff)
   double dt;
   int freeze_group_bit;
@@ -68,7 +73,16 @@ class PairFloeCoulomb : public Pair, public Seaice::StableStepSource {
   void allocate();
   void mark_bonded();
   void mix(int, int);
-  template <int DIM, int EVFLAG> void eval();
+  // the kernel, specialised for the features a scene uses (chosen in compute())
+  template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval();
+  using Eval = void (PairFloeCoulomb::*)();
+  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally);
+  const TypeLaw &type_law(int itype, int jtype) const
+  {
+    return laws[itype * ntp1 + jtype];
+  }
+  template <int DIM, int HERTZ, int DAMP>
+  static void law(const TypeLaw &, double, double, double, double, Seaice::ContactLaw &);
   template <int DIM> void law(int, int, double, double, double, double, Seaice::ContactLaw &) const;
 };
 

@@ -307,7 +307,8 @@ void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double 
   g.rinv = 1.0 / g.r;
   g.rsqinv = g.rinv * g.rinv;
   g.overlap = radi + radj - g.r;
-  Seaice::contact_geometry<2>(i, j, radi, radj, atom->v, atom->omega, g);
+  Seaice::contact_geometry<2>(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], radi, radj,
+                              g);
 
   Seaice::ContactLaw c;
   c.kn = youngs[itype][jtype] * hmin;    // E A / R with A = R h_min (Granular.jl)

@@ -51,28 +51,30 @@ namespace Seaice {
   };
 
   // relative normal velocity (vnnr) and tangential velocity of the contact point with rotation
-  // (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j); needs del, rinv, rsqinv
+  // (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j); needs del, rinv, rsqinv.
+  // vi, vj, wi, wj: the velocities and angular velocities of the two atoms (3 values each)
   template <int DIM>
-  SEAICE_INLINE void contact_geometry(int i, int j, double radi, double radj, double **v,
-                                      double **omega, ContactGeometry &g)
+  SEAICE_INLINE void contact_geometry(const double *vi, const double *vj, const double *wi,
+                                      const double *wj, double radi, double radj,
+                                      ContactGeometry &g)
   {
     const double *del = g.del;
     double vr[3], vnnr = 0.0;
     for (int k = 0; k < DIM; k++) {
-      vr[k] = v[i][k] - v[j][k];
+      vr[k] = vi[k] - vj[k];
       vnnr += vr[k] * del[k];
     }
     g.vnnr = vnnr;
     double vt[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < DIM; k++) vt[k] = vr[k] - del[k] * vnnr * g.rsqinv;
-    const double wr3 = (radi * omega[i][2] + radj * omega[j][2]) * g.rinv;
+    const double wr3 = (radi * wi[2] + radj * wj[2]) * g.rinv;
     if (DIM == 2) {
       g.vtr[0] = vt[0] + del[1] * wr3;
       g.vtr[1] = vt[1] - del[0] * wr3;
       g.vtr[2] = 0.0;
     } else {
-      const double wr1 = (radi * omega[i][0] + radj * omega[j][0]) * g.rinv;
-      const double wr2 = (radi * omega[i][1] + radj * omega[j][1]) * g.rinv;
+      const double wr1 = (radi * wi[0] + radj * wj[0]) * g.rinv;
+      const double wr2 = (radi * wi[1] + radj * wj[1]) * g.rinv;
       g.vtr[0] = vt[0] - (del[2] * wr2 - del[1] * wr3);
       g.vtr[1] = vt[1] - (del[0] * wr3 - del[2] * wr1);
       g.vtr[2] = vt[2] - (del[1] * wr1 - del[0] * wr2);
@@ -81,8 +83,10 @@ namespace Seaice {
 
   // One contact, DIM = 2 or 3 (in 2d the z components are zero and skipped).  shear = the
   // stored spring (m); update: advance it (false in a run's setup and in single());
-  // tally: the dissipated works; energy: the elastic energy.
-  template <int DIM>
+  // tally: the dissipated works; energy: the elastic energy.  DAMP = 0: the law has no
+  // dashpots (gn = gt = 0), FRIC = 0: no friction (mu = 0); their terms are then left out at
+  // compile time, with the same results.
+  template <int DIM, int DAMP = 1, int FRIC = 1>
   SEAICE_INLINE void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
                                    bool update, double dt, bool tally, bool energy,
                                    ContactForce &out)
@@ -91,17 +95,18 @@ namespace Seaice {
     out.energy = out.pdamp = out.pfric = 0.0;
 
     // normal: spring and dashpot, never attractive
-    double ccel = c.kn * g.overlap * g.rinv - c.gn * g.vnnr * g.rsqinv;
+    double ccel = c.kn * g.overlap * g.rinv;
+    if (DAMP) ccel -= c.gn * g.vnnr * g.rsqinv;
     if (ccel < 0.0) ccel = 0.0;
 
     // frictionless: no tangential spring, at no cost
-    if (c.mu == 0.0) {
+    if (!FRIC || c.mu == 0.0) {
       shear[0] = shear[1] = shear[2] = 0.0;
       out.ccel = ccel;
       out.fs[0] = out.fs[1] = out.fs[2] = 0.0;
       out.sliding = false;
       out.energy = 0.5 * c.en * g.overlap * g.overlap;
-      if (tally) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
+      if (tally && DAMP) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
       return;
     }
 
@@ -119,7 +124,7 @@ namespace Seaice {
 
     double fs[3] = {0.0, 0.0, 0.0}, fs2 = 0.0;
     for (int k = 0; k < DIM; k++) {
-      fs[k] = -(c.kt * shear[k] + c.gt * vtr[k]);
+      fs[k] = DAMP ? -(c.kt * shear[k] + c.gt * vtr[k]) : -(c.kt * shear[k]);
       fs2 += fs[k] * fs[k];
     }
 
@@ -129,11 +134,13 @@ namespace Seaice {
     out.sliding = (fs2 > fn * fn);
     if (out.sliding) {
       if (shr2 != 0.0) {
-        const double scale = fn / std::sqrt(fs2), gk = c.gt / c.kt;
-        for (int k = 0; k < DIM; k++) {
-          shear[k] = scale * (shear[k] + gk * vtr[k]) - gk * vtr[k];
-          fs[k] *= scale;
-        }
+        const double scale = fn / std::sqrt(fs2);
+        if (DAMP) {
+          const double gk = c.gt / c.kt;
+          for (int k = 0; k < DIM; k++) shear[k] = scale * (shear[k] + gk * vtr[k]) - gk * vtr[k];
+        } else
+          for (int k = 0; k < DIM; k++) shear[k] *= scale;
+        for (int k = 0; k < DIM; k++) fs[k] *= scale;
       } else
         fs[0] = fs[1] = fs[2] = 0.0;
     }
@@ -149,7 +156,7 @@ namespace Seaice {
         // this step's slip b = vtr dt at the new (capped) spring force, less the energy the
         // spring kept: k_t s.b - (k_t/2)(|s|^2 - |s_old|^2), s_old = trial - b.  Steady
         // sliding gives mu F_n |b|; a spring released as F_n vanishes gives its energy.
-        out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
+        if (DAMP) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
         double v2 = 0.0, sb = 0.0, old2 = 0.0;
         for (int k = 0; k < DIM; k++) {
           const double bk = vtr[k] * dt;
@@ -157,7 +164,7 @@ namespace Seaice {
           sb += shear[k] * bk;
           old2 += (trial[k] - bk) * (trial[k] - bk);
         }
-        const double dash = c.gt * v2 * dt;
+        const double dash = DAMP ? c.gt * v2 * dt : 0.0;
         if (out.sliding)
           out.pfric = dash + c.kt * sb - 0.5 * c.kt * (new2 - old2);
         else
