@@ -1,12 +1,23 @@
 #!/usr/bin/env python3
-"""Side-by-side timing of pair_style floe_coulomb and LAMMPS's gran/hooke/history.
+"""Side-by-side timing of the package's contact styles and LAMMPS's gran/hooke/history.
 
-Runs in.contacts alternately with floe_coulomb (without and with its dissipated-energy
-tally) and gran/hooke/history, `--repeat` times each, in this one invocation, and reports the
-median Pair time per neighbor pair and step and the ratios (gran / floe: above 1 means
-floe_coulomb is faster).  Timings are never asserted.
+Scenes (--scene):
+  packing  in.contacts, a dense 2d packing of polydisperse disks (floe_coulomb against
+           gran/hooke/history with the same law), and the cost of each floe_coulomb feature
+  chute    in.chute, LAMMPS's bench/in.chute (32,000 spheres, 3d, newton off; --data names
+           the source's bench/data.chute), floe_coulomb against gran/hooke/history
+  floes    in.floes, a plan-view floe field: pair ridge against floe_coulomb with the same
+           pre-failure law (ridge's contacts fail and slide: its full cost per contact)
 
-  bench/contacts.py [--lmp build/lmp_seaice] [--n 100] [--steps 2000] [--repeat 5]
+Each variant runs --repeat times, alternating, in this one invocation.  Reported: the median
+Pair time per neighbor pair and step, in wall time and in CPU time (wall times the %CPU of
+LAMMPS's `timer full`: on a loaded machine the wall time counts the waits), and ratios of the
+CPU figures against the first variant (above 1: the first variant is faster).  Timings are
+never asserted.
+
+  bench/contacts.py --scene packing [--lmp build/lmp_seaice] [--n 100] [--steps 2000] [--repeat 5]
+  bench/contacts.py --scene chute --data ~/.cache/seaice/lammps-*/src/bench/data.chute
+  bench/contacts.py --scene floes --n 200 --steps 400
 """
 import argparse
 import os
@@ -17,39 +28,80 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
+# variant name: in.<deck> variables
+PACKING = {
+    "floe": {"style": "floe", "dissipation": "no"},
+    "floe+tally": {"style": "floe", "dissipation": "yes"},
+    "gran": {"style": "gran"},
+    "floe bare": {"style": "floe", "mu": "0.0", "zeta": "0.0"},
+    "floe +damp": {"style": "floe", "mu": "0.0"},
+    "floe +fric": {"style": "floe", "zeta": "0.0"},
+    "floe bare+tally": {"style": "floe", "mu": "0.0", "zeta": "0.0", "dissipation": "yes"},
+}
+CHUTE = {
+    "floe": {"style": "floe", "dissipation": "no"},
+    "floe+tally": {"style": "floe", "dissipation": "yes"},
+    "gran": {"style": "gran"},
+    "floe bare": {"style": "floe", "mu": "0.0", "zeta": "0.0"},
+    "floe hertz": {"style": "floe", "normal": "hertz"},
+}
+FLOES = {
+    "floe": {"style": "floe"},
+    "ridge": {"style": "ridge"},
+}
+SCENES = {"packing": ("in.contacts", PACKING), "chute": ("in.chute", CHUTE),
+          "floes": ("in.floes", FLOES)}
 
-def run(lmp, style, n, steps, extra):
-    tally = "yes" if style == "floe+tally" else "no"
-    cmd = [lmp, "-in", os.path.join(HERE, "in.contacts"), "-log", "none", "-var", "style",
-           style.split("+")[0], "-var", "n", str(n), "-var", "steps", str(steps),
-           "-var", "dissipation", tally] + extra
-    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    pair = float(re.search(r"^Pair\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)", out, re.M).group(1))
+
+def run(lmp, deck, variables, extra):
+    cmd = [lmp, "-in", os.path.join(HERE, deck), "-log", "none"]
+    for k, v in variables.items():
+        cmd += ["-var", k, str(v)]
+    out = subprocess.run(cmd + extra, capture_output=True, text=True, check=True).stdout
+    m = re.search(r"^Pair\s*\|\s*[\d.e+-]+\s*\|\s*([\d.e+-]+)\s*\|\s*[\d.e+-]+\s*\|\s*[\d.]+\s*\|"
+                  r"\s*([\d.]+)", out, re.M)
+    pair, cpu = float(m.group(1)), float(m.group(2)) / 100
     neighs = float(re.search(r"Total # of neighbors = (\d+)", out).group(1))
-    return pair, neighs
+    return pair, pair * cpu, neighs
 
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument("--scene", choices=SCENES, default="packing")
     ap.add_argument("--lmp", default=os.path.join(HERE, "..", "build", "lmp_seaice"))
     ap.add_argument("--plugin", default=None, help="seaiceplugin.so, for a LAMMPS with PLUGIN")
-    ap.add_argument("--n", type=int, default=100)
-    ap.add_argument("--steps", type=int, default=2000)
+    ap.add_argument("--data", default="data.chute", help="bench/data.chute of the LAMMPS source")
+    ap.add_argument("--n", type=int, default=None, help="disks or floes per side")
+    ap.add_argument("--steps", type=int, default=None)
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--variants", default=None, help="comma-separated subset, first is the base")
     a = ap.parse_args()
+    deck, variants = SCENES[a.scene]
+    names = a.variants.split(",") if a.variants else list(variants)
     extra = ["-var", "plugin", "yes", "-var", "so", a.plugin] if a.plugin else []
-    times = {"floe": [], "floe+tally": [], "gran": []}
+    common = {}
+    if a.n:
+        common["n"] = a.n
+    if a.steps:
+        common["steps"] = a.steps
+    if a.scene == "chute":
+        common["data"] = os.path.expanduser(a.data)
+    steps = a.steps or {"packing": 2000, "chute": 500, "floes": 200}[a.scene]
+    wall = {s: [] for s in names}
+    cpu = {s: [] for s in names}
     for _ in range(a.repeat):
-        for style in times:
-            pair, neighs = run(a.lmp, style, a.n, a.steps, extra)
-            times[style].append(pair / a.steps / neighs * 1e9)    # ns per neighbor pair-step
-    med = {s: statistics.median(v) for s, v in times.items()}
-    print(f"{a.n * a.n} disks, {a.steps} steps, {a.repeat} repeats, medians:")
-    for s in times:
-        print(f"  {s:10s} pair time per neighbor pair and step: {med[s]:.2f} ns "
-              f"(all: {', '.join(f'{t:.2f}' for t in times[s])})")
-    print(f"  ratio gran/floe: {med['gran'] / med['floe']:.2f} (same physics), "
-          f"gran/floe+tally: {med['gran'] / med['floe+tally']:.2f} (with the energy tally)")
+        for s in names:
+            pair, pcpu, neighs = run(a.lmp, deck, {**variants[s], **common}, extra)
+            wall[s].append(pair / steps / neighs * 1e9)    # ns per neighbor pair and step
+            cpu[s].append(pcpu / steps / neighs * 1e9)
+    print(f"scene {a.scene} ({deck}), {steps} steps, {a.repeat} alternating repeats, medians of "
+          "the Pair time per neighbor pair and step:")
+    base = names[0]
+    for s in names:
+        mw, mc = statistics.median(wall[s]), statistics.median(cpu[s])
+        ratio = statistics.median(c / b for c, b in zip(cpu[s], cpu[base]))
+        print(f"  {s:16s} {mw:7.2f} ns wall, {mc:7.2f} ns CPU, {s}/{base} (CPU, median of pairs)"
+              f" {ratio:.2f}   (CPU all: {', '.join(f'{t:.2f}' for t in cpu[s])})")
 
 
 if __name__ == "__main__":

@@ -409,8 +409,11 @@ Seaice::StepLimit PairFloeCoulomb::stable_step(int groupbit, double icoef)
   return limit;
 }
 
-// The kernel.  The per-atom arrays are read through their flat storage (x[0] etc., 3 values
-// per atom) and the forces on i are summed in registers, written once per atom i.
+// The kernel, in blocks of touching pairs: a first pass over the neighbor list finds the
+// touching pairs (and ends the contacts that separated), a second computes their distances and
+// laws (the square roots and divisions, independent from pair to pair, so that they overlap in
+// the processor's pipelines), a third their forces.  The per-atom arrays are read through their
+// flat storage (x[0] etc., 3 values per atom).
 template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
@@ -449,85 +452,48 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
     int **firstneigh = list->firstneigh;
     int **firsttouch = fix_history->firstflag;
     double **firstshear = fix_history->firstvalue;
-    Seaice::ContactLaw c;
-    Seaice::ContactGeometry g = {};    // in 2d del[2] and vtr[2] stay 0
-    Seaice::ContactForce out;
 
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const TypeLaw *lawrow = &laws[type[i] * ntp1];
-      const double radi = radius[i];
-      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-      const double mi = rmass[i];
-      const bool frozen_i = mask[i] & freeze;
-      int *__restrict touch = firsttouch[i];
-      double *__restrict allshear = firstshear[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
-      double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0};
+    // a block of touching pairs
+    constexpr int BLOCK = 64;
+    int bi[BLOCK], bj[BLOCK];
+    double *bshear[BLOCK];
+    const TypeLaw *blaw[BLOCK];
+    double brsq[BLOCK];
+    Seaice::ContactGeometry bg[BLOCK];    // in 2d del[2] and vtr[2] stay 0
+    Seaice::ContactLaw bc[BLOCK];
+    int n = 0;
 
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        double *shear = &allshear[3 * jj];
-        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
-        double rsq = 0.0;
-        for (int k = 0; k < DIM; k++) {
-          g.del[k] = xi[k] - x[3 * j + k];
-          rsq += g.del[k] * g.del[k];
-        }
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-
-        if (rsq >= radsum * radsum) {
-          if (!touch[jj]) continue;    // not touching before either: its spring is already 0
-          // a contact that just ended: the energy left in its tangential spring is dissipated
-          if (TALLY) {
-            const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-            if (s2 > 0.0) {
-              law<DIM, HERTZ, 0>(lawrow[type[j]], radi, radj, 1.0, 0.0, c);
-              const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-              efric += share * q;
-              if (tally_heat) heat_tally.add(i, j, 0, q);
-            }
-          }
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
-        if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
-        g.r = sqrt(rsq);
-        g.rinv = 1.0 / g.r;
-        g.rsqinv = g.rinv * g.rinv;
-        g.overlap = radsum - g.r;
-        Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
-                                      radj, g);
-
+    auto flush = [&]() {
+      for (int k = 0; k < n; k++) {
+        const int i = bi[k], j = bj[k];
+        Seaice::contact_distance(brsq[k], radius[i] + radius[j], bg[k]);
         double meff = 0.0;    // only the dampers need it
         if (DAMP) {
-          const double mj = rmass[j];
+          const double mi = rmass[i], mj = rmass[j];
           meff = mi * mj / (mi + mj);
-          if (frozen_i) meff = mj;
+          if (mask[i] & freeze) meff = mj;
           if (mask[j] & freeze) meff = mi;
         }
-
-        touch[jj] = 1;
-        law<DIM, HERTZ, DAMP>(lawrow[type[j]], radi, radj, meff, g.overlap, c);
-        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, shear, update_history, dt, TALLY, energy,
-                                               out);
+        law<DIM, HERTZ, DAMP>(*blaw[k], radius[i], radius[j], meff, bg[k].overlap, bc[k]);
+      }
+      Seaice::ContactForce out;
+      for (int k = 0; k < n; k++) {
+        const int i = bi[k], j = bj[k];
+        const double radi = radius[i], radj = radius[j];
+        Seaice::ContactGeometry &g = bg[k];
+        Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
+                                      radj, g);
+        Seaice::contact_force<DIM, DAMP, FRIC>(bc[k], g, bshear[k], update_history, dt, TALLY,
+                                               energy, out);
 
         double fij[3] = {0.0, 0.0, 0.0};
-        for (int k = 0; k < DIM; k++) {
-          fij[k] = g.del[k] * out.ccel + out.fs[k];
-          fi[k] += fij[k];
+        for (int d = 0; d < DIM; d++) {
+          fij[d] = g.del[d] * out.ccel + out.fs[d];
+          f[3 * i + d] += fij[d];
         }
         const bool jown = newton_pair || j < nlocal;
         if (jown)
-          for (int k = 0; k < DIM; k++) f[3 * j + k] -= fij[k];
+          for (int d = 0; d < DIM; d++) f[3 * j + d] -= fij[d];
         if (FRIC) {
           double tor[3] = {0.0, 0.0, 0.0};
           tor[2] = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
@@ -535,9 +501,9 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
             tor[0] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
             tor[1] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
           }
-          for (int k = 3 - DIM; k < 3; k++) ti[k] -= radi * tor[k];
+          for (int d = 3 - DIM; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
           if (jown)
-            for (int k = 3 - DIM; k < 3; k++) torque[3 * j + k] -= radj * tor[k];
+            for (int d = 3 - DIM; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
         }
 
         // a pair with a ghost j and newton off is computed on both ranks: count half here
@@ -554,10 +520,66 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
           ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2],
                        g.del[0], g.del[1], g.del[2]);
       }
-      for (int k = 0; k < DIM; k++) f[3 * i + k] += fi[k];
-      if (FRIC)
-        for (int k = 3 - DIM; k < 3; k++) torque[3 * i + k] += ti[k];
+      n = 0;
+    };
+
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const TypeLaw *lawrow = &laws[type[i] * ntp1];
+      const double radi = radius[i];
+      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
+      int *__restrict touch = firsttouch[i];
+      double *__restrict allshear = firstshear[i];
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
+
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        double *shear = &allshear[3 * jj];
+        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        double del[3], rsq = 0.0;
+        for (int d = 0; d < DIM; d++) {
+          del[d] = xi[d] - x[3 * j + d];
+          rsq += del[d] * del[d];
+        }
+        const double radj = radius[j];
+        const double radsum = radi + radj;
+
+        if (rsq >= radsum * radsum) {
+          if (!touch[jj]) continue;    // not touching before either: its spring is already 0
+          // a contact that just ended: the energy left in its tangential spring is dissipated
+          if (TALLY) {
+            const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+            if (s2 > 0.0) {
+              Seaice::ContactLaw c;
+              law<DIM, HERTZ, 0>(lawrow[type[j]], radi, radj, 1.0, 0.0, c);
+              const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+              efric += share * q;
+              if (tally_heat) heat_tally.add(i, j, 0, q);
+            }
+          }
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
+        touch[jj] = 1;
+        bi[n] = i;
+        bj[n] = j;
+        bshear[n] = shear;
+        blaw[n] = &lawrow[type[j]];
+        for (int d = 0; d < 3; d++) bg[n].del[d] = (d < DIM) ? del[d] : 0.0;
+        bg[n].vtr[2] = 0.0;
+        brsq[n] = rsq;
+        if (++n == BLOCK) flush();
+      }
     }
+    flush();
   }
 
   pvector[0] += efric;
@@ -619,10 +641,7 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   Seaice::ContactGeometry g;
   double **x = atom->x;
   for (int k = 0; k < 3; k++) g.del[k] = x[i][k] - x[j][k];
-  g.r = sqrt(rsq);
-  g.rinv = 1.0 / g.r;
-  g.rsqinv = 1.0 / rsq;
-  g.overlap = radsum - g.r;
+  Seaice::contact_distance(rsq, radsum, g);
   const double mi = atom->rmass[i], mj = atom->rmass[j];
   double meff = mi * mj / (mi + mj);
   if (atom->mask[i] & freeze_group_bit) meff = mj;

@@ -287,26 +287,16 @@ double PairRidge::overlap_area(double ri, double rj, double d)
 }
 
 /* ----------------------------------------------------------------------
-   the force of one touching pair (rsq < (r_i + r_j)^2); shear = its history (4 values),
-   advanced when update; tally: the dissipated energies
+   the force of one touching pair; g: its del, r, rinv, rsqinv and overlap (contact_distance);
+   shear = its history (4 values), advanced when update; tally: the dissipated energies
 ------------------------------------------------------------------------- */
 
-void PairRidge::interact(int i, int j, int itype, int jtype, double rsq, double *shear, bool update,
-                         bool tally, Pairwise &p)
+SEAICE_INLINE void PairRidge::interact(int i, int j, int itype, int jtype, Seaice::ContactGeometry &g,
+                                       double *shear, bool update, bool tally, Pairwise &p)
 {
-  double **x = atom->x;
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double hi = hall[i], hj = hall[j], hmin = std::min(hi, hj);
   const double mu = friction[itype][jtype];
-
-  Seaice::ContactGeometry g = {};
-  g.del[0] = x[i][0] - x[j][0];
-  g.del[1] = x[i][1] - x[j][1];
-  if (rsq == 0.0) Seaice::coincident_error(lmp, "ridge", i, j);
-  g.r = sqrt(rsq);
-  g.rinv = 1.0 / g.r;
-  g.rsqinv = g.rinv * g.rinv;
-  g.overlap = radi + radj - g.r;
   Seaice::contact_geometry<2>(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], radi, radj,
                               g);
 
@@ -514,7 +504,50 @@ template <int EVFLAG> void PairRidge::eval()
   double **firsthist = fix_history->firstvalue;
   double qi = 0.0, qf = 0.0, nfailed = 0.0, ncontact = 0.0, nevents = 0.0;
   double **x = atom->x;
-  Pairwise p;
+
+  // in blocks of touching pairs, as pair floe_coulomb: find them (and end the contacts that
+  // separated), then their distances (square roots and divisions, independent from pair to
+  // pair), then their forces
+  constexpr int BLOCK = 64;
+  int bi[BLOCK], bj[BLOCK];
+  double *bhist[BLOCK];
+  Seaice::ContactGeometry bg[BLOCK];
+  int n = 0;
+  auto flush = [&]() {
+    for (int k = 0; k < n; k++) {
+      Seaice::ContactGeometry &g = bg[k];
+      const double rsq = g.del[0] * g.del[0] + g.del[1] * g.del[1];
+      Seaice::contact_distance(rsq, radius[bi[k]] + radius[bj[k]], g);
+    }
+    Pairwise p;
+    for (int k = 0; k < n; k++) {
+      const int i = bi[k], j = bj[k];
+      const bool jown = newton_pair || j < nlocal;
+      const double share = jown ? 1.0 : 0.5;
+      interact(i, j, type[i], type[j], bg[k], bhist[k], update_history, update_history, p);
+      f[i][0] += p.f[0];
+      f[i][1] += p.f[1];
+      torque[i][2] -= radius[i] * p.tor;
+      if (jown) {
+        f[j][0] -= p.f[0];
+        f[j][1] -= p.f[1];
+        torque[j][2] -= radius[j] * p.tor;
+      }
+      qi += share * p.qintact;
+      qf += share * p.qfailed;
+      ncontact += share;
+      if (p.failed) nfailed += share;
+      if (p.just_failed) nevents += share;
+      if (tally_heat) {
+        heat_tally.add(i, j, 0, p.qintact);
+        heat_tally.add(i, j, 1, p.qfailed);
+      }
+      if (EVFLAG)
+        ev_tally_xyz(i, j, nlocal, newton_pair, p.energy, 0.0, p.f[0], p.f[1], 0.0, bg[k].del[0],
+                     bg[k].del[1], 0.0);
+    }
+    n = 0;
+  };
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -531,8 +564,6 @@ template <int EVFLAG> void PairRidge::eval()
       const double delx = x[i][0] - x[j][0], dely = x[i][1] - x[j][1];
       const double rsq = delx * delx + dely * dely;
       const double radsum = radi + radius[j];
-      const bool jown = newton_pair || j < nlocal;
-      const double share = jown ? 1.0 : 0.5;
 
       if (rsq >= radsum * radsum) {
         if (!touch[jj]) continue;
@@ -544,7 +575,7 @@ template <int EVFLAG> void PairRidge::eval()
           if (s2 > 0.0) {
             const double kt =
                 youngs[itype][type[j]] * std::min(hall[i], hall[j]) * ktfac[itype][type[j]];
-            const double q = 0.5 * kt * s2;
+            const double q = 0.5 * kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             (failed ? qf : qi) += share * q;
             if (tally_heat) heat_tally.add(i, j, failed ? 1 : 0, q);
           }
@@ -555,31 +586,19 @@ template <int EVFLAG> void PairRidge::eval()
         hist[3] = 0.0;
         continue;
       }
+      if (rsq == 0.0) Seaice::coincident_error(lmp, "ridge", i, j);
 
       touch[jj] = 1;
-      interact(i, j, itype, type[j], rsq, hist, update_history, update_history, p);
-      f[i][0] += p.f[0];
-      f[i][1] += p.f[1];
-      torque[i][2] -= radi * p.tor;
-      if (jown) {
-        f[j][0] -= p.f[0];
-        f[j][1] -= p.f[1];
-        torque[j][2] -= radius[j] * p.tor;
-      }
-      qi += share * p.qintact;
-      qf += share * p.qfailed;
-      ncontact += share;
-      if (p.failed) nfailed += share;
-      if (p.just_failed) nevents += share;
-      if (tally_heat) {
-        heat_tally.add(i, j, 0, p.qintact);
-        heat_tally.add(i, j, 1, p.qfailed);
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, newton_pair, p.energy, 0.0, p.f[0], p.f[1], 0.0, delx, dely,
-                     0.0);
+      bi[n] = i;
+      bj[n] = j;
+      bhist[n] = hist;
+      bg[n] = {};
+      bg[n].del[0] = delx;
+      bg[n].del[1] = dely;
+      if (++n == BLOCK) flush();
     }
   }
+  flush();
 
   pvector[0] += qi;
   pvector[1] += qf;
@@ -601,15 +620,20 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
   for (int m = 0; m < single_extra; m++) svector[m] = 0.0;
   fforce = 0.0;
   if (rsq >= radsum * radsum || !hall) return 0.0;
+  if (rsq == 0.0) Seaice::coincident_error(lmp, "ridge", i, j);
 
   double hist[NHISTORY];
   Seaice::stored_history(lmp, list, fix_history, i, j, NHISTORY, hist);
 
-  Pairwise p;
-  interact(i, j, itype, jtype, rsq, hist, false, false, p);
   double **x = atom->x;
   const double del[2] = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
-  const double r = sqrt(rsq);
+  Seaice::ContactGeometry g = {};
+  g.del[0] = del[0];
+  g.del[1] = del[1];
+  Seaice::contact_distance(rsq, radsum, g);
+  Pairwise p;
+  interact(i, j, itype, jtype, g, hist, false, false, p);
+  const double r = g.r;
   const double fn = (p.f[0] * del[0] + p.f[1] * del[1]) / r;
   fforce = fn / r;
   svector[0] = fn;

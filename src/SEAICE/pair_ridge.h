@@ -71,7 +71,7 @@ class PairRidge : public Pair, public Seaice::StableStepSource {
   void refresh_thickness();
   template <int EVFLAG> void eval();
   struct Pairwise;
-  void interact(int, int, int, int, double, double *, bool, bool, Pairwise &);
+  void interact(int, int, int, int, Seaice::ContactGeometry &, double *, bool, bool, Pairwise &);
 };
 
 }    // namespace LAMMPS_NS

@@ -50,6 +50,15 @@ namespace Seaice {
     double vtr[3];
   };
 
+  // r, 1/r, 1/r^2 and the overlap of a touching pair (0 < rsq < radsum^2), del already set
+  SEAICE_INLINE void contact_distance(double rsq, double radsum, ContactGeometry &g)
+  {
+    g.r = std::sqrt(rsq);
+    g.rinv = 1.0 / g.r;
+    g.rsqinv = g.rinv * g.rinv;
+    g.overlap = radsum - g.r;
+  }
+
   // relative normal velocity (vnnr) and tangential velocity of the contact point with rotation
   // (LAMMPS's gran styles' arithmetic: lever arms r_i and r_j); needs del, rinv, rsqinv.
   // vi, vj, wi, wj: the velocities and angular velocities of the two atoms (3 values each)
