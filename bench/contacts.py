@@ -46,8 +46,10 @@ CHUTE = {
     "floe hertz": {"style": "floe", "normal": "hertz"},
 }
 FLOES = {
+    "floe+tally": {"style": "floe", "dissipation": "yes"},
     "floe": {"style": "floe"},
     "ridge": {"style": "ridge"},
+    "ridge no failure": {"style": "ridge", "kic": "0"},
 }
 SCENES = {"packing": ("in.contacts", PACKING), "chute": ("in.chute", CHUTE),
           "floes": ("in.floes", FLOES)}

@@ -23,7 +23,6 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_pair_common.h"
 #include "update.h"
@@ -36,70 +35,15 @@
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
-static const char HISTORY_ID[] = "NEIGH_HISTORY_FLOE_COULOMB";
-
 /* ---------------------------------------------------------------------- */
 
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
-    : Pair(lmp), width(1.0), heat(0), dissipation(1), hertz(0), youngs(nullptr), poisson(nullptr),
-      friction(nullptr), zeta_n(nullptr), zeta_t(nullptr), ntp1(0), any_damped(true),
-      any_friction(true), maxrad(nullptr), dt(0.0),
-      freeze_group_bit(0), fix_history(nullptr),
-      heat_tally("SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"), bonds_broken_seen(0)
+    : PairSeaiceContact(lmp, "floe_coulomb", "NEIGH_HISTORY_FLOE_COULOMB", 3, 7, 2,
+                        "SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"),
+      width(1.0), dissipation(1), hertz(0), any_damped(true), any_friction(true),
+      freeze_group_bit(0), bonds_broken_seen(0)
 {
-  Seaice::cite(lmp);
-  single_enable = 1;
-  no_virial_fdotr_compute = 1;
-  finitecutflag = 1;
-  restartinfo = 1;
-  writedata = 1;
-  beyond_contact = 0;
-  nondefault_history_transfer = 0;    // the tangential spring of j-i is minus that of i-j
-  comm_reverse = 2;
-  single_extra = 7;
-  svector = new double[single_extra];
-  nextra = 2;
-  pvector = new double[nextra];
-  pvector[0] = pvector[1] = 0.0;
-
-  Seaice::reserve_history_fix(lmp, HISTORY_ID);
-}
-
-/* ---------------------------------------------------------------------- */
-
-PairFloeCoulomb::~PairFloeCoulomb()
-{
-  if (copymode) return;
-  delete[] svector;
-  delete[] pvector;
-  Seaice::delete_history_fix(lmp, fix_history, HISTORY_ID);
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-    for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) memory->destroy(a);
-    delete[] maxrad;
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairFloeCoulomb::allocate()
-{
-  allocated = 1;
-  const int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  for (int i = 1; i < n; i++)
-    for (int j = i; j < n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(youngs, n, n, "pair:youngs");
-  memory->create(poisson, n, n, "pair:poisson");
-  memory->create(friction, n, n, "pair:friction");
-  memory->create(zeta_n, n, n, "pair:zeta_n");
-  memory->create(zeta_t, n, n, "pair:zeta_t");
-  ntp1 = n;
-  laws.assign(n * n, TypeLaw());
-  maxrad = new double[n];
-  for (int i = 0; i < n; i++) maxrad[i] = 0.0;
+  coeff_arrays = {&youngs, &poisson, &friction, &zeta_n, &zeta_t};
 }
 
 /* ----------------------------------------------------------------------
@@ -164,94 +108,39 @@ void PairFloeCoulomb::coeff(int narg, char **arg)
   if (narg != 6 && narg != 7)
     error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J E nu mu zeta_n "
                       "[zeta_t] for pair_style floe_coulomb");
-  if (!allocated) allocate();
-
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
-
   const double e = utils::numeric(FLERR, arg[2], false, lmp);
   const double nu = utils::numeric(FLERR, arg[3], false, lmp);
   const double mu = utils::numeric(FLERR, arg[4], false, lmp);
   const double zn = utils::numeric(FLERR, arg[5], false, lmp);
   const double zt = (narg == 7) ? utils::numeric(FLERR, arg[6], false, lmp) : zn;
-  if (e <= 0.0)
-    error->all(FLERR, "Pair floe_coulomb: Young's modulus E = " + std::string(arg[2]) +
-                          " must be > 0 (Pa)");
-  if (nu <= -1.0 || nu >= 0.5)
-    error->all(FLERR, "Pair floe_coulomb: Poisson's ratio nu = " + std::string(arg[3]) +
-                          " must lie in (-1, 0.5)");
-  if (mu < 0.0)
-    error->all(FLERR, "Pair floe_coulomb: friction coefficient mu = " + std::string(arg[4]) +
-                          " must be >= 0");
-  if (zn < 0.0 || zt < 0.0)
-    error->all(FLERR, "Pair floe_coulomb: damping ratios zeta_n, zeta_t must be >= 0 "
-                      "(fractions of critical damping)");
-
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = std::max(jlo, i); j <= jhi; j++) {
-      youngs[i][j] = e;
-      poisson[i][j] = nu;
-      friction[i][j] = mu;
-      zeta_n[i][j] = zn;
-      zeta_t[i][j] = zt;
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0)
-    error->all(FLERR, "Incorrect args for pair coefficients of pair_style floe_coulomb");
+  set_coeffs(arg, e, nu, mu, zn, zt);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void PairFloeCoulomb::init_style()
 {
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "Pair floe_coulomb requires an atom style with radius, rmass, omega and "
-                      "torque (e.g. atom_style sphere)");
-  if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair floe_coulomb requires ghost atoms to store velocities: use "
-                      "'comm_modify vel yes'");
-
   if (hertz && domain->dimension != 3)
     error->all(FLERR, "Pair floe_coulomb normal hertz is for 3d spheres (a 2d disk contact is "
                       "linear): use normal hooke");
-  SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
-  dt = update->dt;
-
-  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, HISTORY_ID, 3);
-  if (heat) heat_tally.attach(lmp, "floe_coulomb");
+  PairSeaiceContact::init_style();
 
   int ifreeze = -1;
   for (int i = 0; i < modify->nfix; i++)
     if (utils::strmatch(modify->fix[i]->style, "^freeze")) ifreeze = i;
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
-
-  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
-  any_damped = any_friction = false;           // init_one() sets them
+  any_damped = any_friction = false;    // init_one() sets them
 }
 
 /* ----------------------------------------------------------------------
-   unlike types: E and nu harmonic means, mu the smaller, zeta arithmetic means
+   unlike types: mixed by PairSeaiceContact::mix()
 ------------------------------------------------------------------------- */
-
-void PairFloeCoulomb::mix(int i, int j)
-{
-  auto harmonic = [](double a, double b) { return 2.0 * a * b / (a + b); };
-  youngs[i][j] = harmonic(youngs[i][i], youngs[j][j]);
-  poisson[i][j] = harmonic(poisson[i][i], poisson[j][j]);
-  friction[i][j] = std::min(friction[i][i], friction[j][j]);
-  zeta_n[i][j] = 0.5 * (zeta_n[i][i] + zeta_n[j][j]);
-  zeta_t[i][j] = 0.5 * (zeta_t[i][i] + zeta_t[j][j]);
-}
 
 double PairFloeCoulomb::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) mix(i, j);    // Pair::init() checked that all i,i are set
-  for (double **a : {youngs, poisson, friction, zeta_n, zeta_t}) a[j][i] = a[i][j];
+  mix(i, j);
   const double nu = poisson[i][j];
-  TypeLaw l;
+  TypeLaw l = {};
   if (hertz) {
     // E* = E / (2 (1 - nu^2)) and G* = G / (2 (2 - nu)) of two like particles
     const double estar = youngs[i][j] / (2.0 * (1.0 - nu * nu));
@@ -349,11 +238,7 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
     eval = kernel<3, 0>(damp, fric, tally);
   (this->*eval)();
   // at a run's setup: the timestep against the stiffest contact, and start overlaps
-  if (update->setupflag) {
-    Seaice::StepLimit limit, overlap;
-    scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
-    setup_warnings.check(lmp, "floe_coulomb", limit, overlap);
-  }
+  if (update->setupflag) setup_check();
 }
 
 /* ----------------------------------------------------------------------
@@ -400,13 +285,6 @@ void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       overlap.consider(ov / std::min(radius[i], radius[j]), tag[i], tag[j]);
     }
   }
-}
-
-Seaice::StepLimit PairFloeCoulomb::stable_step(int groupbit, double icoef)
-{
-  Seaice::StepLimit limit, overlap;
-  scan(groupbit, icoef, limit, overlap);
-  return limit;
 }
 
 // The kernel, in blocks of touching pairs: a first pass over the neighbor list finds the
@@ -676,18 +554,6 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
 
 /* ---------------------------------------------------------------------- */
 
-int PairFloeCoulomb::pack_reverse_comm(int n, int first, double *buf)
-{
-  return heat_tally.pack_reverse(n, first, buf);
-}
-
-void PairFloeCoulomb::unpack_reverse_comm(int n, int *list_, double *buf)
-{
-  heat_tally.unpack_reverse(n, list_, buf);
-}
-
-/* ---------------------------------------------------------------------- */
-
 void PairFloeCoulomb::write_restart_settings(FILE *fp)
 {
   fwrite(&width, sizeof(double), 1, fp);
@@ -708,32 +574,4 @@ void PairFloeCoulomb::read_restart_settings(FILE *fp)
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation, 1, MPI_INT, 0, world);
   MPI_Bcast(&hertz, 1, MPI_INT, 0, world);
-}
-
-void PairFloeCoulomb::write_restart(FILE *fp)
-{
-  write_restart_settings(fp);
-  Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
-}
-
-void PairFloeCoulomb::read_restart(FILE *fp)
-{
-  read_restart_settings(fp);
-  allocate();
-  Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, zeta_n, zeta_t});
-}
-
-void PairFloeCoulomb::write_data(FILE *fp)
-{
-  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, zeta_n, zeta_t}, false);
-}
-
-void PairFloeCoulomb::write_data_all(FILE *fp)
-{
-  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, zeta_n, zeta_t}, true);
-}
-
-double PairFloeCoulomb::memory_usage()
-{
-  return Pair::memory_usage() + heat_tally.memory_usage();
 }

@@ -25,7 +25,6 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "output.h"
-#include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_pair_common.h"
 #include "update.h"
@@ -37,8 +36,6 @@
 
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
-
-static const char HISTORY_ID[] = "NEIGH_HISTORY_RIDGE";
 
 // history per contact: spring or slip (x, y, z) and the failed flag (+-1: the default
 // transfer of FixNeighHistory negates all values for the partner's copy)
@@ -57,60 +54,18 @@ struct PairRidge::Pairwise {
 /* ---------------------------------------------------------------------- */
 
 PairRidge::PairRidge(LAMMPS *lmp)
-    : Pair(lmp), thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81),
-      persist(0), heat(0), youngs(nullptr), poisson(nullptr), friction(nullptr), toughness(nullptr),
-      zeta_n(nullptr), zeta_t(nullptr), ktfac(nullptr), dampn(nullptr), dampt(nullptr),
-      maxrad(nullptr), dt(0.0), fix_history(nullptr),
-      heat_tally("SEAICE_RIDGE_HEAT", "ridge_heat_intact", "ridge_heat_failed"), nmax(0),
-      hall(nullptr)
+    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 5, "SEAICE_RIDGE_HEAT",
+                        "ridge_heat_intact", "ridge_heat_failed"),
+      thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81), persist(0),
+      toughness(nullptr), nmax(0), hall(nullptr)
 {
-  Seaice::cite(lmp);
-  single_enable = 1;
-  no_virial_fdotr_compute = 1;
-  finitecutflag = 1;
-  restartinfo = 1;
-  writedata = 1;
-  beyond_contact = 0;
-  nondefault_history_transfer = 0;
-  comm_forward = 1;
-  comm_reverse = 2;
-  single_extra = 8;
-  svector = new double[single_extra];
-  nextra = 5;
-  pvector = new double[nextra];
-  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
-  Seaice::reserve_history_fix(lmp, HISTORY_ID);
+  comm_forward = 1;    // the thickness
+  coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
 }
 
 PairRidge::~PairRidge()
 {
-  if (copymode) return;
-  delete[] svector;
-  delete[] pvector;
-  Seaice::delete_history_fix(lmp, fix_history, HISTORY_ID);
-  if (allocated) {
-    memory->destroy(setflag);
-    memory->destroy(cutsq);
-    for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t, ktfac, dampn, dampt})
-      memory->destroy(a);
-    delete[] maxrad;
-  }
   memory->destroy(hall);
-}
-
-void PairRidge::allocate()
-{
-  allocated = 1;
-  const int n = atom->ntypes + 1;
-  memory->create(setflag, n, n, "pair:setflag");
-  for (int i = 1; i < n; i++)
-    for (int j = i; j < n; j++) setflag[i][j] = 0;
-  memory->create(cutsq, n, n, "pair:cutsq");
-  for (double ***a :
-       {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t, &ktfac, &dampn, &dampt})
-    memory->create(*a, n, n, "pair:ridge");
-  maxrad = new double[n];
-  for (int i = 0; i < n; i++) maxrad[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -170,44 +125,17 @@ void PairRidge::coeff(int narg, char **arg)
   if (narg < 6 || narg > 8)
     error->all(FLERR, "Incorrect args for pair coefficients: pair_coeff I J E nu mu K_Ic "
                       "[zeta_n [zeta_t]] for pair_style ridge");
-  if (!allocated) allocate();
-  int ilo, ihi, jlo, jhi;
-  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
-  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
   const double e = utils::numeric(FLERR, arg[2], false, lmp);
   const double nu = utils::numeric(FLERR, arg[3], false, lmp);
   const double mu = utils::numeric(FLERR, arg[4], false, lmp);
   const double kic = utils::numeric(FLERR, arg[5], false, lmp);
   const double zn = (narg > 6) ? utils::numeric(FLERR, arg[6], false, lmp) : 0.0;
   const double zt = (narg > 7) ? utils::numeric(FLERR, arg[7], false, lmp) : zn;
-  if (e <= 0.0)
-    error->all(FLERR,
-               "Pair ridge: Young's modulus E = " + std::string(arg[2]) + " must be > 0 (Pa)");
-  if (nu <= -1.0 || nu >= 0.5)
-    error->all(FLERR, "Pair ridge: Poisson's ratio nu = " + std::string(arg[3]) +
-                          " must lie in (-1, 0.5)");
-  if (mu < 0.0)
-    error->all(FLERR,
-               "Pair ridge: friction coefficient mu = " + std::string(arg[4]) + " must be >= 0");
   if (kic < 0.0)
     error->all(FLERR, "Pair ridge: fracture toughness K_Ic = " + std::string(arg[5]) +
                           " must be >= 0 (Pa m^1/2; 0 disables failure)");
-  if (zn < 0.0 || zt < 0.0)
-    error->all(FLERR, "Pair ridge: damping ratios zeta_n, zeta_t must be >= 0");
-
-  int count = 0;
-  for (int i = ilo; i <= ihi; i++)
-    for (int j = std::max(jlo, i); j <= jhi; j++) {
-      youngs[i][j] = e;
-      poisson[i][j] = nu;
-      friction[i][j] = mu;
-      toughness[i][j] = kic;
-      zeta_n[i][j] = zn;
-      zeta_t[i][j] = zt;
-      setflag[i][j] = 1;
-      count++;
-    }
-  if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients of pair_style ridge");
+  if (!allocated) allocate();
+  set_coeffs(arg, e, nu, mu, zn, zt, {{toughness, kic}});
 }
 
 /* ---------------------------------------------------------------------- */
@@ -216,12 +144,6 @@ void PairRidge::init_style()
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Pair ridge is a plan-view style: it requires dimension 2");
-  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
-    error->all(FLERR, "Pair ridge requires an atom style with radius, rmass, omega and torque "
-                      "(e.g. atom_style sphere)");
-  if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair ridge requires ghost atoms to store velocities: use "
-                      "'comm_modify vel yes'");
   int flag, cols;
   ithickness = atom->find_custom(thickness_name.c_str(), flag, cols);
   if (ithickness < 0 || flag != 1 || cols != 0)
@@ -238,35 +160,26 @@ void PairRidge::init_style()
     error->all(FLERR, "Pair ridge: " + std::to_string(allbad) + " floes have a thickness d_" +
                           thickness_name + " <= 0");
 
-  SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
-  dt = update->dt;
-  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, HISTORY_ID, NHISTORY);
-  if (heat) heat_tally.attach(lmp, "ridge");
-
-  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+  PairSeaiceContact::init_style();
   gather_counters();    // the write_restart command initializes first
 }
 
 /* ----------------------------------------------------------------------
-   unlike types: E, nu harmonic means, mu and K_Ic the smaller, zeta arithmetic means
+   unlike types: mixed by PairSeaiceContact::mix() (K_Ic the smaller)
 ------------------------------------------------------------------------- */
 
 double PairRidge::init_one(int i, int j)
 {
-  if (setflag[i][j] == 0) {
-    auto harmonic = [](double a, double b) { return 2.0 * a * b / (a + b); };
-    youngs[i][j] = harmonic(youngs[i][i], youngs[j][j]);
-    poisson[i][j] = harmonic(poisson[i][i], poisson[j][j]);
-    friction[i][j] = std::min(friction[i][i], friction[j][j]);
-    toughness[i][j] = std::min(toughness[i][i], toughness[j][j]);
-    zeta_n[i][j] = 0.5 * (zeta_n[i][i] + zeta_n[j][j]);
-    zeta_t[i][j] = 0.5 * (zeta_t[i][i] + zeta_t[j][j]);
-  }
-  for (double **a : {youngs, poisson, friction, toughness, zeta_n, zeta_t}) a[j][i] = a[i][j];
+  mix(i, j);
   const double nu = poisson[i][j];
-  ktfac[i][j] = ktfac[j][i] = 2.0 * (1.0 - nu) / (2.0 - nu);
-  dampn[i][j] = dampn[j][i] = 2.0 * zeta_n[i][j];
-  dampt[i][j] = dampt[j][i] = 2.0 * zeta_t[i][j] * sqrt(ktfac[i][j]);
+  TypeLaw l;
+  l.kfac = youngs[i][j];    // k_n = E h_min
+  l.ktfac = 2.0 * (1.0 - nu) / (2.0 - nu);
+  l.dampn = 2.0 * zeta_n[i][j];
+  l.dampt = 2.0 * zeta_t[i][j] * sqrt(l.ktfac);
+  l.mu = friction[i][j];
+  l.kic = toughness[i][j];
+  laws[i * ntp1 + j] = laws[j * ntp1 + i] = l;
   return maxrad[i] + maxrad[j];
 }
 
@@ -291,25 +204,25 @@ double PairRidge::overlap_area(double ri, double rj, double d)
    shear = its history (4 values), advanced when update; tally: the dissipated energies
 ------------------------------------------------------------------------- */
 
-SEAICE_INLINE void PairRidge::interact(int i, int j, int itype, int jtype, Seaice::ContactGeometry &g,
+SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::ContactGeometry &g,
                                        double *shear, bool update, bool tally, Pairwise &p)
 {
   const double radi = atom->radius[i], radj = atom->radius[j];
   const double hi = hall[i], hj = hall[j], hmin = std::min(hi, hj);
-  const double mu = friction[itype][jtype];
+  const double mu = l.mu;
   Seaice::contact_geometry<2>(atom->v[i], atom->v[j], atom->omega[i], atom->omega[j], radi, radj,
                               g);
 
   Seaice::ContactLaw c;
-  c.kn = youngs[itype][jtype] * hmin;    // E A / R with A = R h_min (Granular.jl)
+  c.kn = l.kfac * hmin;    // E A / R with A = R h_min (Granular.jl)
   c.en = c.kn;
-  c.kt = c.kn * ktfac[itype][jtype];
+  c.kt = c.kn * l.ktfac;
   c.mu = mu;
   const double mi = atom->rmass[i], mj = atom->rmass[j];
-  if (dampn[itype][jtype] > 0.0 || dampt[itype][jtype] > 0.0) {
+  if (l.dampn > 0.0 || l.dampt > 0.0) {
     const double s = sqrt(mi * mj / (mi + mj) * c.kn);
-    c.gn = dampn[itype][jtype] * s;
-    c.gt = dampt[itype][jtype] * s;
+    c.gn = l.dampn * s;
+    c.gt = l.dampt * s;
   } else
     c.gn = c.gt = 0.0;
 
@@ -339,9 +252,10 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, int itype, int jtype, Seaic
     // failure when the contact force reaches K_Ic h_min^(3/2).  Without update (a run's
     // setup, single()) the contact is not marked, but its force is the one it fails to on the
     // first step: a pair that overlaps beyond the cap at the start is never evaluated uncapped
-    const double fmax = toughness[itype][jtype] * hmin * sqrt(hmin);
-    const double fmag = sqrt(p.f[0] * p.f[0] + p.f[1] * p.f[1]);
-    if (fmax > 0.0 && fmag >= fmax) {
+    const double kic = l.kic;
+    const double f2 = p.f[0] * p.f[0] + p.f[1] * p.f[1];
+    if (kic > 0.0 && f2 >= kic * kic * hmin * hmin * hmin) {    // |f| >= K_Ic h_min^(3/2)
+      const double fmag = sqrt(f2);
       p.failed = true;
       p.just_failed = update;
       // the force keeps its direction and drops to the Coulomb limit of the overlap area;
@@ -416,11 +330,7 @@ void PairRidge::compute(int eflag, int vflag)
     eval<1>();
   else
     eval<0>();
-  if (update->setupflag) {
-    Seaice::StepLimit limit, overlap;
-    scan(~0, Seaice::default_inertia(2), limit, overlap);
-    setup_warnings.check(lmp, "ridge", limit, overlap);
-  }
+  if (update->setupflag) setup_check();
   // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
   if (output->next_restart == update->ntimestep && !update->setupflag) gather_counters();
 }
@@ -449,22 +359,15 @@ void PairRidge::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
       const double rsq = dx * dx + dy * dy, radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) continue;
-      const int it = type[i], jt = type[j];
-      const double kn = youngs[it][jt] * std::min(hall[i], hall[j]);
-      const double kt = (friction[it][jt] > 0.0) ? kn * ktfac[it][jt] : 0.0;
+      const TypeLaw &l = type_law(type[i], type[j]);
+      const double kn = l.kfac * std::min(hall[i], hall[j]);
+      const double kt = (l.mu > 0.0) ? kn * l.ktfac : 0.0;
       const bool failed = std::fabs(allhist[NHISTORY * jj + 3]) > 0.5;
       limit.consider(Seaice::contact_omega2(failed ? 0.0 : kn, kt, rmass[i], rmass[j], icoef),
                      tag[i], tag[j]);
       overlap.consider((radsum - sqrt(rsq)) / std::min(radius[i], radius[j]), tag[i], tag[j]);
     }
   }
-}
-
-Seaice::StepLimit PairRidge::stable_step(int groupbit, double icoef)
-{
-  Seaice::StepLimit limit, overlap;
-  scan(groupbit, icoef, limit, overlap);
-  return limit;
 }
 
 /* ----------------------------------------------------------------------
@@ -524,7 +427,8 @@ template <int EVFLAG> void PairRidge::eval()
       const int i = bi[k], j = bj[k];
       const bool jown = newton_pair || j < nlocal;
       const double share = jown ? 1.0 : 0.5;
-      interact(i, j, type[i], type[j], bg[k], bhist[k], update_history, update_history, p);
+      interact(i, j, type_law(type[i], type[j]), bg[k], bhist[k], update_history, update_history,
+               p);
       f[i][0] += p.f[0];
       f[i][1] += p.f[1];
       torque[i][2] -= radius[i] * p.tor;
@@ -573,8 +477,8 @@ template <int EVFLAG> void PairRidge::eval()
         if (update_history) {
           const double s2 = hist[0] * hist[0] + hist[1] * hist[1];
           if (s2 > 0.0) {
-            const double kt =
-                youngs[itype][type[j]] * std::min(hall[i], hall[j]) * ktfac[itype][type[j]];
+            const TypeLaw &l = type_law(itype, type[j]);
+            const double kt = l.kfac * std::min(hall[i], hall[j]) * l.ktfac;
             const double q = 0.5 * kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             (failed ? qf : qi) += share * q;
             if (tally_heat) heat_tally.add(i, j, failed ? 1 : 0, q);
@@ -632,7 +536,7 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
   g.del[1] = del[1];
   Seaice::contact_distance(rsq, radsum, g);
   Pairwise p;
-  interact(i, j, itype, jtype, g, hist, false, false, p);
+  interact(i, j, type_law(itype, jtype), g, hist, false, false, p);
   const double r = g.r;
   const double fn = (p.f[0] * del[0] + p.f[1] * del[1]) / r;
   fforce = fn / r;
@@ -658,16 +562,6 @@ int PairRidge::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*
 void PairRidge::unpack_forward_comm(int n, int first, double *buf)
 {
   for (int k = 0; k < n; k++) hall[first + k] = buf[k];
-}
-
-int PairRidge::pack_reverse_comm(int n, int first, double *buf)
-{
-  return heat_tally.pack_reverse(n, first, buf);
-}
-
-void PairRidge::unpack_reverse_comm(int n, int *list_, double *buf)
-{
-  heat_tally.unpack_reverse(n, list_, buf);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -710,34 +604,21 @@ static const int COUNTERS[] = {0, 1, 4};
 
 void PairRidge::write_restart(FILE *fp)
 {
-  write_restart_settings(fp);
-  Seaice::write_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
+  PairSeaiceContact::write_restart(fp);
   // rank 0 holds the sums (gather_counters before every restart file)
   for (int k : COUNTERS) fwrite(&pvector[k], sizeof(double), 1, fp);
 }
 
 void PairRidge::read_restart(FILE *fp)
 {
-  read_restart_settings(fp);
-  allocate();
-  Seaice::read_coeffs(lmp, fp, setflag, {youngs, poisson, friction, toughness, zeta_n, zeta_t});
+  PairSeaiceContact::read_restart(fp);
   double v[3] = {0.0, 0.0, 0.0};
   if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
   MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
   for (int k = 0; k < 3; k++) pvector[COUNTERS[k]] = (comm->me == 0) ? v[k] : 0.0;
 }
 
-void PairRidge::write_data(FILE *fp)
-{
-  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, toughness, zeta_n, zeta_t}, false);
-}
-
-void PairRidge::write_data_all(FILE *fp)
-{
-  Seaice::write_data_coeffs(lmp, fp, {youngs, poisson, friction, toughness, zeta_n, zeta_t}, true);
-}
-
 double PairRidge::memory_usage()
 {
-  return Pair::memory_usage() + nmax * sizeof(double) + heat_tally.memory_usage();
+  return PairSeaiceContact::memory_usage() + nmax * sizeof(double);
 }

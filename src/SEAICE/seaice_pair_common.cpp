@@ -14,8 +14,11 @@
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "pair.h"
+#include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "update.h"
 
 #include <algorithm>
 #include <vector>
@@ -187,4 +190,180 @@ void Seaice::write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all)
       for (double **a : arrays) fprintf(fp, " %.15g", a[i][j]);
       fprintf(fp, "\n");
     }
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSeaiceContact::PairSeaiceContact(LAMMPS *lmp, const char *style_, const char *history_id_,
+                                     int nhistory_, int nsingle, int nextra_, const char *heat_fix,
+                                     const char *heat0, const char *heat1)
+    : Pair(lmp), style(style_), history_id(history_id_), nhistory(nhistory_), heat(0),
+      youngs(nullptr), poisson(nullptr), friction(nullptr), zeta_n(nullptr), zeta_t(nullptr),
+      ntp1(0), maxrad(nullptr), dt(0.0), fix_history(nullptr), heat_tally(heat_fix, heat0, heat1)
+{
+  Seaice::cite(lmp);
+  single_enable = 1;
+  no_virial_fdotr_compute = 1;
+  finitecutflag = 1;
+  restartinfo = 1;
+  writedata = 1;
+  beyond_contact = 0;
+  nondefault_history_transfer = 0;    // the partner's copy of the history is its negative
+  comm_reverse = 2;                   // the heat tally
+  single_extra = nsingle;
+  svector = new double[single_extra];
+  nextra = nextra_;
+  pvector = new double[nextra];
+  for (int k = 0; k < nextra; k++) pvector[k] = 0.0;
+  Seaice::reserve_history_fix(lmp, history_id);
+}
+
+PairSeaiceContact::~PairSeaiceContact()
+{
+  if (copymode) return;
+  delete[] svector;
+  delete[] pvector;
+  Seaice::delete_history_fix(lmp, fix_history, history_id);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    for (double ***a : coeff_arrays) memory->destroy(*a);
+    delete[] maxrad;
+  }
+}
+
+void PairSeaiceContact::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  for (int i = 1; i < n; i++)
+    for (int j = i; j < n; j++) setflag[i][j] = 0;
+  memory->create(cutsq, n, n, "pair:cutsq");
+  for (double ***a : coeff_arrays) memory->create(*a, n, n, "pair:coeff");
+  ntp1 = n;
+  laws.assign(n * n, TypeLaw());
+  maxrad = new double[n];
+  for (int i = 0; i < n; i++) maxrad[i] = 0.0;
+}
+
+Seaice::Coeffs PairSeaiceContact::coeff_values() const
+{
+  Seaice::Coeffs values;
+  for (double ***a : coeff_arrays) values.push_back(*a);
+  return values;
+}
+
+void PairSeaiceContact::set_coeffs(char **arg, double e, double nu, double mu, double zn,
+                                   double zt,
+                                   std::initializer_list<std::pair<double **, double>> extra)
+{
+  const std::string name = std::string("Pair ") + style + ": ";
+  if (e <= 0.0)
+    error->all(FLERR, name + "Young's modulus E = " + arg[2] + " must be > 0 (Pa)");
+  if (nu <= -1.0 || nu >= 0.5)
+    error->all(FLERR, name + "Poisson's ratio nu = " + arg[3] + " must lie in (-1, 0.5)");
+  if (mu < 0.0) error->all(FLERR, name + "friction coefficient mu = " + arg[4] + " must be >= 0");
+  if (zn < 0.0 || zt < 0.0)
+    error->all(FLERR, name + "damping ratios zeta_n, zeta_t must be >= 0 (fractions of "
+                             "critical damping)");
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      youngs[i][j] = e;
+      poisson[i][j] = nu;
+      friction[i][j] = mu;
+      zeta_n[i][j] = zn;
+      zeta_t[i][j] = zt;
+      for (auto &x : extra) x.first[i][j] = x.second;
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0)
+    error->all(FLERR, std::string("Incorrect args for pair coefficients of pair_style ") + style);
+}
+
+void PairSeaiceContact::mix(int i, int j)
+{
+  if (setflag[i][j] == 0) {    // Pair::init() checked that all i,i are set
+    auto harmonic = [](double a, double b) { return 2.0 * a * b / (a + b); };
+    for (double ***a : coeff_arrays) (*a)[i][j] = std::min((*a)[i][i], (*a)[j][j]);
+    youngs[i][j] = harmonic(youngs[i][i], youngs[j][j]);
+    poisson[i][j] = harmonic(poisson[i][i], poisson[j][j]);
+    zeta_n[i][j] = 0.5 * (zeta_n[i][i] + zeta_n[j][j]);
+    zeta_t[i][j] = 0.5 * (zeta_t[i][i] + zeta_t[j][j]);
+  }
+  for (double ***a : coeff_arrays) (*a)[j][i] = (*a)[i][j];
+}
+
+void PairSeaiceContact::init_style()
+{
+  const std::string name = std::string("Pair ") + style;
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, name + " requires an atom style with radius, rmass, omega and torque "
+                             "(e.g. atom_style sphere)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, name + " requires ghost atoms to store velocities: use "
+                             "'comm_modify vel yes'");
+  SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
+  dt = update->dt;
+  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, history_id, nhistory);
+  if (heat) heat_tally.attach(lmp, style);
+  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+}
+
+void PairSeaiceContact::setup_check()
+{
+  Seaice::StepLimit limit, overlap;
+  scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
+  setup_warnings.check(lmp, style, limit, overlap);
+}
+
+Seaice::StepLimit PairSeaiceContact::stable_step(int groupbit, double icoef)
+{
+  Seaice::StepLimit limit, overlap;
+  scan(groupbit, icoef, limit, overlap);
+  return limit;
+}
+
+int PairSeaiceContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  return heat_tally.pack_reverse(n, first, buf);
+}
+
+void PairSeaiceContact::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  heat_tally.unpack_reverse(n, list_, buf);
+}
+
+void PairSeaiceContact::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  Seaice::write_coeffs(lmp, fp, setflag, coeff_values());
+}
+
+void PairSeaiceContact::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  Seaice::read_coeffs(lmp, fp, setflag, coeff_values());
+}
+
+void PairSeaiceContact::write_data(FILE *fp)
+{
+  Seaice::write_data_coeffs(lmp, fp, coeff_values(), false);
+}
+
+void PairSeaiceContact::write_data_all(FILE *fp)
+{
+  Seaice::write_data_coeffs(lmp, fp, coeff_values(), true);
+}
+
+double PairSeaiceContact::memory_usage()
+{
+  return Pair::memory_usage() + heat_tally.memory_usage();
 }

@@ -3,21 +3,26 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-// What the package's contact pair styles (floe_coulomb, ridge) share on the LAMMPS side: the
-// per-atom heat tally, the contact history fix, the stored history of one pair, the cutoff.
+// What the package's contact pair styles (floe_coulomb, ridge) share on the LAMMPS side: their
+// base class PairSeaiceContact (the Pair interface they both declare, their constructor flags,
+// coefficients, restart and data files, history fix, heat tally, cutoff and timestep check),
+// and the helpers it is made of.
 
 #ifndef LMP_SEAICE_PAIR_COMMON_H
 #define LMP_SEAICE_PAIR_COMMON_H
 
+#include "pair.h"
+#include "seaice_stability.h"
+
 #include <cstdio>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 class FixNeighHistory;
 class LAMMPS;
 class NeighList;
-class Pair;
 
 namespace Seaice {
 
@@ -60,7 +65,7 @@ namespace Seaice {
 
   // per type pair coefficients: to and from a restart file (setflag[i][j], then the arrays'
   // values where it is set), and to a data file (one line per type, or per pair with all)
-  using Coeffs = std::initializer_list<double **>;
+  using Coeffs = std::vector<double **>;
   void write_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
   void read_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
   void write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all);
@@ -69,6 +74,70 @@ namespace Seaice {
   void max_radius_per_type(LAMMPS *lmp, double *maxrad);
 
 }    // namespace Seaice
+
+// The base of the package's contact pair styles.  pair_coeff I J E nu mu [K_Ic] zeta_n [zeta_t]:
+// the derived style parses its arguments with set_coeffs(); coefficients are kept per type pair
+// in the arrays named by the derived constructor (in pair_coeff's order, for restart and data
+// files), unlike types mixed by mix(); each style's init_one() fills the table of laws the
+// kernels read.
+class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
+ public:
+  ~PairSeaiceContact() override;
+  void init_style() override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // the stiffest current contact (fix seaice/timestep)
+  Seaice::StepLimit stable_step(int groupbit, double icoef) override;
+
+ protected:
+  // style: its name in messages; nhistory: values per contact; nsingle, nextra: the lengths
+  // of svector and pvector; heat_names: the fix ID and the two per-atom heat vectors
+  PairSeaiceContact(LAMMPS *, const char *style, const char *history_id, int nhistory,
+                    int nsingle, int nextra, const char *heat_fix, const char *heat0,
+                    const char *heat1);
+
+  // the law of a type pair as the kernels read it (init_one()): k_n factor, k_t / k_n (or its
+  // factor), dashpot factors, friction, fracture toughness
+  struct TypeLaw {
+    double kfac, ktfac, dampn, dampt, mu, kic;
+  };
+  const TypeLaw &type_law(int itype, int jtype) const { return laws[itype * ntp1 + jtype]; }
+
+  const char *style;
+  std::string history_id;
+  int nhistory;
+  int heat;    // tally per-atom dissipated energy
+  double **youngs, **poisson, **friction, **zeta_n, **zeta_t;
+  std::vector<double ***> coeff_arrays;    // pair_coeff's order (restart, data files)
+  std::vector<TypeLaw> laws;               // [itype * ntp1 + jtype]
+  int ntp1;                                // ntypes + 1
+  double *maxrad;                          // largest radius per type (cutoff)
+  double dt;
+  class FixNeighHistory *fix_history;
+  Seaice::HeatTally heat_tally;
+  Seaice::SetupWarnings setup_warnings;
+
+  void allocate();
+  // E, nu, mu, zeta_n, zeta_t (and the derived style's extra values) for types I, J (checked)
+  void set_coeffs(char **arg, double e, double nu, double mu, double zn, double zt,
+                  std::initializer_list<std::pair<double **, double>> extra = {});
+  // the coefficients of types i, j (i <= j) in both orders; unset, mixed from i,i and j,j: E, nu
+  // harmonic means, mu (and the derived style's extra values, K_Ic) the smaller, zeta
+  // arithmetic means
+  void mix(int i, int j);
+  void setup_check();        // at a run's setup: the timestep and the start overlaps
+  // the stiffest contact and the largest overlap / smaller radius of this rank
+  virtual void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
+                    Seaice::StepLimit &overlap) = 0;
+  Seaice::Coeffs coeff_values() const;
+};
+
 }    // namespace LAMMPS_NS
 
 #endif
