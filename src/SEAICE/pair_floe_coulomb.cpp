@@ -44,6 +44,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
       freeze_group_bit(0), bonds_broken_seen(0)
 {
   coeff_arrays = {&youngs, &poisson, &friction, &zeta_n, &zeta_t};
+  counters = {0, 1};    // the dissipated energies: friction, damping
 }
 
 /* ----------------------------------------------------------------------
@@ -238,7 +239,7 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
     eval = kernel<3, 0>(damp, fric, tally);
   (this->*eval)();
   // at a run's setup: the timestep against the stiffest contact, and start overlaps
-  if (update->setupflag) setup_check();
+  end_of_compute();
 }
 
 /* ----------------------------------------------------------------------
@@ -548,7 +549,7 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   svector[3] = out.fs[1];
   svector[4] = out.fs[2];
   svector[5] = g.overlap;
-  svector[6] = out.sliding ? 1.0 : 0.0;
+  svector[6] = Seaice::at_coulomb_limit(svector[1], c.mu * std::fabs(svector[0])) ? 1.0 : 0.0;
   return out.energy;
 }
 

@@ -24,9 +24,9 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "output.h"
 #include "seaice_compat.h"
 #include "seaice_pair_common.h"
+#include "seaice_thickness.h"
 #include "update.h"
 
 #include <algorithm>
@@ -48,6 +48,7 @@ struct PairRidge::Pairwise {
   double qintact;    // dissipated before failure: friction and damping (J)
   double qfailed;    // dissipated by post-failure sliding and released at failure (J)
   double area;       // horizontal overlap area A_h (m^2), after failure
+  double ft, limit;  // the force that the Coulomb limit caps and that limit (N)
   bool failed, just_failed, sliding;
 };
 
@@ -61,6 +62,7 @@ PairRidge::PairRidge(LAMMPS *lmp)
 {
   comm_forward = 1;    // the thickness
   coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
+  counters = {0, 1, 4};    // the dissipated energies, the failures so far
 }
 
 PairRidge::~PairRidge()
@@ -96,8 +98,7 @@ void PairRidge::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "thickness") == 0) {
       if (iarg + 1 >= narg) error->all(FLERR, "Illegal pair_style ridge: thickness needs a name");
-      thickness_name = arg[iarg + 1];
-      if (utils::strmatch(thickness_name, "^d_")) thickness_name = thickness_name.substr(2);
+      thickness_name = Seaice::thickness_name(lmp, "Pair ridge", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "rho_water") == 0) {
       rho_w = value(iarg);
     } else if (strcmp(arg[iarg], "g") == 0) {
@@ -144,12 +145,7 @@ void PairRidge::init_style()
 {
   if (domain->dimension != 2)
     error->all(FLERR, "Pair ridge is a plan-view style: it requires dimension 2");
-  int flag, cols;
-  ithickness = atom->find_custom(thickness_name.c_str(), flag, cols);
-  if (ithickness < 0 || flag != 1 || cols != 0)
-    error->all(FLERR, "Pair ridge requires a per-atom floe thickness: define it with 'fix ID "
-                      "all property/atom d_" +
-                          thickness_name + "' and set it");
+  ithickness = Seaice::find_thickness(lmp, "Pair ridge", thickness_name);
   int bad = 0;
   double *h = atom->dvector[ithickness];
   for (int i = 0; i < atom->nlocal; i++)
@@ -161,7 +157,6 @@ void PairRidge::init_style()
                           thickness_name + " <= 0");
 
   PairSeaiceContact::init_style();
-  gather_counters();    // the write_restart command initializes first
 }
 
 /* ----------------------------------------------------------------------
@@ -248,6 +243,8 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
     p.energy = out.energy;
     p.qintact = out.pfric + out.pdamp;
     p.sliding = out.sliding;
+    p.ft = std::hypot(out.fs[0], out.fs[1]);
+    p.limit = mu * std::fabs(out.ccel * g.r);
 
     // failure when the contact force reaches K_Ic h_min^(3/2).  Without update (a run's
     // setup, single()) the contact is not marked, but its force is the one it fails to on the
@@ -271,6 +268,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
       if (tally) p.qfailed = out.energy - e2;
       p.energy = e2;
       p.sliding = true;
+      p.ft = p.limit = cap;
     }
   } else {
     // post-failure: Coulomb sliding of the overlap; the slip follows the relative velocity of
@@ -284,12 +282,15 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
     double ft[2] = {-c.kt * shear[0], -c.kt * shear[1]};
     const double f2 = ft[0] * ft[0] + ft[1] * ft[1];
     p.sliding = f2 > cap * cap;
+    p.ft = sqrt(f2);
+    p.limit = cap;
     if (p.sliding) {
-      const double scale = cap / sqrt(f2);
+      const double scale = cap / p.ft;
       for (int k = 0; k < 2; k++) {
         ft[k] *= scale;
         if (update) shear[k] *= scale;
       }
+      p.ft = cap;
     }
     p.f[0] = ft[0];
     p.f[1] = ft[1];
@@ -330,9 +331,7 @@ void PairRidge::compute(int eflag, int vflag)
     eval<1>();
   else
     eval<0>();
-  if (update->setupflag) setup_check();
-  // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
-  if (output->next_restart == update->ntimestep && !update->setupflag) gather_counters();
+  end_of_compute();
 }
 
 /* ----------------------------------------------------------------------
@@ -368,21 +367,6 @@ void PairRidge::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       overlap.consider((radsum - sqrt(rsq)) / std::min(radius[i], radius[j]), tag[i], tag[j]);
     }
   }
-}
-
-/* ----------------------------------------------------------------------
-   the cumulative counters [1], [2], [5] (each rank tallies its own share, compute pair sums
-   them): their sums go onto rank 0, which writes restart files (collective)
-------------------------------------------------------------------------- */
-
-void PairRidge::gather_counters()
-{
-  double local[3] = {pvector[0], pvector[1], pvector[4]}, all[3];
-  MPI_Allreduce(local, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  const bool me0 = (comm->me == 0);
-  pvector[0] = me0 ? all[0] : 0.0;
-  pvector[1] = me0 ? all[1] : 0.0;
-  pvector[4] = me0 ? all[2] : 0.0;
 }
 
 template <int EVFLAG> void PairRidge::eval()
@@ -547,7 +531,7 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
   svector[4] = radsum - r;
   svector[5] = p.failed ? 1.0 : 0.0;
   svector[6] = p.failed ? overlap_area(atom->radius[i], atom->radius[j], r) : 0.0;
-  svector[7] = p.sliding ? 1.0 : 0.0;
+  svector[7] = Seaice::at_coulomb_limit(p.ft, p.limit) ? 1.0 : 0.0;
   return p.energy;
 }
 
@@ -597,25 +581,6 @@ void PairRidge::read_restart_settings(FILE *fp)
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
   thickness_name = name.data();
   beyond_contact = persist;
-}
-
-// the counters that accumulate: [1], [2] dissipated energies, [5] failures so far
-static const int COUNTERS[] = {0, 1, 4};
-
-void PairRidge::write_restart(FILE *fp)
-{
-  PairSeaiceContact::write_restart(fp);
-  // rank 0 holds the sums (gather_counters before every restart file)
-  for (int k : COUNTERS) fwrite(&pvector[k], sizeof(double), 1, fp);
-}
-
-void PairRidge::read_restart(FILE *fp)
-{
-  PairSeaiceContact::read_restart(fp);
-  double v[3] = {0.0, 0.0, 0.0};
-  if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 3, fp, nullptr, error);
-  MPI_Bcast(v, 3, MPI_DOUBLE, 0, world);
-  for (int k = 0; k < 3; k++) pvector[COUNTERS[k]] = (comm->me == 0) ? v[k] : 0.0;
 }
 
 double PairRidge::memory_usage()

@@ -28,8 +28,6 @@ class PairRidge : public PairSeaiceContact {
   void coeff(int, char **) override;
   void init_style() override;
   double init_one(int, int) override;
-  void write_restart(FILE *) override;
-  void read_restart(FILE *) override;
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
@@ -51,7 +49,6 @@ class PairRidge : public PairSeaiceContact {
 
   void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
             Seaice::StepLimit &overlap) override;
-  void gather_counters();
 
   void refresh_thickness();
   template <int EVFLAG> void eval();

@@ -15,6 +15,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "output.h"
 #include "pair.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
@@ -136,6 +137,34 @@ void Seaice::stored_history(LAMMPS *lmp, NeighList *list, FixNeighHistory *fix, 
     return false;
   };
   if (!find(i, j, 1.0)) find(j, i, -1.0);
+}
+
+void Seaice::gather_counters(LAMMPS *lmp, double *pvector, Counters which)
+{
+  std::vector<double> local, all(which.size());
+  for (int k : which) local.push_back(pvector[k]);
+  MPI_Allreduce(local.data(), all.data(), (int)local.size(), MPI_DOUBLE, MPI_SUM, lmp->world);
+  int n = 0;
+  for (int k : which) pvector[k] = (lmp->comm->me == 0) ? all[n++] : 0.0;
+}
+
+bool Seaice::restart_step(LAMMPS *lmp)
+{
+  return lmp->output->next_restart == lmp->update->ntimestep && !lmp->update->setupflag;
+}
+
+void Seaice::write_counters(FILE *fp, const double *pvector, Counters which)
+{
+  for (int k : which) fwrite(&pvector[k], sizeof(double), 1, fp);
+}
+
+void Seaice::read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which)
+{
+  for (int k : which) {
+    double v = 0.0;
+    if (lmp->comm->me == 0) utils::sfread(FLERR, &v, sizeof(double), 1, fp, nullptr, lmp->error);
+    pvector[k] = v;    // rank 0 holds the sums, the other ranks start from 0
+  }
 }
 
 void Seaice::max_radius_per_type(LAMMPS *lmp, double *maxrad)
@@ -313,14 +342,19 @@ void PairSeaiceContact::init_style()
   dt = update->dt;
   if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, history_id, nhistory);
   if (heat) heat_tally.attach(lmp, style);
-  Seaice::max_radius_per_type(lmp, maxrad);    // the cutoff
+  Seaice::max_radius_per_type(lmp, maxrad);            // the cutoff
+  Seaice::gather_counters(lmp, pvector, counters);    // write_restart initializes first
 }
 
-void PairSeaiceContact::setup_check()
+void PairSeaiceContact::end_of_compute()
 {
-  Seaice::StepLimit limit, overlap;
-  scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
-  setup_warnings.check(lmp, style, limit, overlap);
+  if (update->setupflag) {
+    Seaice::StepLimit limit, overlap;
+    scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
+    setup_warnings.check(lmp, style, limit, overlap);
+  }
+  // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
+  if (Seaice::restart_step(lmp)) Seaice::gather_counters(lmp, pvector, counters);
 }
 
 Seaice::StepLimit PairSeaiceContact::stable_step(int groupbit, double icoef)
@@ -344,6 +378,7 @@ void PairSeaiceContact::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   Seaice::write_coeffs(lmp, fp, setflag, coeff_values());
+  Seaice::write_counters(fp, pvector, counters);    // rank 0 holds the sums
 }
 
 void PairSeaiceContact::read_restart(FILE *fp)
@@ -351,6 +386,7 @@ void PairSeaiceContact::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   Seaice::read_coeffs(lmp, fp, setflag, coeff_values());
+  Seaice::read_counters(lmp, fp, pvector, counters);
 }
 
 void PairSeaiceContact::write_data(FILE *fp)

@@ -70,6 +70,16 @@ namespace Seaice {
   void read_coeffs(LAMMPS *lmp, FILE *fp, int **setflag, Coeffs arrays);
   void write_data_coeffs(LAMMPS *lmp, FILE *fp, Coeffs arrays, bool all);
 
+  // cumulative global values pvector[k], k in which (each rank tallies its own share, compute
+  // pair sums them): gather() puts their sums on rank 0, which writes restart files
+  // (collective: at init, and in compute() on a step that writes a restart file); write() and
+  // read() carry them through the file, onto rank 0
+  using Counters = std::vector<int>;
+  void gather_counters(LAMMPS *lmp, double *pvector, Counters which);
+  bool restart_step(LAMMPS *lmp);
+  void write_counters(FILE *fp, const double *pvector, Counters which);
+  void read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which);
+
   // the largest radius of each type on all ranks (maxrad[1..ntypes])
   void max_radius_per_type(LAMMPS *lmp, double *maxrad);
 
@@ -131,7 +141,10 @@ class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
   // harmonic means, mu (and the derived style's extra values, K_Ic) the smaller, zeta
   // arithmetic means
   void mix(int i, int j);
-  void setup_check();        // at a run's setup: the timestep and the start overlaps
+  Seaice::Counters counters;    // the pvector values that accumulate (restart files)
+  // at the end of compute(): in a run's setup, the timestep and the start overlaps; before a
+  // restart file, the counters onto rank 0
+  void end_of_compute();
   // the stiffest contact and the largest overlap / smaller radius of this rank
   virtual void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
                     Seaice::StepLimit &overlap) = 0;

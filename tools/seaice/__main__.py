@@ -29,12 +29,37 @@ def _cmd_build_floes(a):
                              rho_water=a.rho_water, poly=a.poly, seed=a.seed,
                              box=_numbers(a.box, 4, "--box") if a.box else None,
                              ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type)
+    return _write_scene(scene, a)
+
+
+def _write_scene(scene, a):
+    """Write a scene's data file (a.output) and include file (a.include or OUTPUT.in)."""
     include = a.include or a.output + ".in"
     scene.write_data(a.output)
     scene.write_include(include, os.path.basename(a.output))
     print(scene.report())
     print(f"wrote {a.output} and {include}")
     return 0
+
+
+def _cmd_build_field(a):
+    from . import field
+    thick = [float(v) for v in a.thickness.split(",")]
+    if len(thick) not in (1, 2):
+        raise ValueError(f"--thickness: H or LO,HI, got '{a.thickness}'")
+    periodic = (("x" in a.periodic), ("y" in a.periodic))
+    if a.periodic not in ("", "x", "y", "xy", "none"):
+        raise ValueError(f"--periodic: x, y, xy or none, got '{a.periodic}'")
+    walls = tuple(side in a.walls.split(",") for side in field.Field.WALLS)
+    unknown = set(a.walls.split(",")) - set(field.Field.WALLS) - {"", "none"}
+    if unknown:
+        raise ValueError(f"--walls: sides are xlo, xhi, ylo, yhi, got '{a.walls}'")
+    f = field.field(fraction=a.fraction, number=a.number,
+                    box=_numbers(a.box, 2, "--box") if a.box else None, aspect=a.aspect,
+                    dmin=a.dmin, dmax=a.dmax, dist=a.dist, alpha=a.alpha,
+                    thickness=(thick[0], thick[-1]), periodic=periodic, walls=walls,
+                    wall_width=a.wall_width, rho_ice=a.rho_ice, gap=a.gap, seed=a.seed)
+    return _write_scene(f, a)
 
 
 def _print_figures(figures, as_json):
@@ -99,6 +124,14 @@ def _cmd_plot_stress(a):
     return 0
 
 
+def _cmd_plot_runtime(a):
+    from . import plot
+    rows = plot.runtime(a.csv, a.output, a.y, a.label, a.name, a.ylabel, a.title)
+    for path, r in zip(a.csv, rows):
+        print(path + ": " + ", ".join(f"{v:g}: {c:.3g} s, {e:.3g}" for v, c, e in r))
+    return 0
+
+
 def _cmd_plot_fit(a):
     from . import plot
     f = plot.fit(a.csv, a.output, a.x, a.y, a.xlabel, a.ylabel, a.confidence, a.title)
@@ -119,6 +152,7 @@ def _parser():
         "  seaice fit powerlaw results.csv --x hmin --y peak\n"
         "  seaice plot stress a/stress.txt b/stress.txt --x v_strain --y v_stress -o s.png\n"
         "  seaice plot fit results.csv --x hmin --y peak -o peak.png\n"
+        "  seaice plot runtime timestep.csv --y draft_error --label dt -o error_runtime.png\n"
         "More in tools/README.md."))
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -163,6 +197,46 @@ def _parser():
     f.add_argument("-o", "--output", required=True, help="data file to write")
     f.add_argument("--include", help="include file to write (default OUTPUT.in)")
     f.set_defaults(func=_cmd_build_floes)
+    fd = b.add_parser("field", formatter_class=fmt, help="plan-view random floe field (2d data "
+                      "file for pair_style ridge)", description=(
+        "Write a LAMMPS data file (atom_style sphere, one particle per floe, with a Thickness\n"
+        "section) of a random non-overlapping field of disks in the box [0,LX] x [0,LY]:\n"
+        "diameters uniform or power-law in [DMIN, DMAX], filled to an area fraction (up to\n"
+        "about 0.8; overlaps removed by a vectorised relaxation).  Floes whose disks reach\n"
+        "within --wall-width of a closed side form its wall group (atom type 2).  The\n"
+        "density column is 3 rho_i h/(4 r), so that read_data's mass 4/3 pi r^3 density is\n"
+        "the floe's rho_i pi r^2 h.  Read it with\n"
+        "  fix h all property/atom d_thickness\n"
+        "  read_data field.data fix h NULL Thickness\n"
+        "  include field.data.in\n"
+        "The include file defines groups field, walls, wall_<side> and variables field_n,\n"
+        "field_nfield, field_fraction, field_dmin, _dmax, _hmin, _hmax, _rho_ice, _lx, _ly.\n\n"
+        "example: seaice build field --number 2000 --fraction 0.7 --walls xlo,xhi \\\n"
+        "             --periodic y --seed 1 -o field.data"))
+    size = fd.add_mutually_exclusive_group(required=True)
+    size.add_argument("--number", type=int, metavar="N", help="number of floes (sets the box)")
+    size.add_argument("--box", metavar="LX,LY", help="box (m), filled to --fraction")
+    fd.add_argument("--fraction", type=float, default=0.7, help="area fraction (0.7)")
+    fd.add_argument("--aspect", type=float, default=1.0, help="LY/LX with --number (1)")
+    fd.add_argument("--dmin", type=float, default=40.0, help="smallest diameter (m; 40)")
+    fd.add_argument("--dmax", type=float, default=200.0, help="largest diameter (m; 200)")
+    fd.add_argument("--dist", choices=("uniform", "powerlaw"), default="uniform",
+                    help="diameter distribution: uniform in D, or p(D) ~ D^-ALPHA (uniform)")
+    fd.add_argument("--alpha", type=float, default=3.0, help="power-law exponent (3)")
+    fd.add_argument("--thickness", default="1", metavar="H|LO,HI",
+                    help="floe thickness (m): constant H, or uniform in [LO, HI] (1)")
+    fd.add_argument("--periodic", default="y", help="periodic directions: x, y, xy, none (y)")
+    fd.add_argument("--walls", default="xlo,xhi",
+                    help="closed sides with a wall group: xlo,xhi,ylo,yhi or none (xlo,xhi)")
+    fd.add_argument("--wall-width", type=float, metavar="W",
+                    help="floes reaching within W of a walled side are its wall (DMAX)")
+    fd.add_argument("--rho-ice", type=float, default=917.0, help="ice density (kg/m^3; 917)")
+    fd.add_argument("--gap", type=float, default=1e-3,
+                    help="floes end at least (1 + GAP/2)(r_i + r_j) apart (1e-3)")
+    fd.add_argument("--seed", type=int, help="random seed")
+    fd.add_argument("-o", "--output", required=True, help="data file to write")
+    fd.add_argument("--include", help="include file to write (default OUTPUT.in)")
+    fd.set_defaults(func=_cmd_build_field)
 
     sw = sub.add_parser("sweep", formatter_class=fmt, help="run a parameter sweep of LAMMPS runs",
                         description=(
@@ -287,6 +361,22 @@ def _parser():
     pf.add_argument("--confidence", type=float, default=0.95, help="of the interval (0.95)")
     pf.add_argument("--title", help="title above the plot")
     pf.set_defaults(func=_cmd_plot_fit)
+    pr = pl.add_parser("runtime", formatter_class=fmt, help="error against CPU time of sweeps",
+                       description=(
+        "Plot an error column against the CPU time (cpu_s) of one or more sweeps' tables on\n"
+        "log-log axes, each point annotated with its value of a column (--label, one per\n"
+        "table, e.g. dt); cases that failed are listed in the legend.\n\n"
+        "example: seaice plot runtime timestep.csv --y draft_error --label dt \\\n"
+        "             --ylabel 'relative draft error' -o error_runtime.png"))
+    pr.add_argument("csv", nargs="+", metavar="CSV", help="a sweep's table (results.csv)")
+    pr.add_argument("-o", "--output", required=True, help="image to write")
+    pr.add_argument("--y", required=True, help="column of the error (> 0)")
+    pr.add_argument("--label", action="append", required=True,
+                    help="column annotating the points of each CSV, in order")
+    pr.add_argument("--name", action="append", help="legend entry of each CSV, in order")
+    pr.add_argument("--ylabel", help="y axis label with its unit (default: the column name)")
+    pr.add_argument("--title", help="title above the plot")
+    pr.set_defaults(func=_cmd_plot_runtime)
     return p
 
 
