@@ -396,8 +396,8 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
           }
         }
         if (evflag)
-          ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2],
-                       g.del[0], g.del[1], g.del[2]);
+          ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2], g.del[0],
+                       g.del[1], g.del[2]);
       }
       n = 0;
     };

@@ -32,9 +32,9 @@ class PairFloeCoulomb : public PairSeaiceContact {
   double single(int, int, int, int, double, double, double, double &) override;
 
  private:
-  double width;       // out-of-plane length of a 2d disk (m)
-  int dissipation;    // tally the dissipated energy at all
-  int hertz;          // 3d Hertz-Mindlin instead of the linear contact
+  double width;                     // out-of-plane length of a 2d disk (m)
+  int dissipation;                  // tally the dissipated energy at all
+  int hertz;                        // 3d Hertz-Mindlin instead of the linear contact
   bool any_damped, any_friction;    // features of the scene's type pairs (init_one())
   int freeze_group_bit;
   std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded

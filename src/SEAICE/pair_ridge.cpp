@@ -42,13 +42,13 @@ using MathConst::MY_PI;
 static constexpr int NHISTORY = 4;
 
 struct PairRidge::Pairwise {
-  double f[3];       // force on i (N)
-  double tor;        // torque on i is -r_i tor, on j -r_j tor (z component)
-  double energy;     // elastic energy (J)
-  double qintact;    // dissipated before failure: friction and damping (J)
-  double qfailed;    // dissipated by post-failure sliding and released at failure (J)
-  double area;       // horizontal overlap area A_h (m^2), after failure
-  double ft, limit;  // the force that the Coulomb limit caps and that limit (N)
+  double f[3];         // force on i (N)
+  double tor;          // torque on i is -r_i tor, on j -r_j tor (z component)
+  double energy;       // elastic energy (J)
+  double qintact;      // dissipated before failure: friction and damping (J)
+  double qfailed;      // dissipated by post-failure sliding and released at failure (J)
+  double area;         // horizontal overlap area A_h (m^2), after failure
+  double ft, limit;    // the force that the Coulomb limit caps and that limit (N)
   bool failed, just_failed, sliding;
 };
 

@@ -283,13 +283,11 @@ Seaice::Coeffs PairSeaiceContact::coeff_values() const
   return values;
 }
 
-void PairSeaiceContact::set_coeffs(char **arg, double e, double nu, double mu, double zn,
-                                   double zt,
+void PairSeaiceContact::set_coeffs(char **arg, double e, double nu, double mu, double zn, double zt,
                                    std::initializer_list<std::pair<double **, double>> extra)
 {
   const std::string name = std::string("Pair ") + style + ": ";
-  if (e <= 0.0)
-    error->all(FLERR, name + "Young's modulus E = " + arg[2] + " must be > 0 (Pa)");
+  if (e <= 0.0) error->all(FLERR, name + "Young's modulus E = " + arg[2] + " must be > 0 (Pa)");
   if (nu <= -1.0 || nu >= 0.5)
     error->all(FLERR, name + "Poisson's ratio nu = " + arg[3] + " must lie in (-1, 0.5)");
   if (mu < 0.0) error->all(FLERR, name + "friction coefficient mu = " + arg[4] + " must be >= 0");
@@ -342,7 +340,7 @@ void PairSeaiceContact::init_style()
   dt = update->dt;
   if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, history_id, nhistory);
   if (heat) heat_tally.attach(lmp, style);
-  Seaice::max_radius_per_type(lmp, maxrad);            // the cutoff
+  Seaice::max_radius_per_type(lmp, maxrad);           // the cutoff
   Seaice::gather_counters(lmp, pvector, counters);    // write_restart initializes first
 }
 

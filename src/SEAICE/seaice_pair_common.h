@@ -108,9 +108,8 @@ class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
  protected:
   // style: its name in messages; nhistory: values per contact; nsingle, nextra: the lengths
   // of svector and pvector; heat_names: the fix ID and the two per-atom heat vectors
-  PairSeaiceContact(LAMMPS *, const char *style, const char *history_id, int nhistory,
-                    int nsingle, int nextra, const char *heat_fix, const char *heat0,
-                    const char *heat1);
+  PairSeaiceContact(LAMMPS *, const char *style, const char *history_id, int nhistory, int nsingle,
+                    int nextra, const char *heat_fix, const char *heat0, const char *heat1);
 
   // the law of a type pair as the kernels read it (init_one()): k_n factor, k_t / k_n (or its
   // factor), dashpot factors, friction, fracture toughness
