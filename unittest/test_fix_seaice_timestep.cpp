@@ -17,8 +17,9 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 
-// two equal particles of radius r, 1 m apart along x, joined by a seaice_beam bond
-std::string bonded_pair(int dim, double r, double e, double nu)
+// n (2 or 3) equal particles of radius r, 1 m apart along x, joined by seaice_beam bonds of
+// damping ratio zeta
+std::string bonded_pair(int dim, double r, double e, double nu, int n = 2, double zeta = 0.0)
 {
   std::string d = "units si\n";
   d += (dim == 2) ? "dimension 2\n" : "";
@@ -27,14 +28,15 @@ std::string bonded_pair(int dim, double r, double e, double nu)
   d += (dim == 2) ? "boundary f f p\nregion box block -2 3 -10 10 -0.5 0.5\n"
                   : "boundary f f f\nregion box block -2 3 -10 10 -10 10\n";
   d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
-       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n"
+       "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n" +
+       std::string(n == 3 ? "create_atoms 1 single 2 0 0\n" : "") +
        "set group all diameter " +
        num(2 * r) + "\n";
   d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
   d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
        "bond_style seaice_beam\nbond_coeff 1 " +
-       num(e) + " " + num(nu) +
-       " 1.0 0.0 never\n"
+       num(e) + " " + num(nu) + " 1.0 " + num(zeta) +
+       " never\n"
        "create_bonds many all all 1 0.99 1.01\ntimestep 1e-9\n";
   return d;
 }
@@ -115,6 +117,30 @@ TEST_F(Timestep, BondOfTwoEqualParticlesMatchesTheElementsClosedForm)
       EXPECT_TRUE(std::isinf(eval("f_ts[7]")));    // no contact touching
       EXPECT_TRUE(std::isinf(eval("f_ts[9]")));    // no buoyancy
     }
+}
+
+TEST_F(Timestep, ChainOfThreeIsBoundByTheSharedMassElement)
+{
+  // three touching disks in a row: the assembled axial modes are 0, ka/m, 3 ka/m; the middle
+  // disk's mass shared between its two bonds gives the element ka (1/m + 2/m) = 3 ka/m, the
+  // assembled maximum exactly (a per-element estimate with full masses says 2 ka/m)
+  deck(bonded_pair(2, 0.5, 1e9, 0.3, 3));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  const double m = eval("mass[1]"), ka = 1e9 * 1.0 / 1.0;
+  EXPECT_NEAR(eval("f_ts[6]") * std::sqrt(3 * ka / m) / 2.0, 1.0, 1e-9);
+}
+
+TEST_F(Timestep, DampingLowersTheLimitOfVelocityVerlet)
+{
+  // one damped mode, x'' = -w^2 x - 2 z w v with v at the half step as LAMMPS's verlet has
+  // it: stable for w dt < 2 (sqrt(1+z^2) - z); a single bond: no sharing, z = zeta
+  const double zeta = 0.2;
+  deck(bonded_pair(2, 0.5, 1e9, 0.3, 2, zeta));
+  deck("fix ts all seaice/timestep 0\nrun 0\n");
+  const double m = eval("mass[1]");
+  const double expect = 2.0 / std::sqrt(beam_omega2(2, 0.5, 1e9, 0.3, m)) *
+      (std::sqrt(1 + zeta * zeta) - zeta);
+  EXPECT_NEAR(eval("f_ts[6]") / expect, 1.0, 1e-9);
 }
 
 TEST_F(Timestep, BendingModeBindsForSmallParticles)

@@ -874,6 +874,12 @@ double BondSeaiceBeam::utilisation(int type, const Beam &bm, bool decide) const
    the elastic loads of bond slot m of local atom i, as single() gives them
 ------------------------------------------------------------------------- */
 
+double BondSeaiceBeam::bonds_at(int i) const
+{
+  if (!state || !state->nbond || i < 0 || i >= atom->nlocal + atom->nghost) return 1.0;
+  return std::max(1.0, state->nbond[i]);
+}
+
 bool BondSeaiceBeam::loads(int i, int m, Beam &bm, double &util)
 {
   util = 0.0;

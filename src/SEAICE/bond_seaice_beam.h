@@ -51,6 +51,10 @@ class BondSeaiceBeam : public Bond {
   // compute seaice/energy: tally, every step of the coming run, the work of the dampers and
   // the elastic energy of the bonds that break (into the state fix's edamp and ebreak)
   void tally_energy() { ledger = true; }
+  // fix seaice/timestep: the damping ratio of bond type t, and the intact bonds of a local
+  // or ghost atom as counted at the last force evaluation (1 when not counted yet)
+  double damping(int t) const { return zeta[t]; }
+  double bonds_at(int i) const;
 
  private:
   // per-bond constants of the bonds in the neighbor bond list, made when the list is built

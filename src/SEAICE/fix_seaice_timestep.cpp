@@ -168,9 +168,19 @@ Seaice::StepLimit FixSeaiceTimestep::bond_limit()
       const double ia = icoef * rmass[i] * radius[i] * radius[i];
       const double ib = icoef * rmass[j] * radius[j] * radius[j];
       if (!(ia > 0.0) || !(ib > 0.0) || !(len2 > 0.0)) continue;
-      limit.consider(
-          beam_omega2(bm.ka, bm.kb, bm.phi, bm.ktw, sqrt(len2), rmass[i], rmass[j], ia, ib, dim3),
-          tag[i], tag[j]);
+      // each particle's mass and inertia shared out among its bonds: the highest element
+      // frequency then bounds the assembled system's (Irons' element eigenvalue theorem)
+      const double na = bond->bonds_at(i), nb = bond->bonds_at(j);
+      const double w2 = beam_omega2(bm.ka, bm.kb, bm.phi, bm.ktw, sqrt(len2), rmass[i] / na,
+                                    rmass[j] / nb, ia / na, ib / nb, dim3);
+      // the dampers, 2 zeta sqrt(m_eff k) with the full masses, damp the element of shared
+      // masses by zeta sqrt(m_eff / m_eff,shared) = zeta sqrt((na mb + nb ma)/(ma + mb)); the
+      // velocity Verlet limit of a mode of damping ratio z is 2/omega (sqrt(1+z^2) - z)
+      const double share = std::fmax((na * rmass[j] + nb * rmass[i]) / (rmass[i] + rmass[j]),
+                                     (na * ib + nb * ia) / (ia + ib));
+      const double z = bond->damping(atom->bond_type[i][m]) * sqrt(share);
+      const double cut = sqrt(1.0 + z * z) - z;
+      limit.consider(w2 / (cut * cut), tag[i], tag[j]);
     }
   }
   return limit;
