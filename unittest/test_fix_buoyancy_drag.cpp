@@ -476,6 +476,16 @@ TEST_F(BuoyancyDrag, NaNVelocityStopsTheRun)
                    deck("run 10"));
 }
 
+TEST_F(BuoyancyDrag, NaNVelocityStopsAPlanViewRun)
+{
+  deck(plan2d(10.0, 1.0, 3e5) + "variable nan equal exp(1000)-exp(1000)\n"
+                                 "fix bd all buoyancy/drag plan wind 10 0\n"
+                                 "run 0\n"
+                                 "velocity all set 0 v_nan 0\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0",
+                   deck("run 10"));
+}
+
 TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)
 {
   deck(side2d(0.0, 1.0, 500.0) + "group one id 1\nfix bd all buoyancy/drag side\n");

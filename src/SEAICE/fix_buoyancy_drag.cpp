@@ -449,12 +449,13 @@ void FixBuoyancyDrag::post_force(int /*vflag*/)
     side_view();
   else
     plan_view();
-  check_finite();
 }
 
 /* ----------------------------------------------------------------------
    a run gone to inf or NaN stops here, on the step it happens, with the atom: the forces of
-   the pair and bond styles and of the fixes before this one are summed in by now
+   the pair and bond styles and of the fixes before this one are summed in by now.  The loops
+   of side_view() and plan_view() sum each atom's velocity and force (side view: and height)
+   as they go, in registers; only when that sum is not finite does this scan find the atom
 ------------------------------------------------------------------------- */
 
 void FixBuoyancyDrag::check_finite()
@@ -503,8 +504,10 @@ void FixBuoyancyDrag::side_view()
     e2 -= fd * (va + 1.5 * h);
   };
 
+  double sum = 0.0;    // of heights, velocities and forces: inf or NaN if any is
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    sum += x[i][vert] + v[i][0] + v[i][1] + v[i][2] + f[i][0] + f[i][1] + f[i][2];
     const double r = radius[i];
     const double depth = r - (x[i][vert] - sea_level);
     if (depth <= 0.0) continue;    // dry: neither buoyancy nor water drag
@@ -547,6 +550,7 @@ void FixBuoyancyDrag::side_view()
       }
     }
   }
+  if (!std::isfinite(sum)) check_finite();
   finish_tally(e1, e2);
 }
 
@@ -570,8 +574,10 @@ void FixBuoyancyDrag::plan_view()
     e2 -= fd * (va + 1.5 * h);
   };
 
+  double sum = 0.0;    // of velocities and forces: inf or NaN if any is
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    sum += v[i][0] + v[i][1] + f[i][0] + f[i][1];
     const double r = radius[i];
     const double m = rmass[i];
     const double draft = draft_fraction * thickness[i];
@@ -609,6 +615,7 @@ void FixBuoyancyDrag::plan_view()
       torque[i][2] += td;
     }
   }
+  if (!std::isfinite(sum)) check_finite();
   finish_tally(e1, e2);
 }
 
