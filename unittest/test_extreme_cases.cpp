@@ -131,10 +131,10 @@ std::vector<Case> matrix()
     c.push_back({tag + "_dt0.5", bonded_pair(e, "never"), 0.5, 0, 2000, 0, SILENT, false, BOUNDED});
     c.push_back({tag + "_dt1", bonded_pair(e, "never"), 1.0, 0, 200, 0, WARNS, false, WARNED});
     c.push_back({tag + "_dt2", bonded_pair(e, "never"), 2.0, 0, 2000, 0, WARNS, false, STOPS});
-    // breaking floes at 0.3 dt_crit of their bonds (binding at the start): 0.46 of that of
-    // their contacts, stiffer, which fix seaice/timestep sees once they touch
+    // breaking floes at 0.5 dt_crit of their bonds (binding at the start), below the limit
+    // of their stiffer contacts, which fix seaice/timestep sees once they touch
     c.push_back(
-        {tag + "_breaking_dt0.3", breaking_floes(e), 0.3, 0, 0, 0.2, SILENT, false, BOUNDED});
+        {tag + "_breaking_dt0.5", breaking_floes(e), 0.5, 0, 0, 0.2, SILENT, false, BOUNDED});
   }
   // contacts from creeping to fast, at half the critical timestep of the touching pair
   for (double v : {1e-6, 1.0, 10.0})
@@ -144,11 +144,11 @@ std::vector<Case> matrix()
   for (double f : {0.0, 0.5, 1.2})
     c.push_back({"overlap" + num(f), contact_pair(0.125, 0.125, f * 0.125 + 1e-9, 0, false), 0.5, 0,
                  200, 0, SILENT, f > 1.0, BOUNDED});
-  // fully submerged: a disk and a damped bonded block rise from 1 m under water and float.
-  // The block at 0.25 dt_crit: at 0.5 its damped bonds (zeta = 0.1) go unstable (a defect of
-  // the estimate for damped bonds in a packing, reported with issue 10)
+  // fully submerged: a disk and a damped bonded block (zeta = 0.1) rise from 1 m under water
+  // and float, the block at half its critical timestep (with the masses shared among the
+  // bonds and the dampers' factor: half the full-mass estimate made it blow up)
   c.push_back({"submerged_disk", submerged(false), 0.0, 1e-4, 20000, 0, SILENT, false, BOUNDED});
-  c.push_back({"submerged_block", submerged(true), 0.25, 0, 10000, 0, SILENT, false, BOUNDED});
+  c.push_back({"submerged_block", submerged(true), 0.5, 0, 10000, 0, SILENT, false, BOUNDED});
   // radius ratio 100: floe_coulomb (1 cm and 1 m disks) and ridge (1 m and 100 m floes) at
   // half the critical timestep; floe_coulomb at 2x stops; ridge at the compression example's
   // dt = 0.02 s is warned
@@ -271,7 +271,7 @@ INSTANTIATE_TEST_SUITE_P(Matrix, Extreme, ::testing::ValuesIn(matrix()),
 TEST(ExtremeMPI, MPIBreakingCasesOnTwoRanks)
 {
   for (double e : {1e6, 1e8, 1e10}) {
-    const Case c = {"", breaking_floes(e), 0.3, 0, 0, 0.2, SILENT, false, BOUNDED};
+    const Case c = {"", breaking_floes(e), 0.5, 0, 0, 0.2, SILENT, false, BOUNDED};
     auto lmp = make_lammps(MPI_COMM_WORLD);
     double dt;
     int steps;
