@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
+#include "seaice_cite.h"
 #include "update.h"
 
 #include <fftw3.h>
@@ -55,14 +56,7 @@ ComputeSeaiceBuckling::ComputeSeaiceBuckling(LAMMPS *lmp, int narg, char **arg)
       if (pad < 1)
         error->all(FLERR, "Illegal compute seaice/buckling pad " + val + ": must be >= 1");
     } else {
-      if (val == "y")
-        vert = 1;
-      else if (val == "z")
-        vert = 2;
-      else
-        error->all(FLERR, "Illegal compute seaice/buckling vertical '" + val + "': must be y or z");
-      if (vert == 2 && domain->dimension == 2)
-        error->all(FLERR, "Illegal compute seaice/buckling vertical z: a 2d run is vertical in y");
+      vert = Seaice::vertical_axis(lmp, "compute seaice/buckling", val);
     }
     iarg += 2;
   }

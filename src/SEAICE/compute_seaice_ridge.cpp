@@ -13,6 +13,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "seaice_cite.h"
 #include "update.h"
 
 #include <algorithm>
@@ -40,14 +41,7 @@ ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
     if (key == "level") {
       level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     } else {
-      if (val == "y")
-        vert = 1;
-      else if (val == "z")
-        vert = 2;
-      else
-        error->all(FLERR, "Illegal compute seaice/ridge vertical '" + val + "': must be y or z");
-      if (vert == 2 && domain->dimension == 2)
-        error->all(FLERR, "Illegal compute seaice/ridge vertical z: a 2d run is vertical in y");
+      vert = Seaice::vertical_axis(lmp, "compute seaice/ridge", val);
     }
     iarg += 2;
   }

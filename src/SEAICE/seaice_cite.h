@@ -7,6 +7,7 @@
 #define LMP_SEAICE_CITE_H
 
 #include "citeme.h"
+#include "domain.h"
 #include "error.h"
 #include "lammps.h"
 #include "update.h"
@@ -40,6 +41,16 @@ namespace Seaice {
                                  " requires 'units si' (its coefficients are "
                                  "SI), not units " +
                                  lmp->update->unit_style);
+  }
+
+  // the 'vertical y|z' keyword of the side-view computes: the axis (1 or 2); z needs 3d
+  inline int vertical_axis(LAMMPS *lmp, const std::string &style, const std::string &val)
+  {
+    if (val != "y" && val != "z")
+      lmp->error->all(FLERR, "Illegal " + style + " vertical '" + val + "': must be y or z");
+    if (val == "z" && lmp->domain->dimension == 2)
+      lmp->error->all(FLERR, "Illegal " + style + " vertical z: a 2d run is vertical in y");
+    return val == "y" ? 1 : 2;
   }
 
 }    // namespace Seaice
