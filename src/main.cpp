@@ -61,7 +61,7 @@ int run(int argc, char **argv)
       fprintf(lmp->screen, "\n* SEAICE %s styles (registered by lmp_seaice at start-up):\n\n",
               Seaice::version);
 #define SEAICE_HELP(kind, name, cls, info)                                                         \
-  fprintf(lmp->screen, "%-6s %-20s %s\n", #kind, name, info);
+  fprintf(lmp->screen, "%-7s %-20s %s\n", #kind, name, info);
       SEAICE_STYLES(SEAICE_HELP)
 #undef SEAICE_HELP
     }

@@ -30,7 +30,11 @@ template <class T> void *plugin_compute(void *lmp, int narg, char **arg)
 {
   return new T((LAMMPS *)lmp, narg, arg);
 }
-// pair and bond styles take the one-argument factory, fixes and computes the three-argument one
+template <class T> void *plugin_command(void *lmp)
+{
+  return new T((LAMMPS *)lmp);
+}
+// pair and bond styles and commands take the one-argument factory, fixes and computes the three-argument one
 template <class T> void set_pair(lammpsplugin_t &p)
 {
   p.creator.v1 = (lammpsplugin_factory1 *)&plugin_pair<T>;
@@ -38,6 +42,10 @@ template <class T> void set_pair(lammpsplugin_t &p)
 template <class T> void set_bond(lammpsplugin_t &p)
 {
   p.creator.v1 = (lammpsplugin_factory1 *)&plugin_bond<T>;
+}
+template <class T> void set_command(lammpsplugin_t &p)
+{
+  p.creator.v1 = (lammpsplugin_factory1 *)&plugin_command<T>;
 }
 template <class T> void set_fix(lammpsplugin_t &p)
 {

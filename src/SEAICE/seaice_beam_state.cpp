@@ -76,8 +76,13 @@ void FixSeaiceBeamState::init()
   // the local array holds one window of store/local N steps: dump local must write it every
   // N steps (LAMMPS rejects a dump local whose N is not a multiple of local_freq)
   local_freq = (window > 0) ? window : 1;
-  // more bond slots per atom since the fix was made (read_data counts them after its Bond
-  // Coeffs, or a read_data add): the references move to the new stride
+  fit_bond_slots();
+}
+
+// more bond slots per atom since the fix was made (read_data counts them after its Bond
+// Coeffs, or a read_data add): the references move to the new stride
+void FixSeaiceBeamState::fit_bond_slots()
+{
   if (atom->bond_per_atom > maxbond) {
     const int n = atom->bond_per_atom;
     double **old = ref;

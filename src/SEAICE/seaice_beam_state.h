@@ -61,6 +61,8 @@ class FixSeaiceBeamState : public Fix {
   // send them to the ghosts and make the rotation matrices of local and ghost atoms (in 2d
   // the orientation is a turn about z, by omega_z dt, and its matrix is cs: cos, sin)
   void update_orientations();
+  // one reference per bond slot of atom->bond_per_atom (at init, and before seaice_state read)
+  void fit_bond_slots();
   // the reference of the bond stored on atom i with partner tag jtag (nullptr: none)
   double *reference(int i, tagint jtag);
   // drop slot m of atom i's bonds (bond_atom, bond_type and the reference)

@@ -6,6 +6,7 @@
 #include "seaice_styles.h"
 
 #include "force.h"
+#include "input.h"
 #include "modify.h"
 
 using namespace LAMMPS_NS;
@@ -29,6 +30,10 @@ template <class T> Compute *make_compute(LAMMPS *lmp, int narg, char **arg)
 {
   return new T(lmp, narg, arg);
 }
+template <class T> Command *make_command(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
 template <class T> void add_pair(LAMMPS *lmp, const char *name)
 {
   (*lmp->force->pair_map)[name] = &make_pair<T>;
@@ -44,6 +49,10 @@ template <class T> void add_fix(LAMMPS *lmp, const char *name)
 template <class T> void add_compute(LAMMPS *lmp, const char *name)
 {
   (*lmp->modify->compute_map)[name] = &make_compute<T>;
+}
+template <class T> void add_command(LAMMPS *lmp, const char *name)
+{
+  (*lmp->input->command_map)[name] = &make_command<T>;
 }
 }    // namespace
 

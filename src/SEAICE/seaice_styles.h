@@ -9,7 +9,7 @@
 // through their FixStyle/PairStyle/BondStyle macros instead.
 //
 // SEAICE_STYLES(X) calls X(kind, name, class, description) once per style, kind one of
-// pair, bond, fix, compute.
+// pair, bond, fix, compute, command.
 
 #ifndef LMP_SEAICE_STYLES_H
 #define LMP_SEAICE_STYLES_H
@@ -24,6 +24,7 @@
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
 #include "seaice_beam_state.h"
+#include "seaice_state.h"
 
 #define SEAICE_STYLES(X)                                                                           \
   X(bond, "seaice_beam", BondSeaiceBeam,                                                           \
@@ -45,13 +46,15 @@
   X(fix, "seaice/timestep", FixSeaiceTimestep,                                                     \
     "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")   \
   X(compute, "seaice/energy", ComputeSeaiceEnergy,                                                 \
-    "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")
+    "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")           \
+  X(command, "seaice_state", SeaiceState,                                                          \
+    "write or read the seaice_beam state that data files lack (orientations, bond references)")
 
 namespace LAMMPS_NS {
 class LAMMPS;
 namespace Seaice {
 
-  // put every SEAICE style into lmp's pair, bond, fix and compute maps (as 'plugin load' does)
+  // put every SEAICE style into lmp's pair, bond, fix, compute and command maps (as 'plugin load' does)
   void register_styles(LAMMPS *lmp);
 
   // the package version, for the launcher's banner and the plugin's records
