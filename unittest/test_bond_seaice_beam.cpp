@@ -674,6 +674,16 @@ TEST_F(Beam, StateFileErrors)
   EXPECT_LMP_ERROR("2 of the 6 atom IDs of the Orientations", deck("seaice_state read test_err.txt"));
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
+  deck(chain(2, 6, "1e9 0.3 1.0 0.0 never"));
+  // before a run the bonds have no reference: none written, a warning when read
+  deck("seaice_state write test_err_norefs.txt\n");
+  EXPECT_THAT(screen_of("seaice_state read test_err_norefs.txt\n"),
+              ::testing::HasSubstr("5 bonds have no reference in test_err_norefs.txt"));
+  deck("delete_bonds all bond 1 remove\n");
+  EXPECT_LMP_ERROR("5 of the 5 References in test_err.txt are not bonds",
+                   deck("seaice_state read test_err.txt"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
   deck(chain(3, 6, "1e9 0.3 1.0 0.0 never"));
   EXPECT_LMP_ERROR("is a 2d state, the simulation is 3d", deck("seaice_state read test_err.txt"));
   delete lmp;
@@ -683,6 +693,7 @@ TEST_F(Beam, StateFileErrors)
   EXPECT_LMP_ERROR("requires bond_style seaice_beam", deck("seaice_state write test_err.txt"));
   remove_shared("test_err.txt");
   remove_shared("test_err_bad.txt");
+  remove_shared("test_err_norefs.txt");
 }
 
 // ---------------------------------------------------------------- bonds and the cutoff
