@@ -574,18 +574,25 @@ void FixBuoyancyDrag::plan_view()
     e2 -= fd * (va + 1.5 * h);
   };
 
+  // the drag coefficients per unit radius (form: side area 2 pi r h) and area (skin: pi r^2),
+  // with the densities, and of the turning floe (skin r/5, form h, times pi r^4 |omega|)
+  const double form_o = 2.0 * MY_PI * rho_w * co_form, skin_o = MY_PI * rho_w * co_skin;
+  const double form_a = 2.0 * MY_PI * rho_a * ca_form, skin_a = MY_PI * rho_a * ca_skin;
+  const double turn_skin = (rho_w * co_skin + rho_a * ca_skin) / 5.0;
+  const double turn_o = rho_w * co_form, turn_a = rho_a * ca_form;
+
   double sum = 0.0;    // of velocities and forces: inf or NaN if any is
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     sum += v[i][0] + v[i][1] + f[i][0] + f[i][1];
-    const double r = radius[i];
+    const double r = radius[i], r2 = r * r;
     const double m = rmass[i];
     const double draft = draft_fraction * thickness[i];
     const double freeboard = thickness[i] - draft;
 
     // quadratic form (side) and skin (bottom) drag of ocean and atmosphere, no 1/2 factor
-    const double ko = rho_w * (co_form * 2.0 * MY_PI * r * draft + co_skin * MY_PI * r * r);
-    const double ka = rho_a * (ca_form * 2.0 * MY_PI * r * freeboard + ca_skin * MY_PI * r * r);
+    const double ko = r * (form_o * draft + skin_o * r);
+    const double ka = r * (form_a * freeboard + skin_a * r);
     double so = 0.0, sa = 0.0;
     for (int k = 0; k < 2; k++) {
       const double dvo = flow_at(current, k, i) - v[i][k];
@@ -593,25 +600,27 @@ void FixBuoyancyDrag::plan_view()
       so += dvo * dvo;
       sa += dva * dva;
     }
-    const double co = ko * sqrt(so), ca = ka * sqrt(sa);
+    const double co = ko * sqrt(so), ca = ka * sqrt(sa), c = co + ca;
+    // rotational drag of a floe turning in still water and air
+    const double cr = MY_PI * r2 * r2 * fabs(omega[i][2]) *
+                      (turn_skin * r + turn_o * draft + turn_a * freeboard);
+
+    // backward Euler of each drag: with a = dt/m, the force f + fd gives the velocity
+    // (v + a (f + cu)) / (1 + a c), so fd = (cu - c v - a c f) / (1 + a c); the two
+    // denominators (translation, rotation with I = m r^2 / 2) from one division
+    const double a = dt / m, ar = (cr > 0.0) ? 2.0 * a / r2 : 0.0;
+    const double dt_ = 1.0 + a * c, dr = 1.0 + ar * cr, both = 1.0 / (dt_ * dr);
+    const double gt = dr * both, gr = dt_ * both;
     for (int k = 0; k < 2; k++) {
       const double cu = co * flow_at(current, k, i) + ca * flow_at(wind, k, i);
-      const double fd = implicit_drag(m, dt, v[i][k], f[i][k], cu, co + ca);
-      tally(fd, v[i][k], 0.5 * dt * (f[i][k] + fd) / m);
+      const double fd = (cu - c * v[i][k] - a * c * f[i][k]) * gt;
+      tally(fd, v[i][k], 0.5 * a * (f[i][k] + fd));
       f[i][k] += fd;
       fsum[1 + k] += fd;
     }
-
-    // rotational drag of a floe turning in still water and air
-    const double r4 = MY_PI * r * r * r * r;
-    const double aw = fabs(omega[i][2]);
-    const double cr = r4 * aw *
-                      (rho_w * (co_skin * r / 5.0 + co_form * draft) +
-                       rho_a * (ca_skin * r / 5.0 + ca_form * freeboard));
     if (cr > 0.0) {
-      const double inertia = 0.5 * m * r * r;
-      const double td = implicit_drag(inertia, dt, omega[i][2], torque[i][2], 0.0, cr);
-      tally(td, omega[i][2], 0.5 * dt * (torque[i][2] + td) / inertia);
+      const double td = -cr * (omega[i][2] + ar * torque[i][2]) * gr;
+      tally(td, omega[i][2], 0.5 * ar * (torque[i][2] + td));
       torque[i][2] += td;
     }
   }
