@@ -32,13 +32,14 @@ using MathConst::MY_PI;
 // Implicit (backward-Euler) velocity update of one component for
 //   m dv/dt = f + c (u - v),   c = sum of the drag coefficients (N s/m), cu = sum c_k u_k,
 // with the drag coefficients (which contain |u_k - v|) taken at the start of the step and f the
-// forces already on the particle.  Returns the drag force that gives this update over one step:
+// forces already on the particle: v_new = (v + a (f + cu)) / (1 + a c), a = dt / m.  Returns
+// the drag force that gives this update over one step, m (v_new - v) / dt - f, in the form
+// (cu - c (v + a f)) g with g = 1 / (1 + a c) (shared by the components, whose c is the same):
 // it can never reverse the relative velocity, whatever c dt / m is.  For one quadratic drag it
 // reproduces the exact solution v/(1 + k|v| dt/m) of the drag law over the step.
-static inline double implicit_drag(double m, double dt, double v, double f, double cu, double c)
+static inline double implicit_drag(double a, double g, double v, double f, double cu, double c)
 {
-  const double vnew = (v + dt / m * (f + cu)) / (1.0 + dt * c / m);
-  return m * (vnew - v) / dt - f;
+  return (cu - c * (v + a * f)) * g;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -528,10 +529,11 @@ void FixBuoyancyDrag::side_view()
         speed2 += vrel[k] * vrel[k];
       }
       const double c = 0.5 * rho_w * cd * area * sqrt(speed2) + clin * area;
+      const double a = dt / m, g = 1.0 / (1.0 + a * c);
       for (int k = 0; k < dim; k++) {
         const double u = flow_at(current, k, i);
-        const double fd = implicit_drag(m, dt, v[i][k], f[i][k], c * u, c);
-        tally(fd, v[i][k], 0.5 * dt * (f[i][k] + fd) / m);
+        const double fd = implicit_drag(a, g, v[i][k], f[i][k], c * u, c);
+        tally(fd, v[i][k], 0.5 * a * (f[i][k] + fd));
         f[i][k] += fd;
         fsum[1 + k] += fd;
       }
@@ -543,9 +545,10 @@ void FixBuoyancyDrag::side_view()
       double w2 = 0.0;
       for (int k = k0; k < 3; k++) w2 += omega[i][k] * omega[i][k];
       const double c = crot * rho_w * frac * r4 * sqrt(w2);
+      const double a = dt / inertia, g = 1.0 / (1.0 + a * c);
       for (int k = k0; k < 3; k++) {
-        const double td = implicit_drag(inertia, dt, omega[i][k], torque[i][k], 0.0, c);
-        tally(td, omega[i][k], 0.5 * dt * (torque[i][k] + td) / inertia);
+        const double td = implicit_drag(a, g, omega[i][k], torque[i][k], 0.0, c);
+        tally(td, omega[i][k], 0.5 * a * (torque[i][k] + td));
         torque[i][k] += td;
       }
     }
@@ -605,21 +608,20 @@ void FixBuoyancyDrag::plan_view()
     const double cr = MY_PI * r2 * r2 * fabs(omega[i][2]) *
                       (turn_skin * r + turn_o * draft + turn_a * freeboard);
 
-    // backward Euler of each drag: with a = dt/m, the force f + fd gives the velocity
-    // (v + a (f + cu)) / (1 + a c), so fd = (cu - c v - a c f) / (1 + a c); the two
-    // denominators (translation, rotation with I = m r^2 / 2) from one division
+    // backward Euler of both drags (implicit_drag), their denominators (translation,
+    // rotation with I = m r^2 / 2) from one division
     const double a = dt / m, ar = (cr > 0.0) ? 2.0 * a / r2 : 0.0;
-    const double dt_ = 1.0 + a * c, dr = 1.0 + ar * cr, both = 1.0 / (dt_ * dr);
-    const double gt = dr * both, gr = dt_ * both;
+    const double dtr = 1.0 + a * c, drr = 1.0 + ar * cr, both = 1.0 / (dtr * drr);
+    const double gt = drr * both, gr = dtr * both;
     for (int k = 0; k < 2; k++) {
       const double cu = co * flow_at(current, k, i) + ca * flow_at(wind, k, i);
-      const double fd = (cu - c * v[i][k] - a * c * f[i][k]) * gt;
+      const double fd = implicit_drag(a, gt, v[i][k], f[i][k], cu, c);
       tally(fd, v[i][k], 0.5 * a * (f[i][k] + fd));
       f[i][k] += fd;
       fsum[1 + k] += fd;
     }
     if (cr > 0.0) {
-      const double td = -cr * (omega[i][2] + ar * torque[i][2]) * gr;
+      const double td = implicit_drag(ar, gr, omega[i][2], torque[i][2], 0.0, cr);
       tally(td, omega[i][2], 0.5 * ar * (torque[i][2] + td));
       torque[i][2] += td;
     }
