@@ -43,6 +43,7 @@ seaice_test(test_fix_seaice_timestep)
 seaice_test(test_ridge_timestep)
 seaice_test(test_compute_seaice_energy)
 seaice_test(test_extreme_cases)
+seaice_test(test_fix_seaice_work)
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)

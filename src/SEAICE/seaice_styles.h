@@ -21,6 +21,7 @@
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
 #include "fix_seaice_timestep.h"
+#include "fix_seaice_work.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
 #include "seaice_beam_state.h"
@@ -47,6 +48,8 @@
     "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")   \
   X(compute, "seaice/energy", ComputeSeaiceEnergy,                                                 \
     "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")           \
+  X(fix, "seaice/work", FixSeaiceWork,                                                            \
+    "work done on the scene by atoms whose motion is prescribed (fix move), for the ledger")     \
   X(command, "seaice_state", SeaiceState,                                                          \
     "write or read the seaice_beam state that data files lack (orientations, bond references)")
 

@@ -1,0 +1,166 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#include "fix_seaice_work.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "modify.h"
+#include "seaice_cite.h"
+#include "seaice_stability.h"
+#include "update.h"
+
+#include <cstring>
+#include <string>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixSeaiceWork::FixSeaiceWork(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), icoef(Seaice::default_inertia(domain->dimension)), wsum(0.0),
+      power(0.0), ke_base(0.0), started(false)
+{
+  Seaice::cite(lmp);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix seaice/work requires an atom style with radius, rmass, omega and "
+                      "torque (e.g. atom_style sphere)");
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (key != "inertia")
+      error->all(FLERR, "Illegal fix seaice/work keyword '" + key + "': must be inertia");
+    if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix seaice/work inertia: needs a value");
+    icoef = Seaice::inertia_coef(lmp, "fix seaice/work", arg[iarg + 1]);
+  }
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  restart_global = 1;
+  nevery = 1;
+}
+
+int FixSeaiceWork::setmask()
+{
+  return END_OF_STEP;
+}
+
+/* ----------------------------------------------------------------------
+   fixes that reset forces: the forces before them are not kept, so the work done against
+   them cannot be measured
+------------------------------------------------------------------------- */
+
+void FixSeaiceWork::init()
+{
+  const char *resetting[] = {"setforce", "aveforce", "freeze", "lineforce", "planeforce"};
+  int *mask = atom->mask;
+  for (int ifix = 0; ifix < modify->nfix; ifix++) {
+    const Fix *other = modify->fix[ifix];
+    bool resets = false;
+    for (const char *style : resetting) resets = resets || strcmp(other->style, style) == 0;
+    if (!resets) continue;
+    int mine = 0, any = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) mine = 1;
+    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+    if (any)
+      error->all(FLERR, "Fix seaice/work {}: fix {} ({}) resets the forces on atoms of group {}, "
+                 "so the work done against them cannot be measured; prescribe their motion "
+                 "with fix move instead", id, other->id, other->style, group->names[igroup]);
+  }
+}
+
+void FixSeaiceWork::setup(int /*vflag*/)
+{
+  // a new run: the forces are evaluated afresh for the same state (no work between runs)
+  power = local_power();
+  if (!started) {
+    ke_base = kinetic();
+    started = true;
+  }
+}
+
+void FixSeaiceWork::end_of_step()
+{
+  const double now = local_power();
+  wsum -= 0.5 * update->dt * (power + now);
+  power = now;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSeaiceWork::local_power() const
+{
+  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  int *mask = atom->mask;
+  double p = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int k = 0; k < 3; k++) p += f[i][k] * v[i][k] + torque[i][k] * omega[i][k];
+  return p;
+}
+
+double FixSeaiceWork::kinetic() const
+{
+  double **v = atom->v, **omega = atom->omega;
+  double *rmass = atom->rmass, *radius = atom->radius;
+  int *mask = atom->mask;
+  double ke = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      const double w2 = omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
+                        omega[i][2] * omega[i][2];
+      const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+      ke += 0.5 * rmass[i] * (v2 + icoef * radius[i] * radius[i] * w2);
+    }
+  MPI_Allreduce(&ke, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+// 1 = the work done on the scene so far (the scalar), 2 = the power against the scene's
+// forces now, -sum(f.v + tau.omega) over the group
+double FixSeaiceWork::compute_scalar()
+{
+  double all;
+  MPI_Allreduce(&wsum, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all + (started ? kinetic() - ke_base : 0.0);
+}
+
+double FixSeaiceWork::compute_vector(int n)
+{
+  if (n == 0) return compute_scalar();
+  double all;
+  MPI_Allreduce(&power, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return -all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSeaiceWork::write_restart(FILE *fp)
+{
+  double all;
+  MPI_Allreduce(&wsum, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    const double v[2] = {all, started ? ke_base : 0.0};
+    int size = sizeof(v);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(v, sizeof(double), 2, fp);
+  }
+}
+
+void FixSeaiceWork::restart(char *buf)
+{
+  double v[2];
+  memcpy(v, buf, sizeof(v));
+  wsum = (comm->me == 0) ? v[0] : 0.0;    // the sum of all ranks, counted once
+  ke_base = v[1];
+  started = true;
+}
