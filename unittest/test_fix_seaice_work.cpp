@@ -96,8 +96,11 @@ TEST_F(Work, Errors)
 {
   EXPECT_LMP_ERROR("fix drive \\(setforce\\) resets the forces on atoms of group driver",
                    deck(push(1e-3, "setforce 0 0 0") + "run 0\n"));
-  EXPECT_LMP_ERROR("keyword 'colour': must be inertia",
-                   deck(push(1e-3) + "fix w2 all seaice/work colour 1\n"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(push(1e-3));
+  EXPECT_LMP_ERROR("keyword 'colour': must be inertia", deck("fix w2 all seaice/work colour 1\n"));
+  EXPECT_LMP_ERROR("inertia: needs a value", deck("fix w2 all seaice/work inertia\n"));
 }
 
 TEST(WorkMPI, TwoRanksMatchOneRank)
