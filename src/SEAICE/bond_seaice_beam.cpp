@@ -876,8 +876,8 @@ double BondSeaiceBeam::utilisation(int type, const Beam &bm, bool decide) const
 
 double BondSeaiceBeam::bonds_at(int i) const
 {
-  if (!state || !state->nbond || i < 0 || i >= atom->nlocal + atom->nghost) return 1.0;
-  return std::max(1.0, state->nbond[i]);
+  if (!state || !state->nbond || i < 0 || i >= atom->nlocal) return 0.0;
+  return state->nbond[i];
 }
 
 bool BondSeaiceBeam::loads(int i, int m, Beam &bm, double &util)

@@ -52,7 +52,7 @@ class BondSeaiceBeam : public Bond {
   // the elastic energy of the bonds that break (into the state fix's edamp and ebreak)
   void tally_energy() { ledger = true; }
   // fix seaice/timestep: the damping ratio of bond type t, and the intact bonds of a local
-  // or ghost atom as counted at the last force evaluation (1 when not counted yet)
+  // atom as counted at the last force evaluation (0 when not counted yet)
   double damping(int t) const { return zeta[t]; }
   double bonds_at(int i) const;
 

@@ -114,8 +114,10 @@ void ComputeSeaiceEnergy::compute_vector()
     local[CONTACT_DAMPING] = p->pvector[1];
   }
   if (Pair *p = force->pair_match("ridge", 1)) {
+    // its value 2 includes the energy released at failure, its value 6
     local[RIDGE_INTACT] = p->pvector[0];
-    local[RIDGE_FAILED] = p->pvector[1];
+    local[RIDGE_FAILED] = p->pvector[1] - p->pvector[5];
+    local[RIDGE_RELEASED] = p->pvector[5];
   }
   if (state) {
     local[BOND_DAMPING] = state->edamp;

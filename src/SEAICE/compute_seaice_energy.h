@@ -36,6 +36,7 @@ class ComputeSeaiceEnergy : public Compute {
     RIDGE_FAILED,
     BOND_DAMPING,
     BOND_BREAKING,
+    RIDGE_RELEASED,
     NVALUES
   };
 

@@ -4,9 +4,10 @@
 
    fix seaice/timestep: the stable timestep of velocity Verlet, 2/omega_max,
    of every mechanism present: beam bonds from the exact eigenvalues of each
-   bond's element (Eigen), contacts of floe_coulomb and ridge from the
-   stiffest current pair, buoyancy from the water-line spring.  Drag is
-   implicit and sets no limit.
+   bond's element (Eigen), contacts of floe_coulomb and ridge from each
+   current pair, both with each atom's mass shared among its elements (an
+   upper bound of the assembled system's omega_max), buoyancy from the
+   water-line spring.  Drag is implicit and sets no limit.
 ------------------------------------------------------------------------- */
 
 #include "fix_seaice_timestep.h"
@@ -19,8 +20,10 @@
 #include "error.h"
 #include "fix_buoyancy_drag.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
-#include "pair.h"
+#include "seaice_compat.h"
+#include "seaice_pair_common.h"
 #include "update.h"
 
 #include <Eigen/Eigenvalues>
@@ -41,7 +44,8 @@ static const char *const MECHANISM[] = {"none", "seaice_beam bonds", "floe_coulo
 
 FixSeaiceTimestep::FixSeaiceTimestep(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), safety(0.5), action(WARN),
-      icoef(Seaice::default_inertia(domain->dimension)), warned(false), checked(-1)
+      icoef(Seaice::default_inertia(domain->dimension)), warned(false), checked(-1), nmax(0),
+      nelem(nullptr)
 {
   if (narg < 4)
     error->all(FLERR, "Illegal fix seaice/timestep command: expected N (check every N steps, 0 "
@@ -84,7 +88,13 @@ FixSeaiceTimestep::FixSeaiceTimestep(LAMMPS *lmp, int narg, char **arg)
   size_vector = 9;
   global_freq = 1;    // the values are recomputed when asked for on another step
   extvector = 0;
+  comm_forward = comm_reverse = 1;    // the element counts
   for (double &v : values) v = 0.0;
+}
+
+FixSeaiceTimestep::~FixSeaiceTimestep()
+{
+  memory->destroy(nelem);
 }
 
 int FixSeaiceTimestep::setmask()
@@ -112,6 +122,63 @@ double FixSeaiceTimestep::compute_vector(int n)
 {
   if (checked != update->ntimestep) check(false);
   return values[n];
+}
+
+int FixSeaiceTimestep::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                         int * /*pbc*/)
+{
+  for (int k = 0; k < n; k++) buf[k] = nelem[list[k]];
+  return n;
+}
+
+void FixSeaiceTimestep::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) nelem[first + k] = buf[k];
+}
+
+int FixSeaiceTimestep::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = nelem[first + k];
+  return n;
+}
+
+void FixSeaiceTimestep::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) nelem[list[k]] += buf[k];
+}
+
+/* ----------------------------------------------------------------------
+   the contact style of a mechanism (FLOE_COULOMB, RIDGE), if present
+------------------------------------------------------------------------- */
+
+PairSeaiceContact *FixSeaiceTimestep::contacts(int mechanism)
+{
+  return dynamic_cast<PairSeaiceContact *>(
+      force->pair_match(mechanism == RIDGE ? "ridge" : "floe_coulomb", 1));
+}
+
+/* ----------------------------------------------------------------------
+   nelem: the elements of each atom, its intact bonds and current contacts (at least 1),
+   on its owner and its ghosts: contacts tallied where the pair is held, ghosts' tallies
+   summed onto their owners, the totals sent to the ghosts
+------------------------------------------------------------------------- */
+
+void FixSeaiceTimestep::count_elements()
+{
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->destroy(nelem);
+    memory->create(nelem, nmax, "seaice/timestep:nelem");
+  }
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) nelem[i] = 0.0;
+  for (int m : {FLOE_COULOMB, RIDGE})
+    if (auto p = contacts(m)) p->count_contacts(nelem);
+  SeaiceCompat::reverse_comm(comm, this);
+  auto bond = dynamic_cast<BondSeaiceBeam *>(force->bond_match("seaice_beam"));
+  for (int i = 0; i < nlocal; i++)
+    nelem[i] = std::fmax(1.0, nelem[i] + (bond ? bond->bonds_at(i) : 0.0));
+  SeaiceCompat::forward_comm(comm, this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -168,9 +235,9 @@ Seaice::StepLimit FixSeaiceTimestep::bond_limit()
       const double ia = icoef * rmass[i] * radius[i] * radius[i];
       const double ib = icoef * rmass[j] * radius[j] * radius[j];
       if (!(ia > 0.0) || !(ib > 0.0) || !(len2 > 0.0)) continue;
-      // each particle's mass and inertia shared out among its bonds: the highest element
+      // each particle's mass and inertia shared out among its elements: the highest element
       // frequency then bounds the assembled system's (Irons' element eigenvalue theorem)
-      const double na = bond->bonds_at(i), nb = bond->bonds_at(j);
+      const double na = nelem[i], nb = nelem[j];
       const double w2 = beam_omega2(bm.ka, bm.kb, bm.phi, bm.ktw, sqrt(len2), rmass[i] / na,
                                     rmass[j] / nb, ia / na, ib / nb, dim3);
       // the dampers, 2 zeta sqrt(m_eff k) with the full masses, damp the element of shared
@@ -194,12 +261,11 @@ Seaice::StepLimit FixSeaiceTimestep::bond_limit()
 
 void FixSeaiceTimestep::check(bool report)
 {
+  count_elements();
   Seaice::StepLimit local[NMECH];
   local[BOND] = bond_limit();
-  auto source = [&](Pair *p) { return dynamic_cast<Seaice::StableStepSource *>(p); };
-  if (auto p = source(force->pair_match("floe_coulomb", 1)))
-    local[FLOE_COULOMB] = p->stable_step(groupbit, icoef);
-  if (auto p = source(force->pair_match("ridge", 1))) local[RIDGE] = p->stable_step(groupbit, icoef);
+  for (int m : {FLOE_COULOMB, RIDGE})
+    if (auto p = contacts(m)) local[m] = p->stable_step(groupbit, icoef, nelem);
   for (int n = 0; n < modify->nfix; n++) {
     if (strcmp(modify->fix[n]->style, "buoyancy/drag") != 0) continue;
     auto f = dynamic_cast<FixBuoyancyDrag *>(modify->fix[n]);
@@ -208,18 +274,22 @@ void FixSeaiceTimestep::check(bool report)
     local[BUOYANCY].consider(b.omega2, b.id[0], b.id[1]);
   }
 
+  // the binding mechanism: the largest omega^2.  The two-atom elements (bonds, contacts)
+  // bound the omega^2 of the system without buoyancy; its springs to the sea level, on the
+  // same masses, add at most their largest omega^2 (Rayleigh quotients add)
   int which = NONE;
   Seaice::StepLimit all[NMECH];
-  double dtc = Seaice::critical_dt(0.0);
+  double w2max = 0.0, elements = 0.0;
   for (int m = BOND; m < NMECH; m++) {
     all[m] = Seaice::reduce_max(lmp, local[m]);
-    const double d = Seaice::critical_dt(all[m].omega2);
-    values[5 + m - BOND] = d;
-    if (d < dtc) {
-      dtc = d;
+    values[5 + m - BOND] = Seaice::critical_dt(all[m].omega2);
+    if (m != BUOYANCY) elements = std::fmax(elements, all[m].omega2);
+    if (all[m].omega2 > w2max) {
+      w2max = all[m].omega2;
       which = m;
     }
   }
+  const double dtc = Seaice::critical_dt(elements + all[BUOYANCY].omega2);
   const double dt = update->dt;
   values[0] = dtc;
   values[1] = (which == NONE) ? 0.0 : dt / dtc;

@@ -23,11 +23,16 @@ namespace LAMMPS_NS {
 class FixSeaiceTimestep : public Fix {
  public:
   FixSeaiceTimestep(class LAMMPS *, int, char **);
+  ~FixSeaiceTimestep() override;
   int setmask() override;
   void init() override;
   void setup(int) override;
   void end_of_step() override;
   double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   enum Mechanism { NONE, BOND, FLOE_COULOMB, RIDGE, BUOYANCY, NMECH };
 
@@ -44,9 +49,13 @@ class FixSeaiceTimestep : public Fix {
   bool warned;       // a warning since the last check that passed
   bigint checked;    // step of the values
   double values[9];
+  int nmax;          // length of nelem
+  double *nelem;     // elements (intact bonds, contacts) of each local and ghost atom, >= 1
 
   enum { WARN, ERROR, QUIET };
   void check(bool report);
+  class PairSeaiceContact *contacts(int mechanism);
+  void count_elements();
   Seaice::StepLimit bond_limit();
 };
 

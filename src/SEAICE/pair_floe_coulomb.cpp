@@ -243,19 +243,16 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the stiffest touching, unbonded pair with an atom in groupbit: normal mode k_n/m_eff
-   (tangent stiffness: 3/2 k_n for Hertz) and tangential k_t (1/m_i + 1/m_j)(1 + 1/icoef)
-   with rotation; a frozen particle has no inverse mass
+   the touching, unbonded pairs: normal stiffness k_n (tangent: 3/2 k_n for Hertz), k_t with
+   friction; a frozen particle has no inverse mass
 ------------------------------------------------------------------------- */
 
-void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
-                           Seaice::StepLimit &overlap)
+void PairFloeCoulomb::scan(const std::function<void(const Touch &)> &visit)
 {
   if (!list || !allocated) return;
   double **x = atom->x;
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *mask = atom->mask;
-  tagint *tag = atom->tag;
   const int dim = domain->dimension;
   const bool bonds = (atom->molecular == 1);
   const double inf = std::numeric_limits<double>::infinity();
@@ -268,7 +265,6 @@ void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       const int j = jlist[jj] & NEIGHMASK;
       if (have_bonded && bonded_first[i] + jj < (int)bonded.size() && bonded[bonded_first[i] + jj])
         continue;
-      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
       double rsq = 0.0;
       for (int k = 0; k < dim; k++) rsq += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
       const double radsum = radius[i] + radius[j];
@@ -282,8 +278,7 @@ void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       const double kt = (c.mu > 0.0) ? c.kt : 0.0;
       const double mi = (mask[i] & freeze_group_bit) ? inf : rmass[i];
       const double mj = (mask[j] & freeze_group_bit) ? inf : rmass[j];
-      limit.consider(Seaice::contact_omega2(kn, kt, mi, mj, icoef), tag[i], tag[j]);
-      overlap.consider(ov / std::min(radius[i], radius[j]), tag[i], tag[j]);
+      visit({i, j, kn, kt, mi, mj, ov / std::min(radius[i], radius[j])});
     }
   }
 }

@@ -41,8 +41,7 @@ class PairFloeCoulomb : public PairSeaiceContact {
   std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
   bigint bonds_broken_seen;         // beam bonds broken when they were last flagged
 
-  void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
-            Seaice::StepLimit &overlap) override;
+  void scan(const std::function<void(const Touch &)> &visit) override;
   void mark_bonded();
 
   // the kernel, specialised for the features a scene uses (chosen in compute())

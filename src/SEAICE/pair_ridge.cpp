@@ -48,6 +48,7 @@ struct PairRidge::Pairwise {
   double energy;       // elastic energy (J)
   double qintact;      // dissipated before failure: friction and damping (J)
   double qfailed;      // dissipated by post-failure sliding and released at failure (J)
+  double released;     // of qfailed, the elastic energy released at failure (J)
   double area;         // horizontal overlap area A_h (m^2), after failure
   double ft, limit;    // the force that the Coulomb limit caps and that limit (N)
   bool failed, just_failed, sliding;
@@ -56,7 +57,7 @@ struct PairRidge::Pairwise {
 /* ---------------------------------------------------------------------- */
 
 PairRidge::PairRidge(LAMMPS *lmp)
-    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 5, "SEAICE_RIDGE_HEAT",
+    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 6, "SEAICE_RIDGE_HEAT",
                         "ridge_heat_intact", "ridge_heat_failed"),
       thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81), persist(0),
       toughness(nullptr), nmax(0), hall(nullptr)
@@ -64,7 +65,7 @@ PairRidge::PairRidge(LAMMPS *lmp)
   Seaice::require_si(lmp, "Pair ridge");
   comm_forward = 1;    // the thickness
   coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
-  counters = {0, 1, 4};    // the dissipated energies, the failures so far
+  counters = {0, 1, 4, 5};    // the dissipated and released energies, the failures so far
 }
 
 PairRidge::~PairRidge()
@@ -225,7 +226,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
 
   p.failed = std::fabs(shear[3]) > 0.5;
   p.just_failed = false;
-  p.qintact = p.qfailed = 0.0;
+  p.qintact = p.qfailed = p.released = 0.0;
   p.area = 0.0;
 
   // interface normal stress of two overriding floes: (rho_w - rho_i) g (h_i + h_j), with the
@@ -267,7 +268,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
         for (int k = 0; k < 2; k++) shear[k] = -p.f[k] / c.kt;
         shear[2] = 0.0;
       }
-      if (tally) p.qfailed = out.energy - e2;
+      if (tally) p.qfailed = p.released = out.energy - e2;
       p.energy = e2;
       p.sliding = true;
       p.ft = p.limit = cap;
@@ -337,26 +338,21 @@ void PairRidge::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the stiffest touching pair with an atom in groupbit: intact, the normal mode k_n/m_eff and
-   the tangential k_t (1/m_i + 1/m_j)(1 + 1/icoef); failed, the slip spring k_t in the
-   tangential mode (it is the stiffer)
+   the touching pairs: intact, k_n and k_t with friction; failed, the slip spring k_t alone
 ------------------------------------------------------------------------- */
 
-void PairRidge::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
-                     Seaice::StepLimit &overlap)
+void PairRidge::scan(const std::function<void(const Touch &)> &visit)
 {
   if (!list || !allocated || !hall || !fix_history) return;
   double **x = atom->x;
   double *radius = atom->radius, *rmass = atom->rmass;
-  int *type = atom->type, *mask = atom->mask;
-  tagint *tag = atom->tag;
+  int *type = atom->type;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     int *jlist = list->firstneigh[i];
     const double *allhist = fix_history->firstvalue[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
       const double rsq = dx * dx + dy * dy, radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) continue;
@@ -364,9 +360,8 @@ void PairRidge::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
       const double kn = l.kfac * std::min(hall[i], hall[j]);
       const double kt = (l.mu > 0.0) ? kn * l.ktfac : 0.0;
       const bool failed = std::fabs(allhist[NHISTORY * jj + 3]) > 0.5;
-      limit.consider(Seaice::contact_omega2(failed ? 0.0 : kn, kt, rmass[i], rmass[j], icoef),
-                     tag[i], tag[j]);
-      overlap.consider((radsum - sqrt(rsq)) / std::min(radius[i], radius[j]), tag[i], tag[j]);
+      visit({i, j, failed ? 0.0 : kn, kt, rmass[i], rmass[j],
+             (radsum - sqrt(rsq)) / std::min(radius[i], radius[j])});
     }
   }
 }
@@ -391,7 +386,7 @@ template <int EVFLAG> void PairRidge::eval()
   int **firstneigh = list->firstneigh;
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
-  double qi = 0.0, qf = 0.0, nfailed = 0.0, ncontact = 0.0, nevents = 0.0;
+  double qi = 0.0, qf = 0.0, qr = 0.0, nfailed = 0.0, ncontact = 0.0, nevents = 0.0;
   double **x = atom->x;
 
   // in blocks of touching pairs, as pair floe_coulomb: find them (and end the contacts that
@@ -425,6 +420,7 @@ template <int EVFLAG> void PairRidge::eval()
       }
       qi += share * p.qintact;
       qf += share * p.qfailed;
+      qr += share * p.released;
       ncontact += share;
       if (p.failed) nfailed += share;
       if (p.just_failed) nevents += share;
@@ -495,6 +491,7 @@ template <int EVFLAG> void PairRidge::eval()
   pvector[2] = nfailed;
   pvector[3] = ncontact;
   pvector[4] += nevents;
+  pvector[5] += qr;
   if (tally_heat) heat_tally.finish(lmp, this);
 }
 

@@ -47,8 +47,7 @@ class PairRidge : public PairSeaiceContact {
   int nmax;
   double *hall;    // thickness of local and ghost atoms (forward comm at reneighboring)
 
-  void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
-            Seaice::StepLimit &overlap) override;
+  void scan(const std::function<void(const Touch &)> &visit) override;
 
   void refresh_thickness();
   template <int EVFLAG> void eval();

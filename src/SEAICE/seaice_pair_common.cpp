@@ -348,17 +348,38 @@ void PairSeaiceContact::end_of_compute()
 {
   if (update->setupflag) {
     Seaice::StepLimit limit, overlap;
-    scan(~0, Seaice::default_inertia(domain->dimension), limit, overlap);
+    const double icoef = Seaice::default_inertia(domain->dimension);
+    scan([&](const Touch &t) {
+      const tagint *tag = atom->tag;
+      limit.consider(Seaice::contact_omega2(t.kn, t.kt, t.mi, t.mj, icoef), tag[t.i], tag[t.j]);
+      overlap.consider(t.overlap, tag[t.i], tag[t.j]);
+    });
     setup_warnings.check(lmp, style, limit, overlap);
   }
   // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
   if (Seaice::restart_step(lmp)) Seaice::gather_counters(lmp, pvector, counters);
 }
 
-Seaice::StepLimit PairSeaiceContact::stable_step(int groupbit, double icoef)
+void PairSeaiceContact::count_contacts(double *count)
 {
-  Seaice::StepLimit limit, overlap;
-  scan(groupbit, icoef, limit, overlap);
+  const int nlocal = atom->nlocal, newton = force->newton_pair;
+  scan([&](const Touch &t) {
+    if (!(t.kn > 0.0) && !(t.kt > 0.0)) return;
+    count[t.i] += 1.0;
+    if (newton || t.j < nlocal) count[t.j] += 1.0;
+  });
+}
+
+Seaice::StepLimit PairSeaiceContact::stable_step(int groupbit, double icoef, const double *share)
+{
+  Seaice::StepLimit limit;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  scan([&](const Touch &t) {
+    if (!(mask[t.i] & groupbit) && !(mask[t.j] & groupbit)) return;
+    limit.consider(Seaice::contact_omega2(t.kn, t.kt, t.mi / share[t.i], t.mj / share[t.j], icoef),
+                   tag[t.i], tag[t.j]);
+  });
   return limit;
 }
 

@@ -15,6 +15,7 @@
 #include "seaice_stability.h"
 
 #include <cstdio>
+#include <functional>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -90,7 +91,7 @@ namespace Seaice {
 // in the arrays named by the derived constructor (in pair_coeff's order, for restart and data
 // files), unlike types mixed by mix(); each style's init_one() fills the table of laws the
 // kernels read.
-class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
+class PairSeaiceContact : public Pair {
  public:
   ~PairSeaiceContact() override;
   void init_style() override;
@@ -102,8 +103,12 @@ class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
-  // the stiffest current contact (fix seaice/timestep)
-  Seaice::StepLimit stable_step(int groupbit, double icoef) override;
+  // fix seaice/timestep: this rank's current contacts (of non-zero stiffness) added to count
+  // (local and ghost atoms) at both atoms, a pair that two ranks hold at its local atom only;
+  // and the stiffest contact with an atom in groupbit, each atom's mass and inertia divided
+  // by share (its elements)
+  void count_contacts(double *count);
+  Seaice::StepLimit stable_step(int groupbit, double icoef, const double *share);
 
  protected:
   // style: its name in messages; nhistory: values per contact; nsingle, nextra: the lengths
@@ -144,9 +149,13 @@ class PairSeaiceContact : public Pair, public Seaice::StableStepSource {
   // at the end of compute(): in a run's setup, the timestep and the start overlaps; before a
   // restart file, the counters onto rank 0
   void end_of_compute();
-  // the stiffest contact and the largest overlap / smaller radius of this rank
-  virtual void scan(int groupbit, double icoef, Seaice::StepLimit &limit,
-                    Seaice::StepLimit &overlap) = 0;
+  // a touching pair i, j of this rank: its normal (tangent) and tangential (0 if frictionless)
+  // stiffness, masses (inf: frozen) and overlap / smaller radius; scan() visits each
+  struct Touch {
+    int i, j;
+    double kn, kt, mi, mj, overlap;
+  };
+  virtual void scan(const std::function<void(const Touch &)> &visit) = 0;
   Seaice::Coeffs coeff_values() const;
 };
 

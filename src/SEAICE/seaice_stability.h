@@ -65,7 +65,7 @@ namespace Seaice {
   // the value of an 'inertia disc|sphere' keyword of style (0.5 or 0.4), else error->all
   double inertia_coef(LAMMPS *lmp, const std::string &style, const std::string &value);
 
-  // Something that limits the timestep (a contact pair style, fix buoyancy/drag): the largest
+  // Something that limits the timestep with one-atom elements (fix buoyancy/drag): the largest
   // omega^2 of its elements on this rank that touch an atom of groupbit
   class StableStepSource {
    public:
