@@ -40,6 +40,7 @@ seaice_test(test_fix_buoyancy_drag)
 seaice_test(test_pair_floe_coulomb)
 seaice_test(test_pair_ridge)
 seaice_test(test_fix_seaice_timestep)
+target_link_libraries(test_fix_seaice_timestep PRIVATE Eigen3::Eigen)    # the assembled rows
 seaice_test(test_ridge_timestep)
 seaice_test(test_compute_seaice_energy)
 seaice_test(test_extreme_cases)

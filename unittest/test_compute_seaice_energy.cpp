@@ -35,7 +35,8 @@ enum {
   RIDGE_FAILED,
   BOND_DAMPING,
   BOND_BREAKING,
-  NVALUES = BOND_BREAKING
+  RIDGE_RELEASED,
+  NVALUES = RIDGE_RELEASED
 };
 
 // a 2d side-view box of hex-packed, bonded disks (d = 0.25 m); the regions are given by
@@ -100,6 +101,24 @@ std::string ridging_scene()
          "velocity all set v_vx v_vy NULL sum yes units box\n"
          "pair_style ridge\npair_coeff * * 2e7 0.185 0.4 1285e3\n"
          "fix nve all nve/sphere disc\nfix 2d all enforce2d\ncompute rp all pair ridge\n";
+}
+
+// plan view: two floes of radius 1 m and h = 0.5 m, centres d apart, moving towards each
+// other at v each, pair ridge with friction mu (E = 2e7 Pa, nu = 0.185, K_Ic = 1.285e6 Pa m^0.5)
+const double R_E = 2e7, R_NU = 0.185, R_KIC = 1.285e6, R_H = 0.5, R_RHO = 916.0;
+std::string two_floes(double d, double v, double mu)
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nboundary f f p\nneighbor 0.5 bin\n"
+         "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
+         "fix th all property/atom d_thickness\ncreate_atoms 1 single 0 0 0\n"
+         "create_atoms 1 single " +
+         num(d) + " 0 0\nset group all diameter 2.0\nset group all d_thickness " + num(R_H) +
+         "\nset group all mass " + num(R_RHO * PI * R_H) + "\nset atom 1 vx " + num(v) +
+         "\nset atom 2 vx " + num(-v) + "\npair_style ridge\npair_coeff * * " + num(R_E) + " " +
+         num(R_NU) + " " + num(mu) + " " + num(R_KIC) +
+         "\nfix nve all nve/sphere disc\nfix 2d all enforce2d\ncompute rp all pair ridge\n"
+         "compute led all seaice/energy\nthermo_style custom step c_led[1] c_rp[6]\n";
 }
 
 class Ledger : public Fixture {
@@ -213,6 +232,63 @@ TEST_F(Ledger, RidgingSceneTotalFallsWithDt)
   const double e2 = departure(ridging_scene(), 1e-3, 20.0, "c_rp[5]");
   EXPECT_LT(e1, 1.5e-3);    // measured 6.8e-4 and 3.4e-4
   EXPECT_LT(e2, 0.65 * e1);
+}
+
+// ---------------------------------------------------------------- failing ridge contacts
+
+TEST_F(Ledger, FailingRidgeContactReleasesItsElasticEnergy)
+{
+  // two floes at rest overlapping by delta, k_n delta = 1.5 K_Ic h^1.5: the contact fails on
+  // the first step and releases its elastic energy k_n delta^2 / 2 less that of its slip
+  // spring k_t loaded to the residual strength mu |rho_w - rho_i| g (2h) A_h (A_h the lens
+  // of the two disks): nothing of it is sliding.  Frictionless, all of it.
+  const double kn = R_E * R_H, kt = kn * 2 * (1 - R_NU) / (2 - R_NU);
+  const double delta = 1.5 * R_KIC * std::pow(R_H, 1.5) / kn, d = 2.0 - delta;
+  const double lens = 2 * std::acos(d / 2) - 0.5 * d * std::sqrt(4 - d * d);
+  for (double mu : {0.0, 0.4}) {
+    fresh();
+    deck(two_floes(d, 0.0, mu) + "timestep 1e-9\nrun 1\n");
+    const double cap = mu * (1000.0 - R_RHO) * 9.81 * 2 * R_H * lens;
+    const double released = 0.5 * kn * delta * delta - 0.5 * cap * cap / kt;
+    EXPECT_EQ(eval("c_rp[3]"), 1.0) << mu;    // failed
+    EXPECT_NEAR(led(RIDGE_RELEASED) / released, 1.0, 1e-9) << mu;
+    EXPECT_DOUBLE_EQ(eval("c_rp[6]"), led(RIDGE_RELEASED));
+    EXPECT_NEAR(led(RIDGE_FAILED), 0.0, 1e-12 * released) << mu;
+    EXPECT_DOUBLE_EQ(eval("c_rp[2]"), led(RIDGE_FAILED) + led(RIDGE_RELEASED));
+  }
+}
+
+TEST_F(Ledger, HeadOnRidgeFailureClosesTheLedger)
+{
+  // frictionless floes driven together at 5 m/s each: the contact loads up to K_Ic h^1.5 and
+  // fails, releasing at least F^2 / (2 k_n) (at most one step's overshoot more); then the
+  // floes pass through each other with the kinetic energy that is left.  The total holds to
+  // first order in dt: the force drops to 0 within the step (measured 5.3e-4 at 1e-5 s and
+  // 2.7e-4 at 5e-6 s: the half kick F v_rel dt / 2 that the step does not take)
+  const double v = 5.0, kn = R_E * R_H, f = R_KIC * std::pow(R_H, 1.5);
+  double worst[2];
+  for (int n = 0; n < 2; n++) {
+    const double dt = n ? 5e-6 : 1e-5;
+    const int steps = (int)std::lround(0.02 / dt);
+    fresh();
+    deck(two_floes(2.001, v, 0.0) + "timestep " + num(dt) + "\nrun 0\n");
+    const double e0 = led(TOTAL);
+    EXPECT_NEAR(e0, R_RHO * PI * R_H * v * v, 1e-12 * e0);
+    deck("thermo " + std::to_string(steps) + "\nfix t all vector " + std::to_string(steps / 20) +
+         " c_led[1]\nrun " + std::to_string(steps) + "\n");
+    EXPECT_EQ(eval("c_rp[5]"), 1.0);    // one failure
+    const double released = led(RIDGE_RELEASED), fmax = f + kn * 2 * v * dt;
+    EXPECT_GE(released, 0.5 * f * f / kn);
+    EXPECT_LE(released, 0.5 * fmax * fmax / kn);
+    EXPECT_EQ(led(RIDGE_FAILED), 0.0);
+    EXPECT_EQ(led(CONTACT), 0.0);
+    EXPECT_NEAR(led(KE_TRANS) + released, led(TOTAL), 1e-12 * e0);
+    worst[n] = 0.0;
+    for (int k = 1; k <= 20; k++)
+      worst[n] = std::max(worst[n], std::fabs(eval("f_t[" + std::to_string(k) + "]") - e0) / e0);
+  }
+  EXPECT_LT(worst[0], 1e-3);
+  EXPECT_LT(worst[1], 0.6 * worst[0]);
 }
 
 // ---------------------------------------------------------------- restart, ranks, errors

@@ -5,6 +5,8 @@
 
 #include "seaice_test.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -57,6 +59,43 @@ std::string contact_pair(int dim, double r, double d, double m, const std::strin
        num(2 * r) + "\nset group all mass " + num(m) + "\nset group all d_thickness 0.5\n" + pair +
        "timestep 1e-9\n";
   return s;
+}
+
+// n disks of radius 1 and mass m in a row along x, 1.9 m apart: each touches its neighbours
+std::string row_of_disks(int n, double m, const std::string &pair)
+{
+  std::string s = contact_pair(2, 1.0, 1.9, m, pair);
+  for (int k = 2; k < n; k++)
+    s += "create_atoms 1 single " + num(1.9 * k) + " 0 0\nset atom " + std::to_string(k + 1) +
+        " diameter 2 mass " + num(m) + " d_thickness 0.5\n";
+  return s;
+}
+
+// the highest omega^2 of the assembled row: translations x, y and rotation of each disk, the
+// normal springs kn between the centres and the tangential springs kt at the contact points
+// (slip (y_j - r theta_j) - (y_i + r theta_i)), masses m and disks' inertia m r^2/2 (r = 1)
+double row_omega2(int n, double m, double kn, double kt)
+{
+  const int dof = 3 * n;
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(dof, dof);
+  for (int c = 0; c + 1 < n; c++) {
+    Eigen::VectorXd bn = Eigen::VectorXd::Zero(dof), bt = Eigen::VectorXd::Zero(dof);
+    bn(3 * c) = -1.0;
+    bn(3 * c + 3) = 1.0;
+    bt(3 * c + 1) = -1.0;
+    bt(3 * c + 2) = -1.0;
+    bt(3 * c + 4) = 1.0;
+    bt(3 * c + 5) = -1.0;
+    k += kn * bn * bn.transpose() + kt * bt * bt.transpose();
+  }
+  Eigen::VectorXd s(dof);    // M^-1/2
+  for (int i = 0; i < n; i++) {
+    s(3 * i) = s(3 * i + 1) = 1.0 / std::sqrt(m);
+    s(3 * i + 2) = 1.0 / std::sqrt(0.5 * m);
+  }
+  const Eigen::MatrixXd a = s.asDiagonal() * k * s.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(a, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().maxCoeff();
 }
 
 class Timestep : public Fixture {
@@ -178,6 +217,34 @@ TEST_F(Timestep, FloeCoulombContactIsSqrtKnOverMeff)
   EXPECT_EQ(eval("f_ts[2]"), 0.0);
 }
 
+TEST_F(Timestep, ContactsShareTheMassesOfTheirAtoms)
+{
+  // a row of touching disks, frictionless: each disk's mass shared among its contacts.  Three
+  // disks: the middle contact element k_n (1/m + 2/m) is the assembled 3 k_n/m exactly (full
+  // masses say 2 k_n/m); four: 4 k_n/m, above the assembled (2 + sqrt 2) k_n/m
+  const double m = 50.0, e = 1e8, nu = 0.3, kt = e * 2 * (1 - nu) / (2 - nu);
+  const std::string frictionless = "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n";
+  for (int n : {3, 4}) {
+    fresh();
+    deck(row_of_disks(n, m, frictionless) + "fix ts all seaice/timestep 0\nrun 0\n");
+    const double bound = 2.0 / std::sqrt((n == 3 ? 3 : 4) * e / m);
+    const double exact = 2.0 / std::sqrt(row_omega2(n, m, e, 0.0));
+    EXPECT_NEAR(eval("f_ts[7]") / bound, 1.0, 1e-12) << n;
+    EXPECT_LE(eval("f_ts[7]"), exact * (1 + 1e-12)) << n;
+    if (n == 3) {
+      EXPECT_NEAR(exact / bound, 1.0, 1e-9);
+    }
+    EXPECT_NEAR(eval("f_ts[1]"), eval("f_ts[7]"), 0.0);
+  }
+  // with friction, three disks: the tangential mode of the middle element, k_t (1/m + 2/m)
+  // (1 + 2) = 9 k_t/m, bounds the assembled system with its rotations
+  fresh();
+  deck(row_of_disks(3, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0.5 0\n") +
+       "fix ts all seaice/timestep 0\nrun 0\n");
+  EXPECT_NEAR(eval("f_ts[7]") / (2.0 / std::sqrt(9 * kt / m)), 1.0, 1e-12);
+  EXPECT_LE(eval("f_ts[7]"), 2.0 / std::sqrt(row_omega2(3, m, e, kt)));
+}
+
 TEST_F(Timestep, HertzContactUsesItsTangentStiffness)
 {
   const double m = 50.0, e = 1e8, nu = 0.3, r = 1.0, delta = 0.1;
@@ -254,6 +321,51 @@ TEST_F(Timestep, ActionErrorStops)
   deck(contact_pair(2, 1.0, 1.99, m, "pair_style floe_coulomb\npair_coeff * * 1e8 0.3 0 0\n"));
   deck("fix ts all seaice/timestep 0 action error\ntimestep " + num(0.6 * dtc) + "\n");
   EXPECT_LMP_ERROR("the timestep .* s is 0.6 times the critical timestep", deck("run 0"));
+}
+
+// ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST(TimestepMPI, TwoRanksGiveTheLimitsOfOne)
+{
+  // a bonded chain of 4 disks (r = 0.5, 1 m apart) continued by 2 touching ones (0.95 m
+  // apart), split between the ranks at x = 3.5: the binding contact 4-5 (atom 4 has a bond
+  // and a contact, atom 5 two contacts) and its atoms' element counts cross the boundary
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  std::string d = "units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
+                  "comm_modify vel yes cutoff 3.0\nneighbor 1.0 bin\nboundary f f p\n"
+                  "region box block -2 9 -5 5 -0.5 0.5\n"
+                  "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
+  for (double x : {0.0, 1.0, 2.0, 3.0, 3.95, 4.9})
+    d += "create_atoms 1 single " + num(x) + " 0 0\n";
+  d += "set group all diameter 1.0\nset group all density/disc 900\n"
+       "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+       "bond_style seaice_beam\nbond_coeff 1 1e9 0.3 1.0 0 never\n"
+       "create_bonds many all all 1 0.99 1.01\ntimestep 1e-9\n"
+       "fix ts all seaice/timestep 0\nthermo_style custom step f_ts[1] f_ts[6] f_ts[7]\nrun 0\n";
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  run_deck(lmp, "processors 2 1 1\n" + d);
+  const int nlocal = lmp->atom->nlocal;
+  double two[10];
+  for (int k = 1; k <= 9; k++) two[k] = SeaiceTest::eval(lmp, "f_ts[" + std::to_string(k) + "]");
+  delete lmp;
+  if (me != 0) return;
+  EXPECT_GT(nlocal, 0);
+  EXPECT_LT(nlocal, 6);
+  auto ref = make_lammps(MPI_COMM_SELF);
+  run_deck(ref, d);
+  for (int k : {1, 2, 3, 6, 7, 8, 9}) {    // (4), (5): the atoms, which ties may swap
+    const double one = SeaiceTest::eval(ref, "f_ts[" + std::to_string(k) + "]");
+    if (std::isinf(one))
+      EXPECT_TRUE(std::isinf(two[k])) << k;
+    else
+      EXPECT_NEAR(two[k], one, 1e-12 * one) << k;
+  }
+  EXPECT_FALSE(std::isinf(SeaiceTest::eval(ref, "f_ts[6]")));
+  EXPECT_FALSE(std::isinf(SeaiceTest::eval(ref, "f_ts[7]")));
+  delete ref;
 }
 
 TEST_F(Timestep, BadArguments)

@@ -502,22 +502,27 @@ TEST_F(Ridge, FloesAtTheSamePositionAreAnError)
 
 TEST_F(Ridge, CountersThroughRestart)
 {
-  // a failure and sliding: failures so far [5] and the dissipated energies [1], [2] survive
+  // a failure and sliding: failures so far [5] and the dissipated and released energies [1],
+  // [2], [6] survive
   deck(two_floes(2.01, 0.0, 1.0, 1.0, 0.5, 0.5));
   deck("fix m1 f1 move linear 0 0 0\nfix m2 f2 move linear -1.0 0 0\n"
        "timestep 1e-5\nrun 12000\nrun 0\n");
   const double q1 = eval("c_rp[1]"), q2 = eval("c_rp[2]"), n5 = eval("c_rp[5]");
+  const double q6 = eval("c_rp[6]");
   ASSERT_EQ(n5, 1.0);
-  ASSERT_GT(q2, 0.0);
+  ASSERT_GT(q2, q6);
+  ASSERT_GT(q6, 0.0);
   deck("write_restart test_ridge_counters.restart\n");
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
   deck("read_restart test_ridge_counters.restart\nneighbor 1.0 bin\n"
        "fix th all property/atom d_thickness\n"
-       "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[5]\nrun 0\n");
+       "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[5] c_rp[6]\n"
+       "run 0\n");
   EXPECT_EQ(eval("c_rp[5]"), n5);
   EXPECT_DOUBLE_EQ(eval("c_rp[1]"), q1);
   EXPECT_DOUBLE_EQ(eval("c_rp[2]"), q2);
+  EXPECT_DOUBLE_EQ(eval("c_rp[6]"), q6);
   remove("test_ridge_counters.restart");
 }
 

@@ -26,10 +26,17 @@ double rule_dt()
   return 2.0 / std::sqrt(6 * ct * E / (RHO * PI * r * r));
 }
 
-// a periodic, packed field of 64 floes (1 m thick) with friction 0.4, no damping and no
-// failure, set moving by small velocities; v_etot its kinetic (translation and disk rotation)
-// plus contact elastic energy
-std::string packed_field()
+// the frictionless pair limit of two of the smallest floes, 2 / sqrt(k_n (2/m)), k_n = E h
+double pair_dt_frictionless()
+{
+  const double r = 0.5 * DMIN;
+  return 2.0 / std::sqrt(2 * E / (RHO * PI * r * r));
+}
+
+// a periodic, packed field of 64 floes (1 m thick, 6 contacts each) with friction mu (0.4),
+// no damping and no failure, set moving by small velocities; v_etot its kinetic (translation
+// and disk rotation) plus contact elastic energy
+std::string packed_field(double mu = 0.4)
 {
   return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
          "comm_modify vel yes\nboundary p p p\nneighbor 4.0 bin\nlattice hex " +
@@ -41,8 +48,8 @@ std::string packed_field()
          num(RHO) +
          "*PI*(0.5*v_d)^2\nset group all mass v_m\n"
          "pair_style ridge\npair_coeff * * " +
-         num(E) + " " + num(NU) +
-         " 0.4 0 0\n"
+         num(E) + " " + num(NU) + " " + num(mu) +
+         " 0 0\n"
          "variable vx atom 0.01*sin(13.1*id)\nvariable vy atom 0.01*cos(5.7*id)\n"
          "velocity all set v_vx v_vy 0 units box\n"
          "fix nve all nve/sphere disc\nfix 2d all enforce2d\nfix ts all seaice/timestep 0\n"
@@ -64,12 +71,39 @@ class RidgeTimestep : public Fixture {
 TEST_F(RidgeTimestep, RuleIsTheFixsLimitOfThePackedField)
 {
   deck(packed_field() + "timestep 0.01\nrun 0\n");
-  // the fix takes the stiffest current pair; the rule, two of the smallest floes: a bound,
-  // reached within the size spread of the field (r from 19.94 to 20.14 m)
-  const double fix = eval("f_ts[8]");
-  EXPECT_GE(fix, rule_dt());
-  EXPECT_LT(fix, 1.01 * rule_dt());
+  // the fix shares each floe's mass among its 6 contacts: the rule of two of the smallest
+  // floes over sqrt(6), reached within the size spread of the field (r from 19.94 to 20.14 m)
+  const double fix = eval("f_ts[8]"), rule = rule_dt() / std::sqrt(6.0);
+  EXPECT_GE(fix, rule);
+  EXPECT_LT(fix, 1.01 * rule);
   EXPECT_EQ(eval("f_ts[3]"), 3.0);    // ridge contacts bind
+}
+
+TEST_F(RidgeTimestep, FrictionlessPackedFieldIsBoundedAtHalfTheLimit)
+{
+  // without friction nothing dissipates: the energy stays within 2% over 10000 steps at 0.5
+  // of the fix's limit (measured: 0.9%), which is 1/sqrt(6) of the pair limit
+  deck(packed_field(0.0) + "timestep 0.01\nrun 0\n");
+  const double limit = eval("f_ts[8]");
+  EXPECT_GE(limit, pair_dt_frictionless() / std::sqrt(6.0));
+  EXPECT_LT(limit, 1.01 * pair_dt_frictionless() / std::sqrt(6.0));
+  deck("timestep " + num(0.5 * limit) + "\nthermo 100\nrun 0\n");
+  const double e0 = eval("v_etot");
+  double emax = 0.0;
+  for (int k = 0; k < 20; k++) {
+    deck("run 500\n");
+    emax = std::max(emax, eval("v_etot"));
+  }
+  EXPECT_LT(emax, 1.02 * e0);
+  // at 0.42 of the pair limit (1.03 of the fix's), where the field blew up with the safety
+  // fraction 0.5 of that pair limit (a warning only from 0.5), the energy grows 1.5x in 2000
+  // steps
+  fresh();
+  deck(packed_field(0.0) + "timestep " + num(0.42 * pair_dt_frictionless()) +
+       "\nthermo 100\nrun 0\n");
+  const double e1 = eval("v_etot");
+  deck("run 2000\n");
+  EXPECT_GT(eval("v_etot"), 1.5 * e1);
 }
 
 TEST_F(RidgeTimestep, EnergyStaysBoundedAtHalfTheRuleAndGrowsAtTwice)
