@@ -131,10 +131,11 @@ std::vector<Case> matrix()
     c.push_back({tag + "_dt0.5", bonded_pair(e, "never"), 0.5, 0, 2000, 0, SILENT, false, BOUNDED});
     c.push_back({tag + "_dt1", bonded_pair(e, "never"), 1.0, 0, 200, 0, WARNS, false, WARNED});
     c.push_back({tag + "_dt2", bonded_pair(e, "never"), 2.0, 0, 2000, 0, WARNS, false, STOPS});
-    // breaking floes at 0.5 dt_crit of their bonds (binding at the start), below the limit
-    // of their stiffer contacts, which fix seaice/timestep sees once they touch
+    // breaking floes at 0.3 dt_crit of their bonds (binding at the start): once the floes
+    // touch, their contacts and bonds share the atoms' masses and the contacts bind (0.5 and
+    // 0.4 dt_crit at the start reached 0.56 to 0.60 and up to 0.52 of their limit: warned)
     c.push_back(
-        {tag + "_breaking_dt0.5", breaking_floes(e), 0.5, 0, 0, 0.2, SILENT, false, BOUNDED});
+        {tag + "_breaking_dt0.3", breaking_floes(e), 0.3, 0, 0, 0.2, SILENT, false, BOUNDED});
   }
   // contacts from creeping to fast, at half the critical timestep of the touching pair
   for (double v : {1e-6, 1.0, 10.0})

@@ -18,8 +18,8 @@ const double E = 2.0e7, NU = 0.185, RHO = 916.0, A = 40.0;
 // diameters 40.08 (1 +- 0.005) m on a 40 m triangular lattice: every neighbour pair overlaps
 const double DMIN = 40.08 * 0.995;
 
-// the Howto's rule: dt_crit = 2 / omega with omega^2 = 3 k_t (2 / m) for two of the smallest
-// floes, k_t = E h 2(1-nu)/(2-nu), m = rho pi r^2 h (h cancels)
+// the Howto's rule for one pair: dt_pair = 2 / omega with omega^2 = 3 k_t (2 / m) for two of
+// the smallest floes, k_t = E h 2(1-nu)/(2-nu), m = rho pi r^2 h (h cancels)
 double rule_dt()
 {
   const double ct = 2 * (1 - NU) / (2 - NU), r = 0.5 * DMIN;
@@ -66,6 +66,16 @@ class RidgeTimestep : public Fixture {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
   }
+  // the largest v_etot at the ends of n runs of the given steps
+  double max_energy(int n, int steps)
+  {
+    double emax = 0.0;
+    for (int k = 0; k < n; k++) {
+      deck("run " + std::to_string(steps) + "\n");
+      emax = std::max(emax, eval("v_etot"));
+    }
+    return emax;
+  }
 };
 
 TEST_F(RidgeTimestep, RuleIsTheFixsLimitOfThePackedField)
@@ -89,12 +99,7 @@ TEST_F(RidgeTimestep, FrictionlessPackedFieldIsBoundedAtHalfTheLimit)
   EXPECT_LT(limit, 1.01 * pair_dt_frictionless() / std::sqrt(6.0));
   deck("timestep " + num(0.5 * limit) + "\nthermo 100\nrun 0\n");
   const double e0 = eval("v_etot");
-  double emax = 0.0;
-  for (int k = 0; k < 20; k++) {
-    deck("run 500\n");
-    emax = std::max(emax, eval("v_etot"));
-  }
-  EXPECT_LT(emax, 1.02 * e0);
+  EXPECT_LT(max_energy(20, 500), 1.02 * e0);
   // at 0.42 of the pair limit (1.03 of the fix's), where the field blew up with the safety
   // fraction 0.5 of that pair limit (a warning only from 0.5), the energy grows 1.5x in 2000
   // steps
@@ -108,15 +113,10 @@ TEST_F(RidgeTimestep, FrictionlessPackedFieldIsBoundedAtHalfTheLimit)
 
 TEST_F(RidgeTimestep, EnergyStaysBoundedAtHalfTheRuleAndGrowsAtTwice)
 {
-  // at 0.5 dt_rule (the fix's default safety) the energy never rises (friction only takes)
+  // at 0.5 dt_rule (1.2 of the fix's limit) the energy never rises (friction only takes)
   deck(packed_field() + "timestep " + num(0.5 * rule_dt()) + "\nthermo 100\nrun 0\n");
   const double e0 = eval("v_etot");
-  double emax = 0.0;
-  for (int k = 0; k < 10; k++) {
-    deck("run 200\n");
-    emax = std::max(emax, eval("v_etot"));
-  }
-  EXPECT_LT(emax, 1.01 * e0);
+  EXPECT_LT(max_energy(10, 200), 1.01 * e0);
   // at 2 dt_rule it grows by orders of magnitude within a few steps (then floes fly off)
   fresh();
   deck(packed_field() + "timestep " + num(2.0 * rule_dt()) + "\nthermo 1\nrun 0\n");
