@@ -14,9 +14,13 @@ shear_stress.png, snapshots.png and the figures as CSV (--csv, default shear.csv
 current folder.  With --json: the figures of the one run in DIR.  With --check: exits 1 unless
 the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
 failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
-the intact (load-bearing) contacts' major axis within ANGLE_TOL of the compression axis (-45
-degrees), with an anisotropy of at least MIN_ANISOTROPY.  The failed contacts' axis is
-printed, not checked: in the full runs it is not along the compression axis (README).
+the intact (load-bearing) contacts' major axis of the jammed run (K_Ic = 0) within ANGLE_TOL
+of the compression axis (-45 degrees), with an anisotropy of at least MIN_ANISOTROPY.  The
+other axes are printed, not checked: the failed contacts' is not along the compression axis
+in the full runs (README), and the intact contacts' of a ridging short variant is chaotic (the
+same run on three builds that differ only in the round-off of fix buoyancy/drag gave -32, -34
+and -6 degrees with anisotropies 0.16, 0.08 and 0.02: the few intact contacts of a 300-floe
+field at strain 0.3 are not a fabric).
 """
 import os
 import sys
@@ -74,7 +78,7 @@ def check(runs):
         ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
     for fig, *_ in ridged:
         ok &= sweep.say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
-    for fig, *_ in runs:
+    for fig, *_ in zero:
         a, an = fig["intact_angle"], fig["intact_anisotropy"]
         ok &= sweep.say(abs(a + 45) < ANGLE_TOL and an >= MIN_ANISOTROPY,
                    f"K_Ic {fig['kic']:.4g}: intact contacts along the compression axis: {a:.1f} "
