@@ -36,7 +36,8 @@ enum {
   BOND_DAMPING,
   BOND_BREAKING,
   RIDGE_RELEASED,
-  NVALUES = RIDGE_RELEASED
+  WORK_IN,
+  NVALUES = WORK_IN
 };
 
 // a 2d side-view box of hex-packed, bonded disks (d = 0.25 m); the regions are given by
@@ -121,6 +122,26 @@ std::string two_floes(double d, double v, double mu)
          "compute led all seaice/energy\nthermo_style custom step c_led[1] c_rp[6]\n";
 }
 
+// plan view: a disk of radius 1 m driven by fix move at 0.5 m/s pushes a free one (0.2 m off
+// its line: it slides and turns) through a frictional, damped floe_coulomb contact; ocean and
+// air drag on the free disk; with fix seaice/work on the driver when 'work'
+std::string driven_scene(bool work)
+{
+  return std::string("units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                     "comm_modify vel yes\nboundary p p p\nneighbor 0.5 bin\n"
+                     "region box block -10 20 -10 10 -0.5 0.5\ncreate_box 2 box\n"
+                     "fix th all property/atom d_thickness\n"
+                     "create_atoms 1 single 0 0 0\ncreate_atoms 2 single 2.1 0.2 0\n"
+                     "set group all diameter 2.0\nset group all density/disc 900\n"
+                     "set group all d_thickness 1.0\ngroup driver type 1\ngroup free type 2\n"
+                     "pair_style floe_coulomb\npair_coeff * * 1.0e6 0.3 0.4 0.1\n"
+                     "fix nve free nve/sphere disc\nfix 2d all enforce2d\n"
+                     "fix drag free buoyancy/drag plan\n"
+                     "velocity driver set 0.5 0 0 units box\n"
+                     "fix drive driver move linear 0.5 0 0 units box\n") +
+         (work ? "fix work driver seaice/work\n" : "");
+}
+
 class Ledger : public Fixture {
  protected:
   void fresh()
@@ -148,6 +169,46 @@ class Ledger : public Fixture {
     return worst / e0;
   }
 };
+
+// ---------------------------------------------------------------- driven scenes
+
+TEST_F(Ledger, DrivenSceneClosesWithTheWorkPutIn)
+{
+  // the driver's work (column 16) against the energy the scene gained and dissipated; the
+  // departure of the total, relative to the work, falls with dt; without fix seaice/work the
+  // total grows by the work
+  double rel[2], work = 0.0;
+  for (int k = 0; k < 2; k++) {
+    const double dt = 2e-3 / (1 << k);
+    const int steps = (int)std::lround(5.0 / dt), every = steps / 50;
+    fresh();
+    deck(driven_scene(true) + "compute led all seaice/energy\n"
+                              "thermo_style custom step c_led[1] c_led[16]\ntimestep " +
+         num(dt) + "\nrun 0\n");
+    const double e0 = led(TOTAL);
+    deck("fix v all vector " + std::to_string(every) + " c_led[1]\nthermo " +
+         std::to_string(steps) + "\nrun " + std::to_string(steps) + "\n");
+    double worst = 0.0;
+    for (int n = 1; n <= steps / every; n++)
+      worst = std::max(worst, std::fabs(eval("f_v[" + std::to_string(n) + "]") - e0));
+    work = led(WORK_IN);
+    ASSERT_GT(work, 10.0 * e0) << "the driver did little work";
+    EXPECT_GT(led(FRICTION), 0.0);
+    EXPECT_GT(led(CONTACT_DAMPING), 0.01 * work);
+    EXPECT_GT(led(DRAG), 0.0);
+    rel[k] = worst / work;
+  }
+  EXPECT_LT(rel[0], 2e-3);    // measured 3.0e-4 and 1.4e-4 of the 3.6 kJ put in
+  EXPECT_LT(rel[1], 0.7 * rel[0]);
+  // without the fix: the same run, the total grows by what the driver put in
+  fresh();
+  deck(driven_scene(false) + "compute led all seaice/energy\n"
+                             "thermo_style custom step c_led[1]\ntimestep 1e-3\nrun 0\n");
+  const double e0 = led(TOTAL);
+  deck("thermo 5000\nrun 5000\n");
+  EXPECT_NEAR(led(TOTAL) - e0, work, 0.01 * work);
+  EXPECT_EQ(led(WORK_IN), 0.0);
+}
 
 // ---------------------------------------------------------------- each term
 

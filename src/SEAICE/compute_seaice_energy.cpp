@@ -18,6 +18,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_buoyancy_drag.h"
+#include "fix_seaice_work.h"
 #include "force.h"
 #include "modify.h"
 #include "pair.h"
@@ -134,9 +135,11 @@ void ComputeSeaiceEnergy::compute_vector()
     else if (auto bd = dynamic_cast<FixBuoyancyDrag *>(f)) {
       values[DRAG] += bd->compute_scalar();
       if (bd->has_buoyancy()) values[BUOYANCY] += bd->compute_vector(4);
-    }
+    } else if (auto work = dynamic_cast<FixSeaiceWork *>(f))
+      values[WORK_IN] += work->compute_scalar();
   }
 
-  values[TOTAL] = 0.0;
-  for (int k = TOTAL + 1; k < NVALUES; k++) values[TOTAL] += values[k];
+  // the energy of the particles and what the mechanisms took out, less what was put in
+  values[TOTAL] = -values[WORK_IN];
+  for (int k = TOTAL + 1; k < WORK_IN; k++) values[TOTAL] += values[k];
 }

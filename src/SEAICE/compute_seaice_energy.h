@@ -37,6 +37,7 @@ class ComputeSeaiceEnergy : public Compute {
     BOND_DAMPING,
     BOND_BREAKING,
     RIDGE_RELEASED,
+    WORK_IN,
     NVALUES
   };
 

@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "group.h"
 #include "modify.h"
 #include "seaice_cite.h"
@@ -122,7 +123,7 @@ double FixSeaiceWork::kinetic() const
       ke += 0.5 * rmass[i] * (v2 + icoef * radius[i] * radius[i] * w2);
     }
   MPI_Allreduce(&ke, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all;
+  return all * force->mvv2e;
 }
 
 // 1 = the work done on the scene so far (the scalar), 2 = the power against the scene's
