@@ -3,7 +3,10 @@
 
 Reads stress_ridge.dat and stress_noridge.dat (fix ave/time of in.compression and
 in.compression_noridge): columns step, strain, stress (Pa), failed contacts, contacts,
-failures so far.  Writes stress_strain.png.
+failures so far; and ledger_ridge.dat, ledger_noridge.dat: the strain and compute
+seaice/energy's 16 columns, with the walls' work (fix seaice/work) in column 16.  Writes
+stress_strain.png and energy_budget.png (where the walls' work went, against strain) and
+prints the budget at the end.
 
   python3 plot.py [--check | --json]
   python3 plot.py --errors dt.csv dt_seeds.csv   error_runtime.png and the README's table:
@@ -12,8 +15,9 @@ failures so far.  Writes stress_strain.png.
 
 --check exits 1 unless: the run without the cap has no failure, the run with it has some,
 its stress stays below the bound of 8 wall floes x 3 contacts x K_Ic h^1.5 / (L_y h), and it
-is more than 10 times below the jammed stress of the run without the cap.  Whichever run is
-missing is skipped (so the check can follow either deck).
+is more than 10 times below the jammed stress of the run without the cap; and in each run the
+ledger's total stays within LEDGER_TOL of the walls' work.  Whichever run is missing is skipped
+(so the check can follow either deck).
 
 --json prints the figures of the one stress_*.dat in the folder (what the timestep sweep
 dt.toml records): peak stress (Pa) and the strain there, the residual stress (the mean over
@@ -30,6 +34,32 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from seaice import analysis, lammpsio  # noqa: E402
 
 KIC, H, LY, NWALL = 1.285e6, 1.0, 8 * 40.5, 8
+LEDGER_TOL = 0.01    # largest change of the ledger's total, as a fraction of the work put in
+# the ledger's columns where the walls' work goes (compute seaice/energy), in plotting order
+BUDGET = (("post-failure sliding", 12), ("released at failure", 15),
+          ("pre-failure friction, damping", 11), ("ocean and air drag", 8),
+          ("contacts' elastic energy", 5), ("kinetic energy", 2))
+
+
+def budget(name):
+    """The ledger of one run: strain, the walls' work, each term of BUDGET (from their values at
+    the start) and the largest change of the total, or None without the file."""
+    path = f"ledger_{name}.dat"
+    if not os.path.exists(path):
+        return None
+    t = lammpsio.read_avetime(path)
+    col = lambda k: t[f"c_led[{k}]"]
+    terms = {label: col(k) - col(k)[0] for label, k in BUDGET}
+    terms["kinetic energy"] = terms["kinetic energy"] + col(3) - col(3)[0]
+    return dict(strain=t["v_strain"], work=col(16), terms=terms,
+                drift=float(np.abs(col(1) - col(1)[0]).max()))
+
+
+def print_budget(name, b):
+    w = b["work"][-1]
+    parts = ", ".join(f"{label} {100 * v[-1] / w:.1f}%" for label, v in b["terms"].items())
+    print(f"{name}: walls' work {w:.4g} J, of it: {parts}; ledger total within "
+          f"{b['drift'] / w:.2g} of the work")
 
 
 def load(name):
@@ -135,6 +165,11 @@ def main():
         ok &= ridge[-1, 5] > 0 and ridge[:, 2].max() < bound
     if ridge is not None and noridge is not None:
         ok &= ridge[:, 2].max() * 10 < noridge[:, 2].max()
+    budgets = {name: budget(name) for name in ("ridge", "noridge")}
+    for name, b in budgets.items():
+        if b is not None:
+            print_budget(name, b)
+            ok &= b["drift"] < LEDGER_TOL * b["work"][-1]
     if "--check" in sys.argv:
         print("check:", "passed" if ok else "FAILED")
         return 0 if ok else 1
@@ -159,6 +194,24 @@ def main():
     fig.tight_layout()
     fig.savefig("stress_strain.png", dpi=120)
     print("wrote stress_strain.png")
+
+    shown = [(name, b) for name, b in budgets.items() if b is not None]
+    if shown:
+        fig, axes = plt.subplots(1, len(shown), figsize=(5.5 * len(shown), 4), squeeze=False)
+        for ax, (name, b) in zip(axes[0], shown):
+            w = np.where(b["work"] > 0, b["work"], np.nan)
+            ax.stackplot(b["strain"], *[v / w for v in b["terms"].values()],
+                         labels=list(b["terms"]))
+            ax.set_ylim(0, 1.05)
+            ax.set_xlabel("strain")
+            ax.set_ylabel("fraction of the walls' work")
+            ax.set_title("ridging" if name == "ridge" else "no ridging ($K_{Ic}$ = 0)")
+        handles, labels = axes[0][0].get_legend_handles_labels()
+        fig.legend(handles, labels, fontsize=8, loc="lower center", ncol=len(labels))
+        fig.suptitle("Where the walls' work goes (compute seaice/energy, fix seaice/work)")
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
+        fig.savefig("energy_budget.png", dpi=120)
+        print("wrote energy_budget.png")
     return 0
 
 
