@@ -175,6 +175,51 @@ TEST_F(Ridge, OverlapAreaCases)
   }
 }
 
+// the lens area by quadrature in long double, independent of the closed form: each disk's
+// segment beyond the common chord (half-length h, at a from the centre; the major segment, pi
+// r^2 less the minor one, when a < 0), the minor one integrated across the chord by Simpson's
+// rule as (h^2 - y^2)/(sqrt(r^2 - y^2) + |a|), without cancellation
+long double lens_quadrature(long double ri, long double rj, long double d)
+{
+  const long double h2 = (ri + rj - d) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj) / (4 * d * d);
+  const long double h = std::sqrt(h2), ai = (d * d + ri * ri - rj * rj) / (2 * d);
+  auto segment = [&](long double r, long double a) {
+    const int n = 4000;
+    long double sum = 0;
+    for (int k = 0; k <= n; k++) {
+      const long double y = -h + 2 * h * k / n, w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+      sum += w * (h2 - y * y) / (std::sqrt(r * r - y * y) + std::fabs(a));
+    }
+    const long double minor = sum * 2 * h / n / 3;
+    return a >= 0 ? minor : 3.14159265358979323846264338L * r * r - minor;
+  };
+  return segment(ri, ai) + segment(rj, d - ai);
+}
+
+TEST_F(Ridge, OverlapAreaToRoundOff)
+{
+  // single()'s A_h of a failed pair against the quadrature, to 1e-12: small overlaps of the
+  // paper's 50 m floes (where r^2 acos(.) cancels against the chord term), unequal disks, a
+  // centre inside the other disk, deep overlaps
+  struct Case {
+    double r1, r2, d;
+  } cases[] = {{50.0, 50.0, 100.0 - 1e-4}, {50.0, 50.0, 99.94}, {39.0, 40.5, 79.45},
+               {1.0, 1.0, 1.9},           {1.0, 1.0, 1.2},     {5.0, 0.5, 4.7},
+               {5.0, 0.5, 5.3},           {3.0, 2.0, 4.0},     {3.0, 2.0, 1.5}};
+  for (const auto &c : cases) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(two_floes(c.d, 0.0, c.r1, c.r2, 1.0, 1.0, "pair_style ridge\n",
+                   "pair_coeff * * 2e7 0.185 0.4 1.0\n"));    // tiny K_Ic: failed at once
+    deck("run 0\n");
+    double fforce;
+    lmp->force->pair->single(lmp->atom->map(1), lmp->atom->map(2), 1, 2, c.d * c.d, 1, 1, fforce);
+    ASSERT_EQ(lmp->force->pair->svector[5], 1.0);
+    const double ref = (double)lens_quadrature(c.r1, c.r2, c.d);
+    EXPECT_NEAR(lmp->force->pair->svector[6] / ref, 1.0, 1e-12) << c.r1 << " " << c.r2 << " " << c.d;
+  }
+}
+
 TEST_F(Ridge, PaperParametersDropByMoreThanTwoOrders)
 {
   // h = 1 m, r = 50 m floes: F_max / F_post = K_Ic h^1.5 / (mu (rho_w - rho_i) g 2h A_h) with

@@ -380,9 +380,10 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
             tor[0] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
             tor[1] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
           }
-          for (int d = 3 - DIM; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
+          constexpr int d0 = (DIM == 2) ? 2 : 0;    // in 2d only the z component
+          for (int d = d0; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
           if (jown)
-            for (int d = 3 - DIM; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
+            for (int d = d0; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
         }
 
         // a pair with a ghost j and newton off is computed on both ranks: count half here

@@ -181,7 +181,14 @@ double PairRidge::init_one(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   A_h: the lens where two disks overlap; the small disk when it lies inside the large
+   A_h: the lens where two disks overlap; the small disk when it lies inside the large.
+   The lens is the two circular segments beyond the common chord (half-length h, at a_k from
+   centre k; h^2 from the product of the four differences, without cancellation).  The minor
+   segment of a disk of radius r, of half-angle alpha with sin(alpha) = s = h/r, is
+   r^2 alpha - |a| h: for s <= 0.1, where the two terms cancel, its series
+   2 h^3/r sum_n c_n s^2n / (2n+3), c_n = (2n choose n)/4^n (eight terms reach round-off);
+   alpha from asin(s) below 45 degrees, acos(|a|/r) above.  A centre inside the other disk
+   (a_k < 0) has the major segment, pi r^2 less the minor one.
 ------------------------------------------------------------------------- */
 
 double PairRidge::overlap_area(double ri, double rj, double d)
@@ -189,11 +196,23 @@ double PairRidge::overlap_area(double ri, double rj, double d)
   if (d >= ri + rj) return 0.0;
   const double rmin = std::min(ri, rj), rmax = std::max(ri, rj);
   if (d <= rmax - rmin) return MY_PI * rmin * rmin;
-  auto clamp = [](double c) { return std::max(-1.0, std::min(1.0, c)); };
-  const double ai = ri * ri * acos(clamp((d * d + ri * ri - rj * rj) / (2.0 * d * ri)));
-  const double aj = rj * rj * acos(clamp((d * d + rj * rj - ri * ri) / (2.0 * d * rj)));
-  const double k = (-d + ri + rj) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj);
-  return ai + aj - 0.5 * sqrt(std::max(k, 0.0));
+  const double h2 = (ri + rj - d) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj) / (4.0 * d * d);
+  const double h = sqrt(h2);
+  auto segment = [&](double r, double a) {
+    const double s2 = h2 / (r * r), b = std::fabs(a);
+    double minor;
+    if (s2 <= 0.01) {
+      static constexpr double g[8] = {1.0 / 3,    1.0 / 10,    3.0 / 56,     5.0 / 144,
+                                      35.0 / 1408, 63.0 / 3328, 231.0 / 15360, 429.0 / 34816};
+      double sum = g[7];
+      for (int n = 6; n >= 0; n--) sum = sum * s2 + g[n];
+      minor = 2.0 * h2 * h / r * sum;
+    } else
+      minor = r * r * (s2 <= 0.5 ? asin(h / r) : acos(std::min(b / r, 1.0))) - b * h;
+    return (a >= 0.0) ? minor : MY_PI * r * r - minor;
+  };
+  const double ai = 0.5 * (d * d + ri * ri - rj * rj) / d;
+  return segment(ri, ai) + segment(rj, d - ai);
 }
 
 /* ----------------------------------------------------------------------
