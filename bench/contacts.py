@@ -12,8 +12,10 @@ Scenes (--scene):
 Each variant runs --repeat times, alternating, in this one invocation.  Reported: the median
 Pair time per neighbor pair and step, in wall time and in CPU time (wall times the %CPU of
 LAMMPS's `timer full`: on a loaded machine the wall time counts the waits), and ratios of the
-CPU figures against the first variant (above 1: the first variant is faster).  Timings are
-never asserted.
+CPU figures against the first variant (above 1: the first variant is faster); where the deck
+counts its contacts (in.floes: a c_ncs thermo column), also the CPU time per contact and step,
+for styles whose contacts differ in number (ridge's failed floes override and stay in contact).
+Timings are never asserted.
 
   bench/contacts.py --scene packing [--lmp build/lmp_seaice] [--n 100] [--steps 2000] [--repeat 5]
   bench/contacts.py --scene chute --data ~/.cache/seaice/lammps-*/src/bench/data.chute
@@ -64,7 +66,23 @@ def run(lmp, deck, variables, extra):
                   r"\s*([\d.]+)", out, re.M)
     pair, cpu = float(m.group(1)), float(m.group(2)) / 100
     neighs = float(re.search(r"Total # of neighbors = (\d+)", out).group(1))
-    return pair, pair * cpu, neighs
+    return pair, pair * cpu, neighs, mean_contacts(out)
+
+
+def mean_contacts(out):
+    """The mean number of contacts over the thermo rows, from a c_ncs column (twice the
+    contacts: compute contact/atom summed over the atoms), or None."""
+    lines = out.splitlines()
+    for k, line in enumerate(lines):
+        cols = line.split()
+        if cols[:1] == ["Step"] and "c_ncs" in cols:
+            col, rows = cols.index("c_ncs"), []
+            for row in lines[k + 1:]:
+                if row.startswith("Loop time"):
+                    break
+                rows.append(0.5 * float(row.split()[col]))
+            return statistics.mean(rows)
+    return None
 
 
 def main():
@@ -88,14 +106,19 @@ def main():
         common["steps"] = a.steps
     if a.scene == "chute":
         common["data"] = os.path.expanduser(a.data)
+    if a.scene == "floes":
+        common["contacts"] = "yes"
     steps = a.steps or {"packing": 2000, "chute": 500, "floes": 200}[a.scene]
     wall = {s: [] for s in names}
     cpu = {s: [] for s in names}
+    contact = {s: [] for s in names}    # CPU ns per contact and step, where the deck counts them
     for _ in range(a.repeat):
         for s in names:
-            pair, pcpu, neighs = run(a.lmp, deck, {**variants[s], **common}, extra)
+            pair, pcpu, neighs, ncontacts = run(a.lmp, deck, {**variants[s], **common}, extra)
             wall[s].append(pair / steps / neighs * 1e9)    # ns per neighbor pair and step
             cpu[s].append(pcpu / steps / neighs * 1e9)
+            if ncontacts:
+                contact[s].append(pcpu / steps / ncontacts * 1e9)
     print(f"scene {a.scene} ({deck}), {steps} steps, {a.repeat} alternating repeats, medians of "
           "the Pair time per neighbor pair and step:")
     base = names[0]
@@ -104,6 +127,11 @@ def main():
         ratio = statistics.median(c / b for c, b in zip(cpu[s], cpu[base]))
         print(f"  {s:16s} {mw:7.2f} ns wall, {mc:7.2f} ns CPU, {s}/{base} (CPU, median of pairs)"
               f" {ratio:.2f}   (CPU all: {', '.join(f'{t:.2f}' for t in cpu[s])})")
+    if all(contact[s] for s in names):
+        print("per contact and step (CPU; the deck's mean number of contacts over its thermo rows):")
+        for s in names:
+            ratio = statistics.median(c / b for c, b in zip(contact[s], contact[base]))
+            print(f"  {s:16s} {statistics.median(contact[s]):7.2f} ns CPU, {s}/{base} {ratio:.2f}")
 
 
 if __name__ == "__main__":

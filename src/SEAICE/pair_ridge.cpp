@@ -501,9 +501,9 @@ template <int EVFLAG> void PairRidge::eval()
       bi[n] = i;
       bj[n] = j;
       bhist[n] = hist;
-      bg[n] = {};
       bg[n].del[0] = delx;
       bg[n].del[1] = dely;
+      bg[n].del[2] = 0.0;
       if (++n == BLOCK) flush();
     }
   }
