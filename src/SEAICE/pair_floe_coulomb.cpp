@@ -289,10 +289,10 @@ void PairFloeCoulomb::scan(int groupbit, double icoef, Seaice::StepLimit &limit,
 }
 
 // The kernel, in blocks of touching pairs: a first pass over the neighbor list finds the
-// touching pairs (and ends the contacts that separated), a second computes their distances and
-// laws (the square roots and divisions, independent from pair to pair, so that they overlap in
-// the processor's pipelines), a third their forces.  The per-atom arrays are read through their
-// flat storage (x[0] etc., 3 values per atom).
+// touching pairs (and ends the contacts that separated), a second computes their forces.  (A
+// separate pass for the distances and laws, to overlap their square roots and divisions, cost
+// more in stores and reloads than it saved.)  The per-atom arrays are read through their flat
+// storage (x[0] etc., 3 values per atom).
 template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
@@ -339,13 +339,16 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
     const TypeLaw *blaw[BLOCK];
     double brsq[BLOCK];
     Seaice::ContactGeometry bg[BLOCK];    // in 2d del[2] and vtr[2] stay 0
-    Seaice::ContactLaw bc[BLOCK];
     int n = 0;
 
     auto flush = [&]() {
+      Seaice::ContactForce out;
+      Seaice::ContactLaw c;
       for (int k = 0; k < n; k++) {
         const int i = bi[k], j = bj[k];
-        Seaice::contact_distance(brsq[k], radius[i] + radius[j], bg[k]);
+        const double radi = radius[i], radj = radius[j];
+        Seaice::ContactGeometry &g = bg[k];
+        Seaice::contact_distance(brsq[k], radi + radj, g);
         double meff = 0.0;    // only the dampers need it
         if (DAMP) {
           const double mi = rmass[i], mj = rmass[j];
@@ -353,16 +356,10 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
           if (mask[i] & freeze) meff = mj;
           if (mask[j] & freeze) meff = mi;
         }
-        law<DIM, HERTZ, DAMP>(*blaw[k], radius[i], radius[j], meff, bg[k].overlap, bc[k]);
-      }
-      Seaice::ContactForce out;
-      for (int k = 0; k < n; k++) {
-        const int i = bi[k], j = bj[k];
-        const double radi = radius[i], radj = radius[j];
-        Seaice::ContactGeometry &g = bg[k];
+        law<DIM, HERTZ, DAMP>(*blaw[k], radi, radj, meff, g.overlap, c);
         Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
                                       radj, g);
-        Seaice::contact_force<DIM, DAMP, FRIC>(bc[k], g, bshear[k], update_history, dt, TALLY,
+        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, bshear[k], update_history, dt, TALLY,
                                                energy, out);
 
         double fij[3] = {0.0, 0.0, 0.0};
