@@ -414,11 +414,6 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         double *shear = &allshear[3 * jj];
-        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
         double del[3], rsq = 0.0;
         for (int d = 0; d < DIM; d++) {
           del[d] = xi[d] - x[3 * j + d];
@@ -440,6 +435,11 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
               if (tally_heat) heat_tally.add(i, j, 0, q);
             }
           }
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
           touch[jj] = 0;
           shear[0] = shear[1] = shear[2] = 0.0;
           continue;
