@@ -68,6 +68,15 @@ class Ridge : public Fixture {
   double fy(int id) { return eval("fy[" + std::to_string(id) + "]"); }
   double tqz(int id) { return gather("torque", 3)[3 * (id - 1) + 2]; }
   double nfailed() { return eval("c_rp[3]"); }
+  // a fresh two-floe deck at distance d whose contact fails at once (tiny K_Ic), then run
+  void failing_pair(double r1, double r2, double d, const std::string &run)
+  {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(two_floes(d, 0.0, r1, r2, 1.0, 1.0, "pair_style ridge\n",
+                   "pair_coeff * * 2e7 0.185 0.4 1.0\n"));
+    deck(run);
+  }
 };
 
 // ---------------------------------------------------------------- failure threshold
@@ -159,11 +168,7 @@ TEST_F(Ridge, OverlapAreaCases)
   } cases[] = {
       {1.0, 1.0, 1e-6}, {1.0, 1.0, 1.2}, {1.0, 1.0, 1.9}, {5.0, 0.1, 2.0}, {3.0, 2.0, 4.0}};
   for (const auto &c : cases) {
-    delete lmp;
-    lmp = make_lammps(MPI_COMM_WORLD);
-    deck(two_floes(c.d, 0.0, c.r1, c.r2, 1.0, 1.0, "pair_style ridge\n",
-                   "pair_coeff * * 2e7 0.185 0.4 1.0\n"));    // tiny K_Ic: fails at once
-    deck("run 1\n");
+    failing_pair(c.r1, c.r2, c.d, "run 1\n");
     ASSERT_EQ(nfailed(), 1.0);
     const double tau = MU * (RHO_W - RHO_I) * G * 2.0;
     const double area = lens(c.r1, c.r2, c.d);
@@ -181,7 +186,8 @@ TEST_F(Ridge, OverlapAreaCases)
 // rule as (h^2 - y^2)/(sqrt(r^2 - y^2) + |a|), without cancellation
 long double lens_quadrature(long double ri, long double rj, long double d)
 {
-  const long double h2 = (ri + rj - d) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj) / (4 * d * d);
+  const long double h2 =
+      (ri + rj - d) * (d + ri - rj) * (d - ri + rj) * (d + ri + rj) / (4 * d * d);
   const long double h = std::sqrt(h2), ai = (d * d + ri * ri - rj * rj) / (2 * d);
   auto segment = [&](long double r, long double a) {
     const int n = 4000;
@@ -203,20 +209,23 @@ TEST_F(Ridge, OverlapAreaToRoundOff)
   // centre inside the other disk, deep overlaps
   struct Case {
     double r1, r2, d;
-  } cases[] = {{50.0, 50.0, 100.0 - 1e-4}, {50.0, 50.0, 99.94}, {39.0, 40.5, 79.45},
-               {1.0, 1.0, 1.9},           {1.0, 1.0, 1.2},     {5.0, 0.5, 4.7},
-               {5.0, 0.5, 5.3},           {3.0, 2.0, 4.0},     {3.0, 2.0, 1.5}};
+  } cases[] = {{50.0, 50.0, 100.0 - 1e-4},
+               {50.0, 50.0, 99.94},
+               {39.0, 40.5, 79.45},
+               {1.0, 1.0, 1.9},
+               {1.0, 1.0, 1.2},
+               {5.0, 0.5, 4.7},
+               {5.0, 0.5, 5.3},
+               {3.0, 2.0, 4.0},
+               {3.0, 2.0, 1.5}};
   for (const auto &c : cases) {
-    delete lmp;
-    lmp = make_lammps(MPI_COMM_WORLD);
-    deck(two_floes(c.d, 0.0, c.r1, c.r2, 1.0, 1.0, "pair_style ridge\n",
-                   "pair_coeff * * 2e7 0.185 0.4 1.0\n"));    // tiny K_Ic: failed at once
-    deck("run 0\n");
+    failing_pair(c.r1, c.r2, c.d, "run 0\n");
     double fforce;
     lmp->force->pair->single(lmp->atom->map(1), lmp->atom->map(2), 1, 2, c.d * c.d, 1, 1, fforce);
     ASSERT_EQ(lmp->force->pair->svector[5], 1.0);
     const double ref = (double)lens_quadrature(c.r1, c.r2, c.d);
-    EXPECT_NEAR(lmp->force->pair->svector[6] / ref, 1.0, 1e-12) << c.r1 << " " << c.r2 << " " << c.d;
+    EXPECT_NEAR(lmp->force->pair->svector[6] / ref, 1.0, 1e-12)
+        << c.r1 << " " << c.r2 << " " << c.d;
   }
 }
 

@@ -359,8 +359,8 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
         law<DIM, HERTZ, DAMP>(*blaw[k], radi, radj, meff, g.overlap, c);
         Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
                                       radj, g);
-        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, bshear[k], update_history, dt, TALLY,
-                                               energy, out);
+        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, bshear[k], update_history, dt, TALLY, energy,
+                                               out);
 
         double fij[3] = {0.0, 0.0, 0.0};
         for (int d = 0; d < DIM; d++) {

@@ -202,7 +202,7 @@ double PairRidge::overlap_area(double ri, double rj, double d)
     const double s2 = h2 / (r * r), b = std::fabs(a);
     double minor;
     if (s2 <= 0.01) {
-      static constexpr double g[8] = {1.0 / 3,    1.0 / 10,    3.0 / 56,     5.0 / 144,
+      static constexpr double g[8] = {1.0 / 3,     1.0 / 10,    3.0 / 56,      5.0 / 144,
                                       35.0 / 1408, 63.0 / 3328, 231.0 / 15360, 429.0 / 34816};
       double sum = g[7];
       for (int n = 6; n >= 0; n--) sum = sum * s2 + g[n];
