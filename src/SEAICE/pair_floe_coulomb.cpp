@@ -284,10 +284,10 @@ void PairFloeCoulomb::scan(const std::function<void(const Touch &)> &visit)
 }
 
 // The kernel, in blocks of touching pairs: a first pass over the neighbor list finds the
-// touching pairs (and ends the contacts that separated), a second computes their distances and
-// laws (the square roots and divisions, independent from pair to pair, so that they overlap in
-// the processor's pipelines), a third their forces.  The per-atom arrays are read through their
-// flat storage (x[0] etc., 3 values per atom).
+// touching pairs (and ends the contacts that separated), a second computes their forces.  (A
+// separate pass for the distances and laws, to overlap their square roots and divisions, cost
+// more in stores and reloads than it saved.)  The per-atom arrays are read through their flat
+// storage (x[0] etc., 3 values per atom).
 template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
@@ -334,13 +334,16 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
     const TypeLaw *blaw[BLOCK];
     double brsq[BLOCK];
     Seaice::ContactGeometry bg[BLOCK];    // in 2d del[2] and vtr[2] stay 0
-    Seaice::ContactLaw bc[BLOCK];
     int n = 0;
 
     auto flush = [&]() {
+      Seaice::ContactForce out;
+      Seaice::ContactLaw c;
       for (int k = 0; k < n; k++) {
         const int i = bi[k], j = bj[k];
-        Seaice::contact_distance(brsq[k], radius[i] + radius[j], bg[k]);
+        const double radi = radius[i], radj = radius[j];
+        Seaice::ContactGeometry &g = bg[k];
+        Seaice::contact_distance(brsq[k], radi + radj, g);
         double meff = 0.0;    // only the dampers need it
         if (DAMP) {
           const double mi = rmass[i], mj = rmass[j];
@@ -348,17 +351,11 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
           if (mask[i] & freeze) meff = mj;
           if (mask[j] & freeze) meff = mi;
         }
-        law<DIM, HERTZ, DAMP>(*blaw[k], radius[i], radius[j], meff, bg[k].overlap, bc[k]);
-      }
-      Seaice::ContactForce out;
-      for (int k = 0; k < n; k++) {
-        const int i = bi[k], j = bj[k];
-        const double radi = radius[i], radj = radius[j];
-        Seaice::ContactGeometry &g = bg[k];
+        law<DIM, HERTZ, DAMP>(*blaw[k], radi, radj, meff, g.overlap, c);
         Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
                                       radj, g);
-        Seaice::contact_force<DIM, DAMP, FRIC>(bc[k], g, bshear[k], update_history, dt, TALLY,
-                                               energy, out);
+        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, bshear[k], update_history, dt, TALLY, energy,
+                                               out);
 
         double fij[3] = {0.0, 0.0, 0.0};
         for (int d = 0; d < DIM; d++) {
@@ -375,9 +372,10 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
             tor[0] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
             tor[1] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
           }
-          for (int d = 3 - DIM; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
+          constexpr int d0 = (DIM == 2) ? 2 : 0;    // in 2d only the z component
+          for (int d = d0; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
           if (jown)
-            for (int d = 3 - DIM; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
+            for (int d = d0; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
         }
 
         // a pair with a ghost j and newton off is computed on both ranks: count half here
@@ -411,11 +409,6 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
       for (int jj = 0; jj < jnum; jj++) {
         const int j = jlist[jj] & NEIGHMASK;
         double *shear = &allshear[3 * jj];
-        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
         double del[3], rsq = 0.0;
         for (int d = 0; d < DIM; d++) {
           del[d] = xi[d] - x[3 * j + d];
@@ -437,6 +430,11 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
               if (tally_heat) heat_tally.add(i, j, 0, q);
             }
           }
+          touch[jj] = 0;
+          shear[0] = shear[1] = shear[2] = 0.0;
+          continue;
+        }
+        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
           touch[jj] = 0;
           shear[0] = shear[1] = shear[2] = 0.0;
           continue;
