@@ -249,6 +249,30 @@ bool exited(int status)
   return WIFEXITED(status);
 }
 
+// a blow-up in a scene without fix buoyancy/drag: the bond and contact styles stop the run
+// on the step a force they compute goes to inf or NaN, naming the first atom with a
+// non-finite value (here a NaN velocity of atom 2 put in by hand: the contacts turn it into a
+// NaN force on atom 1 at once, the bond once the first step has moved atom 2 to NaN)
+class NonFinite : public Fixture {};
+
+TEST_F(NonFinite, BondAndContactStylesStopTheRun)
+{
+  const std::string nan = "variable nan atom exp(1000)-exp(1000)\nset atom 2 vx v_nan\n"
+                          "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 1e-5\n";
+  deck(bonded_pair(1e9, "never") + nan);
+  EXPECT_LMP_ERROR("Bond seaice_beam: atom 1 has a non-finite force on step 1: the run has "
+                   "blown up",
+                   deck("run 2"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(contact_pair(1.0, 1.0, 0.01, 0.0, false) + nan);
+  EXPECT_LMP_ERROR("Pair floe_coulomb: atom 1 has a non-finite force on step 0", deck("run 2"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(contact_pair(1.0, 1.0, 0.01, 0.0, true) + nan);
+  EXPECT_LMP_ERROR("Pair ridge: atom 1 has a non-finite force on step 0", deck("run 2"));
+}
+
 class Extreme : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Extreme, RunsBoundedOrStopsClearly)

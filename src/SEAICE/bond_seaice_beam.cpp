@@ -26,6 +26,7 @@
 #include "seaice_beam_state.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "seaice_stability.h"
 #include "update.h"
 
 #include <algorithm>
@@ -1097,7 +1098,8 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
     }
   };
 
-  int pending = -1;    // 3d: a bond waiting for a second one, to compute both at once
+  double length2 = 0.0;    // the squared lengths summed: inf or NaN when a position is
+  int pending = -1;        // 3d: a bond waiting for a second one, to compute both at once
   chords.resize(2 * (size_t)nbondlist);
   double *li0 = chords.data();
   const int BLOCK = 256;
@@ -1115,6 +1117,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       const double *xa = x[it.a], *xb = x[it.b];
       const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
       li0[2 * n] = dx * dx + dy * dy + dz * dz;
+      length2 += li0[2 * n];
     }
     for (int n = nblock; n < nend; n++) {    // as chord<3>(), on contiguous data
       const double len = sqrt(li0[2 * n]);
@@ -1211,6 +1214,8 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
         rot[it.a], rot[it.b], v[it.a], v[it.b], omega[it.a], omega[it.b], o);
     finish(pending, it, o, false);
   }
+  // a position gone to inf or NaN (the run blew up): stop now, naming the atom
+  if (!std::isfinite(length2)) Seaice::check_finite(lmp, "Bond seaice_beam");
 }
 
 /* ----------------------------------------------------------------------

@@ -461,24 +461,7 @@ void FixBuoyancyDrag::post_force(int /*vflag*/)
 
 void FixBuoyancyDrag::check_finite()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  const int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    if (std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2] + f[i][0] +
-                      f[i][1] + f[i][2]))
-      continue;
-    const char *what = !std::isfinite(x[i][0] + x[i][1] + x[i][2]) ? "position"
-        : !std::isfinite(v[i][0] + v[i][1] + v[i][2])               ? "velocity"
-                                                                    : "force";
-    error->one(FLERR,
-               "Fix buoyancy/drag: atom " + std::to_string(atom->tag[i]) + " has a non-finite " +
-                   what + " on step " + std::to_string(update->ntimestep) +
-                   ": the run has blown up (the timestep too large for the stiffest bond or "
-                   "contact? fix seaice/timestep reports it; or a force, current or wind of "
-                   "inf)");
-  }
+  Seaice::check_finite(lmp, "Fix buoyancy/drag", groupbit);
 }
 
 /* ---------------------------------------------------------------------- */

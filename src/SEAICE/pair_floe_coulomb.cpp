@@ -310,6 +310,7 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
 
   const int inum = list->inum;
   double efric = 0.0, edamp = 0.0;
+  double fsum = 0.0;    // of the contact forces: inf or NaN when a position or velocity is
   if (inum > 0) {
     const double *__restrict x = atom->x[0];
     const double *__restrict v = atom->v[0];
@@ -362,6 +363,7 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
           fij[d] = g.del[d] * out.ccel + out.fs[d];
           f[3 * i + d] += fij[d];
         }
+        fsum += fij[0] + fij[1] + fij[2];
         const bool jown = newton_pair || j < nlocal;
         if (jown)
           for (int d = 0; d < DIM; d++) f[3 * j + d] -= fij[d];
@@ -454,6 +456,7 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
     flush();
   }
 
+  if (!std::isfinite(fsum)) Seaice::check_finite(lmp, "Pair floe_coulomb");
   pvector[0] += efric;
   pvector[1] += edamp;
   if (tally_heat) heat_tally.finish(lmp, this);

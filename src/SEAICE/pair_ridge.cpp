@@ -406,6 +406,7 @@ template <int EVFLAG> void PairRidge::eval()
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
   double qi = 0.0, qf = 0.0, qr = 0.0, nfailed = 0.0, ncontact = 0.0, nevents = 0.0;
+  double fsum = 0.0;    // of the contact forces: inf or NaN when a position or velocity is
   double **x = atom->x;
 
   // in blocks of touching pairs, as pair floe_coulomb: find them (and end the contacts that
@@ -431,6 +432,7 @@ template <int EVFLAG> void PairRidge::eval()
                p);
       f[i][0] += p.f[0];
       f[i][1] += p.f[1];
+      fsum += p.f[0] + p.f[1];
       torque[i][2] -= radius[i] * p.tor;
       if (jown) {
         f[j][0] -= p.f[0];
@@ -504,6 +506,7 @@ template <int EVFLAG> void PairRidge::eval()
     }
   }
   flush();
+  if (!std::isfinite(fsum)) Seaice::check_finite(lmp, "Pair ridge");
 
   pvector[0] += qi;
   pvector[1] += qf;

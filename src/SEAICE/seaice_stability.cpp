@@ -11,7 +11,9 @@
 #include "lammps.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -72,6 +74,28 @@ void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit
                      std::to_string(o.id[1]) + " overlap by " + gnum(o.omega2) +
                      " times the smaller radius at the start of the run: such contacts eject "
                      "the particles");
+  }
+}
+
+void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)
+{
+  // local atoms, then the ghosts (the copies of other ranks' atoms that this rank's bonds
+  // and contacts read: their forces here are partial, not checked)
+  Atom *atom = lmp->atom;
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal + atom->nghost; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const bool xok = std::isfinite(x[i][0] + x[i][1] + x[i][2]);
+    const bool vok = std::isfinite(v[i][0] + v[i][1] + v[i][2]);
+    if (xok && vok && (i >= nlocal || std::isfinite(f[i][0] + f[i][1] + f[i][2]))) continue;
+    lmp->error->one(FLERR, std::string(style) + ": atom " + std::to_string(atom->tag[i]) +
+                               (i >= nlocal ? " (a ghost here)" : "") + " has a non-finite " +
+                               (!xok ? "position" : !vok ? "velocity" : "force") + " on step " +
+                               std::to_string(lmp->update->ntimestep) +
+                               ": the run has blown up (the timestep too large for the stiffest "
+                               "bond or contact? fix seaice/timestep reports it; or a force, "
+                               "current or wind of inf)");
   }
 }
 

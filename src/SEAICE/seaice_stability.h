@@ -41,6 +41,11 @@ namespace Seaice {
   // (error->one) naming them, the style and the step, instead of a NaN force
   void coincident_error(LAMMPS *lmp, const char *style, int i, int j);
 
+  // a style whose running sum of what it computed is inf or NaN: finds the local atom (in
+  // groupbit) with a non-finite position, velocity or force and stops (error->one) naming it,
+  // the style and the step; returns if there is none on this rank (the cause is elsewhere)
+  void check_finite(LAMMPS *lmp, const char *style, int groupbit = 1);
+
   // a number for a message (%.6g)
   std::string gnum(double x);
 
