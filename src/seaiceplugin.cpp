@@ -34,7 +34,8 @@ template <class T> void *plugin_command(void *lmp)
 {
   return new T((LAMMPS *)lmp);
 }
-// pair and bond styles and commands take the one-argument factory, fixes and computes the three-argument one
+// pair and bond styles and commands take the one-argument factory, fixes and computes the
+// three-argument one
 template <class T> void set_pair(lammpsplugin_t &p)
 {
   p.creator.v1 = (lammpsplugin_factory1 *)&plugin_pair<T>;

@@ -667,14 +667,16 @@ TEST_F(Beam, StateFileErrors)
   fputs("2 dimension\n1 orientations\n0 broken\n\nOrientations\n\n1 1 0 0 0\n", out);
   fclose(out);
   EXPECT_LMP_ERROR("has no 'references' line", deck("seaice_state read test_err_bad.txt"));
-  delete lmp;
   // fewer atoms, another dimension, no seaice_beam
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck(chain(2, 4, "1e9 0.3 1.0 0.0 never"));
-  EXPECT_LMP_ERROR("2 of the 6 atom IDs of the Orientations", deck("seaice_state read test_err.txt"));
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck(chain(2, 6, "1e9 0.3 1.0 0.0 never"));
+  auto fresh = [&](const std::string &d) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(d);
+  };
+  fresh(chain(2, 4, "1e9 0.3 1.0 0.0 never"));
+  EXPECT_LMP_ERROR("2 of the 6 atom IDs of the Orientations",
+                   deck("seaice_state read test_err.txt"));
+  fresh(chain(2, 6, "1e9 0.3 1.0 0.0 never"));
   // before a run the bonds have no reference: none written, a warning when read
   deck("seaice_state write test_err_norefs.txt\n");
   EXPECT_THAT(screen_of("seaice_state read test_err_norefs.txt\n"),
@@ -682,14 +684,10 @@ TEST_F(Beam, StateFileErrors)
   deck("delete_bonds all bond 1 remove\n");
   EXPECT_LMP_ERROR("5 of the 5 References in test_err.txt are not bonds",
                    deck("seaice_state read test_err.txt"));
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck(chain(3, 6, "1e9 0.3 1.0 0.0 never"));
+  fresh(chain(3, 6, "1e9 0.3 1.0 0.0 never"));
   EXPECT_LMP_ERROR("is a 2d state, the simulation is 3d", deck("seaice_state read test_err.txt"));
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck("units si\natom_style hybrid sphere bond\nregion box block 0 1 0 1 0 1\n"
-       "create_box 1 box bond/types 1\n");
+  fresh("units si\natom_style hybrid sphere bond\nregion box block 0 1 0 1 0 1\n"
+        "create_box 1 box bond/types 1\n");
   EXPECT_LMP_ERROR("requires bond_style seaice_beam", deck("seaice_state write test_err.txt"));
   remove_shared("test_err.txt");
   remove_shared("test_err_bad.txt");

@@ -155,18 +155,26 @@ class Ledger : public Fixture {
   // more at the end): the largest departure of the total from its start, relative to it
   double departure(const std::string &scene, double dt, double time, const std::string &more = "")
   {
+    double e0;
+    const double worst = largest_change(scene, dt, time, more, e0);
+    return worst / e0;
+  }
+  // the same, absolute; e0 the total at the start
+  double largest_change(const std::string &scene, double dt, double time, const std::string &more,
+                        double &e0)
+  {
     fresh();
     deck(scene);
     const int steps = (int)std::lround(time / dt), every = steps / 50;
     deck("compute led all seaice/energy\nthermo_style custom step c_led[1] " + more +
          "\ntimestep " + num(dt) + "\nrun 0\n");
-    const double e0 = led(TOTAL);
+    e0 = led(TOTAL);
     deck("fix v all vector " + std::to_string(every) + " c_led[1]\nthermo " +
          std::to_string(steps) + "\nrun " + std::to_string(steps) + "\n");
     double worst = 0.0;
     for (int k = 1; k <= steps / every; k++)
       worst = std::max(worst, std::fabs(eval("f_v[" + std::to_string(k) + "]") - e0));
-    return worst / e0;
+    return worst;
   }
 };
 
@@ -179,18 +187,8 @@ TEST_F(Ledger, DrivenSceneClosesWithTheWorkPutIn)
   // total grows by the work
   double rel[2], work = 0.0;
   for (int k = 0; k < 2; k++) {
-    const double dt = 2e-3 / (1 << k);
-    const int steps = (int)std::lround(5.0 / dt), every = steps / 50;
-    fresh();
-    deck(driven_scene(true) + "compute led all seaice/energy\n"
-                              "thermo_style custom step c_led[1] c_led[16]\ntimestep " +
-         num(dt) + "\nrun 0\n");
-    const double e0 = led(TOTAL);
-    deck("fix v all vector " + std::to_string(every) + " c_led[1]\nthermo " +
-         std::to_string(steps) + "\nrun " + std::to_string(steps) + "\n");
-    double worst = 0.0;
-    for (int n = 1; n <= steps / every; n++)
-      worst = std::max(worst, std::fabs(eval("f_v[" + std::to_string(n) + "]") - e0));
+    double e0;
+    const double worst = largest_change(driven_scene(true), 2e-3 / (1 << k), 5.0, "c_led[16]", e0);
     work = led(WORK_IN);
     ASSERT_GT(work, 10.0 * e0) << "the driver did little work";
     EXPECT_GT(led(FRICTION), 0.0);
@@ -201,11 +199,8 @@ TEST_F(Ledger, DrivenSceneClosesWithTheWorkPutIn)
   EXPECT_LT(rel[0], 2e-3);    // measured 3.0e-4 and 1.4e-4 of the 3.6 kJ put in
   EXPECT_LT(rel[1], 0.7 * rel[0]);
   // without the fix: the same run, the total grows by what the driver put in
-  fresh();
-  deck(driven_scene(false) + "compute led all seaice/energy\n"
-                             "thermo_style custom step c_led[1]\ntimestep 1e-3\nrun 0\n");
-  const double e0 = led(TOTAL);
-  deck("thermo 5000\nrun 5000\n");
+  double e0;
+  largest_change(driven_scene(false), 1e-3, 5.0, "", e0);
   EXPECT_NEAR(led(TOTAL) - e0, work, 0.01 * work);
   EXPECT_EQ(led(WORK_IN), 0.0);
 }

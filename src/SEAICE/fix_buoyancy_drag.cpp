@@ -588,8 +588,8 @@ void FixBuoyancyDrag::plan_view()
     }
     const double co = ko * sqrt(so), ca = ka * sqrt(sa), c = co + ca;
     // rotational drag of a floe turning in still water and air
-    const double cr = MY_PI * r2 * r2 * fabs(omega[i][2]) *
-                      (turn_skin * r + turn_o * draft + turn_a * freeboard);
+    const double cr =
+        MY_PI * r2 * r2 * fabs(omega[i][2]) * (turn_skin * r + turn_o * draft + turn_a * freeboard);
 
     // backward Euler of both drags (implicit_drag), their denominators (translation,
     // rotation with I = m r^2 / 2) from one division

@@ -25,8 +25,8 @@ using namespace FixConst;
 /* ---------------------------------------------------------------------- */
 
 FixSeaiceWork::FixSeaiceWork(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), icoef(Seaice::default_inertia(domain->dimension)), wsum(0.0),
-      power(0.0), ke_base(0.0), started(false)
+    : Fix(lmp, narg, arg), icoef(Seaice::default_inertia(domain->dimension)), wsum(0.0), power(0.0),
+      ke_base(0.0), started(false)
 {
   Seaice::cite(lmp);
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
@@ -73,9 +73,11 @@ void FixSeaiceWork::init()
       if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) mine = 1;
     MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
     if (any)
-      error->all(FLERR, "Fix seaice/work {}: fix {} ({}) resets the forces on atoms of group {}, "
+      error->all(FLERR,
+                 "Fix seaice/work {}: fix {} ({}) resets the forces on atoms of group {}, "
                  "so the work done against them cannot be measured; prescribe their motion "
-                 "with fix move instead", id, other->id, other->style, group->names[igroup]);
+                 "with fix move instead",
+                 id, other->id, other->style, group->names[igroup]);
   }
 }
 
@@ -117,8 +119,8 @@ double FixSeaiceWork::kinetic() const
   double ke = 0.0, all = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
-      const double w2 = omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
-                        omega[i][2] * omega[i][2];
+      const double w2 =
+          omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2];
       const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
       ke += 0.5 * rmass[i] * (v2 + icoef * radius[i] * radius[i] * w2);
     }

@@ -33,10 +33,10 @@ class FixSeaiceWork : public Fix {
   void restart(char *) override;
 
  private:
-  double icoef;       // moment of inertia / (m r^2)
-  double wsum;        // this rank's share of -integral sum(f.v + tau.omega) dt
-  double power;       // this rank's sum(f.v + tau.omega) now
-  double ke_base;     // the group's kinetic energy when the work was 0 (all ranks)
+  double icoef;      // moment of inertia / (m r^2)
+  double wsum;       // this rank's share of -integral sum(f.v + tau.omega) dt
+  double power;      // this rank's sum(f.v + tau.omega) now
+  double ke_base;    // the group's kinetic energy when the work was 0 (all ranks)
   bool started;
   double kinetic() const;    // the group's kinetic energy (all ranks)
   double local_power() const;

@@ -59,12 +59,11 @@ void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit
     warned_dt = dt;
     if (me0)
       lmp->error->warning(
-          FLERR,
-          std::string("Pair ") + style + ": timestep " + gnum(dt) +
-              " s exceeds the critical timestep 2/omega = " + gnum(dtc) +
-              " s of its stiffest contact (atoms " + std::to_string(w.id[0]) + " " +
-              std::to_string(w.id[1]) + "): the run is unstable; use a timestep below " +
-              gnum(0.5 * dtc) + " s (fix seaice/timestep checks all mechanisms)");
+          FLERR, std::string("Pair ") + style + ": timestep " + gnum(dt) +
+                     " s exceeds the critical timestep 2/omega = " + gnum(dtc) +
+                     " s of its stiffest contact (atoms " + std::to_string(w.id[0]) + " " +
+                     std::to_string(w.id[1]) + "): the run is unstable; use a timestep below " +
+                     gnum(0.5 * dtc) + " s (fix seaice/timestep checks all mechanisms)");
   }
   if (o.omega2 > 1.0 && !warned_overlap) {
     warned_overlap = true;
@@ -91,8 +90,10 @@ void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)
     if (xok && vok && (i >= nlocal || std::isfinite(f[i][0] + f[i][1] + f[i][2]))) continue;
     lmp->error->one(FLERR, std::string(style) + ": atom " + std::to_string(atom->tag[i]) +
                                (i >= nlocal ? " (a ghost here)" : "") + " has a non-finite " +
-                               (!xok ? "position" : !vok ? "velocity" : "force") + " on step " +
-                               std::to_string(lmp->update->ntimestep) +
+                               (!xok   ? "position"
+                                : !vok ? "velocity"
+                                       : "force") +
+                               " on step " + std::to_string(lmp->update->ntimestep) +
                                ": the run has blown up (the timestep too large for the stiffest "
                                "bond or contact? fix seaice/timestep reports it; or a force, "
                                "current or wind of inf)");
@@ -101,10 +102,9 @@ void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)
 
 void Seaice::coincident_error(LAMMPS *lmp, const char *style, int i, int j)
 {
-  lmp->error->one(FLERR, std::string("Pair ") + style + ": atoms " +
-                             std::to_string(lmp->atom->tag[i]) + " and " +
-                             std::to_string(lmp->atom->tag[j]) +
-                             " are at the same position on step " +
-                             std::to_string(lmp->update->ntimestep) +
-                             ": their contact has no direction (remove or move one of them)");
+  lmp->error->one(
+      FLERR, std::string("Pair ") + style + ": atoms " + std::to_string(lmp->atom->tag[i]) +
+                 " and " + std::to_string(lmp->atom->tag[j]) +
+                 " are at the same position on step " + std::to_string(lmp->update->ntimestep) +
+                 ": their contact has no direction (remove or move one of them)");
 }

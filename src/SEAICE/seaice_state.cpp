@@ -24,11 +24,11 @@ using namespace LAMMPS_NS;
 using Ref = FixSeaiceBeamState;
 
 namespace {
-const int CHUNK = 8192;                        // rows read and broadcast at a time
-const int NORIENT = 5;                         // tag, w, x, y, z
-const int NREFCOLS = 2 + Ref::NREF - 1;        // tag a, tag b, L0, t_a, s_a, t_b, s_b
-const char *HEADER_KEYS[] = {"dimension", "orientations", "references", "broken", "damped",
-                             "released"};
+const int CHUNK = 8192;                    // rows read and broadcast at a time
+const int NORIENT = 5;                     // tag, w, x, y, z
+const int NREFCOLS = 2 + Ref::NREF - 1;    // tag a, tag b, L0, t_a, s_a, t_b, s_b
+const char *HEADER_KEYS[] = {"dimension", "orientations", "references",
+                             "broken",    "damped",       "released"};
 const int NHEADER = 6;
 }    // namespace
 
@@ -58,8 +58,7 @@ void SeaiceState::command(int narg, char **arg)
    write: every rank's rows go to rank 0 in turn
 ------------------------------------------------------------------------- */
 
-static void send_rows(LAMMPS *lmp, FILE *fp, const std::vector<double> &mine, int ncols,
-                      int ntags)
+static void send_rows(LAMMPS *lmp, FILE *fp, const std::vector<double> &mine, int ncols, int ntags)
 {
   MPI_Comm world = lmp->world;
   const int me = lmp->comm->me, nprocs = lmp->comm->nprocs;
@@ -122,8 +121,8 @@ void SeaiceState::write()
             update->ntimestep);
     fprintf(fp, "%d dimension\n" BIGINT_FORMAT " orientations\n" BIGINT_FORMAT " references\n",
             domain->dimension, all[0], all[1]);
-    fprintf(fp, BIGINT_FORMAT " broken\n%.17g damped\n%.17g released\n\n", state->nbroken,
-            eall[0], eall[1]);
+    fprintf(fp, BIGINT_FORMAT " broken\n%.17g damped\n%.17g released\n\n", state->nbroken, eall[0],
+            eall[1]);
     fprintf(fp, "Orientations # atom-ID w x y z (unit quaternion of the body frame)\n\n");
   }
   send_rows(lmp, fp, orient, NORIENT, 1);
@@ -210,9 +209,8 @@ void SeaiceState::read()
     std::string text;
     while (next_line(text) && text != "Orientations") {
       const size_t space = text.find_first_of(" \t");
-      const std::string key = (space == std::string::npos)
-          ? text
-          : text.substr(text.find_first_not_of(" \t", space));
+      const std::string key =
+          (space == std::string::npos) ? text : text.substr(text.find_first_not_of(" \t", space));
       for (int k = 0; k < NHEADER; k++)
         if (key == HEADER_KEYS[k]) {
           header[k] = strtod(text.c_str(), nullptr);
@@ -263,8 +261,10 @@ void SeaiceState::read()
   MPI_Bcast(&sectionok, 1, MPI_INT, 0, world);
   if (!sectionok) {
     if (comm->me == 0) fclose(fp);
-    error->all(FLERR, "Seaice_state read: {} has no References section after its {} "
-               "orientations", file, (bigint)header[1]);
+    error->all(FLERR,
+               "Seaice_state read: {} has no References section after its {} "
+               "orientations",
+               file, (bigint)header[1]);
   }
   read_rows((bigint)header[2], NREFCOLS, "References", [&](const double *r) {
     const tagint ta = (tagint)r[0], tb = (tagint)r[1];
@@ -295,18 +295,25 @@ void SeaiceState::read()
   double worst_all;
   MPI_Allreduce(&worst, &worst_all, 1, MPI_DOUBLE, MPI_MAX, world);
   if (all[0] != (bigint)header[1])
-    error->all(FLERR, "Seaice_state read: {} of the {} atom IDs of the Orientations in {} are "
-               "not atoms of this system", (bigint)header[1] - all[0], (bigint)header[1], file);
+    error->all(FLERR,
+               "Seaice_state read: {} of the {} atom IDs of the Orientations in {} are "
+               "not atoms of this system",
+               (bigint)header[1] - all[0], (bigint)header[1], file);
   if (all[1] != (bigint)header[2])
-    error->all(FLERR, "Seaice_state read: {} of the {} References in {} are not bonds of this "
-               "system (a bond between their two atom IDs)", (bigint)header[2] - all[1],
-               (bigint)header[2], file);
+    error->all(FLERR,
+               "Seaice_state read: {} of the {} References in {} are not bonds of this "
+               "system (a bond between their two atom IDs)",
+               (bigint)header[2] - all[1], (bigint)header[2], file);
   if (worst_all > 1e-8)
-    error->all(FLERR, "Seaice_state read: an orientation in {} is not a unit quaternion "
-               "(|q|^2 - 1 = {:.3g})", file, worst_all);
+    error->all(FLERR,
+               "Seaice_state read: an orientation in {} is not a unit quaternion "
+               "(|q|^2 - 1 = {:.3g})",
+               file, worst_all);
   if (all[2] > 0 && comm->me == 0)
-    error->warning(FLERR, "Seaice_state read: {} bonds have no reference in {}: they take one, "
-                   "unstressed, on the first step they are computed", all[2], file);
+    error->warning(FLERR,
+                   "Seaice_state read: {} bonds have no reference in {}: they take one, "
+                   "unstressed, on the first step they are computed",
+                   all[2], file);
 
   state->nbroken = (bigint)header[3];
   state->edamp = (comm->me == 0) ? header[4] : 0.0;    // the sums of all ranks, counted once

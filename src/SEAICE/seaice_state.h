@@ -33,8 +33,8 @@ class SeaiceState : public Command {
 
  private:
   class FixSeaiceBeamState *state;
-  FILE *fp;              // rank 0: the open file
-  bigint line;           // rank 0: its current line number
+  FILE *fp;       // rank 0: the open file
+  bigint line;    // rank 0: its current line number
   std::string file;
 
   void write();

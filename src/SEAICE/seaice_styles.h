@@ -47,9 +47,9 @@
   X(fix, "seaice/timestep", FixSeaiceTimestep,                                                     \
     "critical timestep of bonds, contacts and buoyancy; warns or stops above a safety fraction")   \
   X(compute, "seaice/energy", ComputeSeaiceEnergy,                                                 \
-    "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")           \
-  X(fix, "seaice/work", FixSeaiceWork,                                                            \
-    "work done on the scene by atoms whose motion is prescribed (fix move), for the ledger")     \
+    "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")              \
+  X(fix, "seaice/work", FixSeaiceWork,                                                             \
+    "work done on the scene by atoms whose motion is prescribed (fix move), for the ledger")       \
   X(command, "seaice_state", SeaiceState,                                                          \
     "write or read the seaice_beam state that data files lack (orientations, bond references)")
 
@@ -57,7 +57,8 @@ namespace LAMMPS_NS {
 class LAMMPS;
 namespace Seaice {
 
-  // put every SEAICE style into lmp's pair, bond, fix, compute and command maps (as 'plugin load' does)
+  // put every SEAICE style into lmp's pair, bond, fix, compute and command maps (as 'plugin load'
+  // does)
   void register_styles(LAMMPS *lmp);
 
   // the package version, for the launcher's banner and the plugin's records
