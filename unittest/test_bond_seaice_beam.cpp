@@ -656,6 +656,8 @@ TEST_F(Beam, StateFileErrors)
   deck(moving_chain(2) + "seaice_state write test_err.txt\n");
   EXPECT_LMP_ERROR("Illegal seaice_state command", deck("seaice_state print test_err.txt"));
   EXPECT_LMP_ERROR("cannot open file no_such_file", deck("seaice_state read no_such_file"));
+  EXPECT_LMP_ERROR("write: cannot open file /no/such/dir/x",
+                   deck("seaice_state write /no/such/dir/x"));
   FILE *out = fopen("test_err_bad.txt", "w");
   fputs("2 dimension\n1 orientations\n0 references\n0 broken\n0 damped\n0 released\n\n"
         "Orientations\n\n1 1 0 0\n",

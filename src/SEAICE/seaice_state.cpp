@@ -112,9 +112,14 @@ void SeaiceState::write()
   double emine[2] = {state->edamp, state->ebreak}, eall[2];
   MPI_Allreduce(emine, eall, 2, MPI_DOUBLE, MPI_SUM, world);
 
+  int ok = 1;
   if (comm->me == 0) {
     fp = fopen(file.c_str(), "w");
-    if (!fp) error->one(FLERR, "Seaice_state write: cannot open file " + file);
+    ok = fp != nullptr;
+  }
+  MPI_Bcast(&ok, 1, MPI_INT, 0, world);
+  if (!ok) error->all(FLERR, "Seaice_state write: cannot open file " + file);
+  if (comm->me == 0) {
     fprintf(fp,
             "# SEAICE: the state of bond_style seaice_beam at step " BIGINT_FORMAT
             " (seaice_state write; read it after read_data with seaice_state read)\n\n",
