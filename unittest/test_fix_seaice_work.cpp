@@ -14,8 +14,10 @@ using namespace SeaiceTest;
 
 namespace {
 
-// two disks of radius 1 m in a plan-view plane: 1 driven by fix move at 0.5 m/s along +x, 2
-// free 0.1 m ahead; a frictionless, undamped floe_coulomb contact
+// two disks of radius 1 m in a plan-view plane: 1 driven at 0.5 m/s along +x, 2 free 0.1 m
+// ahead; a frictionless, undamped floe_coulomb contact.  driver "move": fix move; "setforce":
+// integrated with its forces set to 0 by a fix setforce after fix seaice/work; otherwise the
+// fix given, before fix seaice/work
 std::string push(double dt, const std::string &driver = "move")
 {
   std::string d = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
@@ -29,10 +31,14 @@ std::string push(double dt, const std::string &driver = "move")
   // (the driver moves at its speed from the start: fix move sets it only from the first
   // step on, and its own kinetic energy would count as work put in)
   d += "velocity driver set 0.5 0 0 units box\n";
-  d += (driver == "move") ? "fix drive driver move linear 0.5 0 0 units box\n"
-                          : "fix drive driver " + driver + "\n";
-  d += "fix work driver seaice/work\n"
-       "compute om all property/atom omegaz\nvariable erot atom 0.25*mass*c_om^2\n"
+  if (driver == "move")
+    d += "fix drive driver move linear 0.5 0 0 units box\nfix work driver seaice/work\n";
+  else if (driver == "setforce")
+    d += "fix nvd driver nve/sphere disc\nfix work driver seaice/work\n"
+         "fix drive driver setforce 0 0 0\n";
+  else
+    d += "fix drive driver " + driver + "\nfix work driver seaice/work\n";
+  d += "compute om all property/atom omegaz\nvariable erot atom 0.25*mass*c_om^2\n"
        "compute ke free ke\ncompute erot free reduce sum v_erot\n"
        "variable kefree equal c_ke+c_erot\n"
        "thermo_style custom step pe f_work v_kefree\ntimestep " +
@@ -66,6 +72,19 @@ TEST_F(Work, DrivenDiskGivesTheEnergyTheFreeOneGains)
   EXPECT_LT(err[1], 0.35 * err[0]);
 }
 
+TEST_F(Work, SetforceAfterTheFixDrivesAsFixMoveDoes)
+{
+  // the same constant-velocity driver, by fix move or by forces set to 0 after this fix has
+  // taken them: the same work
+  deck(push(1e-3) + "run 2000\n");
+  const double w = eval("f_work");
+  ASSERT_GT(w, 1.0);
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(push(1e-3, "setforce") + "run 2000\n");
+  EXPECT_NEAR(eval("f_work"), w, 1e-9 * w);
+}
+
 TEST_F(Work, IntegratedAtomsDoNoNetWork)
 {
   // for atoms that fix nve/sphere integrates the change of their kinetic energy is the work
@@ -94,8 +113,14 @@ TEST_F(Work, RestartKeepsTheWork)
 
 TEST_F(Work, Errors)
 {
-  EXPECT_LMP_ERROR("fix drive \\(setforce\\) resets the forces on atoms of group driver",
+  EXPECT_LMP_ERROR("fix drive \\(setforce\\) resets the forces on atoms of group driver before "
+                   "this fix takes them: define fix seaice/work before it",
                    deck(push(1e-3, "setforce 0 0 0") + "run 0\n"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  EXPECT_LMP_ERROR("fix push \\(addforce\\) adds its forces on atoms of group driver after this "
+                   "fix takes them: define fix seaice/work after it",
+                   deck(push(1e-3) + "fix push all addforce 1 0 0\nrun 0\n"));
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
   deck(push(1e-3));

@@ -51,63 +51,90 @@ FixSeaiceWork::FixSeaiceWork(LAMMPS *lmp, int narg, char **arg)
 
 int FixSeaiceWork::setmask()
 {
-  return END_OF_STEP;
+  return POST_FORCE | END_OF_STEP;
 }
 
 /* ----------------------------------------------------------------------
-   fixes that reset forces: the forces before them are not kept, so the work done against
-   them cannot be measured
+   the forces on the group are taken when this fix's post_force() runs, in the order the
+   fixes were defined: the fixes whose forces the ledger counts (gravity, buoyancy/drag,
+   addforce) must come before it, those that reset forces (setforce, ...) after it
 ------------------------------------------------------------------------- */
 
 void FixSeaiceWork::init()
 {
   const char *resetting[] = {"setforce", "aveforce", "freeze", "lineforce", "planeforce"};
+  const char *adding[] = {"gravity", "buoyancy/drag", "addforce"};
   int *mask = atom->mask;
+  const int mine = modify->find_fix(id);
   for (int ifix = 0; ifix < modify->nfix; ifix++) {
     const Fix *other = modify->fix[ifix];
-    bool resets = false;
+    bool resets = false, adds = false;
     for (const char *style : resetting) resets = resets || strcmp(other->style, style) == 0;
-    if (!resets) continue;
-    int mine = 0, any = 0;
+    for (const char *style : adding) adds = adds || strcmp(other->style, style) == 0;
+    if (!(resets && ifix < mine) && !(adds && ifix > mine)) continue;
+    int overlap = 0, any = 0;
     for (int i = 0; i < atom->nlocal; i++)
-      if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) mine = 1;
-    MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
-    if (any)
+      if ((mask[i] & groupbit) && (mask[i] & other->groupbit)) overlap = 1;
+    MPI_Allreduce(&overlap, &any, 1, MPI_INT, MPI_MAX, world);
+    if (!any) continue;
+    if (resets)
       error->all(FLERR,
-                 "Fix seaice/work {}: fix {} ({}) resets the forces on atoms of group {}, "
-                 "so the work done against them cannot be measured; prescribe their motion "
-                 "with fix move instead",
+                 "Fix seaice/work {}: fix {} ({}) resets the forces on atoms of group {} before "
+                 "this fix takes them: define fix seaice/work before it",
                  id, other->id, other->style, group->names[igroup]);
+    error->all(FLERR,
+               "Fix seaice/work {}: fix {} ({}) adds its forces on atoms of group {} after this "
+               "fix takes them: define fix seaice/work after it",
+               id, other->id, other->style, group->names[igroup]);
   }
 }
 
-void FixSeaiceWork::setup(int /*vflag*/)
+void FixSeaiceWork::setup(int vflag)
 {
   // a new run: the forces are evaluated afresh for the same state (no work between runs)
-  power = local_power();
+  post_force(vflag);
+  power = stored_power();
   if (!started) {
     ke_base = kinetic();
     started = true;
   }
 }
 
+void FixSeaiceWork::post_force(int /*vflag*/)
+{
+  double **f = atom->f, **torque = atom->torque;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  stored.resize(6 * (size_t)nlocal);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int k = 0; k < 3; k++) {
+        stored[6 * i + k] = f[i][k];
+        stored[6 * i + 3 + k] = torque[i][k];
+      }
+}
+
 void FixSeaiceWork::end_of_step()
 {
-  const double now = local_power();
+  const double now = stored_power();
   wsum -= 0.5 * update->dt * (power + now);
   power = now;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   sum(f.v + tau.omega) over the group's local atoms, with the forces taken by post_force()
+   and the velocities now (no atom changes rank between the two)
+------------------------------------------------------------------------- */
 
-double FixSeaiceWork::local_power() const
+double FixSeaiceWork::stored_power() const
 {
-  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double **v = atom->v, **omega = atom->omega;
   int *mask = atom->mask;
   double p = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit)
-      for (int k = 0; k < 3; k++) p += f[i][k] * v[i][k] + torque[i][k] * omega[i][k];
+      for (int k = 0; k < 3; k++)
+        p += stored[6 * i + k] * v[i][k] + stored[6 * i + 3 + k] * omega[i][k];
   return p;
 }
 
