@@ -113,9 +113,9 @@ TEST_F(Work, RestartKeepsTheWork)
 
 TEST_F(Work, Errors)
 {
-  EXPECT_LMP_ERROR("fix drive \\(setforce\\) resets the forces on atoms of group driver before "
+  EXPECT_LMP_ERROR("fix drive \\(freeze\\) resets the forces on atoms of group driver before "
                    "this fix takes them: define fix seaice/work before it",
-                   deck(push(1e-3, "setforce 0 0 0") + "run 0\n"));
+                   deck(push(1e-3, "freeze") + "run 0\n"));
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
   EXPECT_LMP_ERROR("fix push \\(addforce\\) adds its forces on atoms of group driver after this "

@@ -57,12 +57,14 @@ int FixSeaiceWork::setmask()
 /* ----------------------------------------------------------------------
    the forces on the group are taken when this fix's post_force() runs, in the order the
    fixes were defined: the fixes whose forces the ledger counts (gravity, buoyancy/drag,
-   addforce) must come before it, those that reset forces (setforce, ...) after it
+   addforce) must come before it, those that reset forces (freeze, setforce, ...) after it
 ------------------------------------------------------------------------- */
 
 void FixSeaiceWork::init()
 {
-  const char *resetting[] = {"setforce", "aveforce", "freeze", "lineforce", "planeforce"};
+  // (setforce and aveforce may leave every component alone, NULL, as the two-floe deck's
+  // measuring fixes do: they are the user's to order, as the doc says)
+  const char *resetting[] = {"freeze", "lineforce", "planeforce"};
   const char *adding[] = {"gravity", "buoyancy/drag", "addforce"};
   int *mask = atom->mask;
   const int mine = modify->find_fix(id);
