@@ -35,31 +35,22 @@ from seaice import analysis, lammpsio  # noqa: E402
 
 KIC, H, LY, NWALL = 1.285e6, 1.0, 8 * 40.5, 8
 LEDGER_TOL = 0.01    # largest change of the ledger's total, as a fraction of the work put in
-# the ledger's columns where the walls' work goes (compute seaice/energy), in plotting order
-BUDGET = (("post-failure sliding", 12), ("released at failure", 15),
-          ("pre-failure friction, damping", 11), ("ocean and air drag", 8),
-          ("contacts' elastic energy", 5), ("kinetic energy", 2))
 
 
 def budget(name):
-    """The ledger of one run: strain, the walls' work, each term of BUDGET (from their values at
-    the start) and the largest change of the total, or None without the file."""
+    """The ledger of one run (seaice.analysis.ledger_budget) with its strain, or None without
+    the file."""
     path = f"ledger_{name}.dat"
     if not os.path.exists(path):
         return None
     t = lammpsio.read_avetime(path)
-    col = lambda k: t[f"c_led[{k}]"]
-    terms = {label: col(k) - col(k)[0] for label, k in BUDGET}
-    terms["kinetic energy"] = terms["kinetic energy"] + col(3) - col(3)[0]
-    return dict(strain=t["v_strain"], work=col(16), terms=terms,
-                drift=float(np.abs(col(1) - col(1)[0]).max()))
+    return dict(analysis.ledger_budget(t), strain=t["v_strain"])
 
 
 def print_budget(name, b):
-    w = b["work"][-1]
-    parts = ", ".join(f"{label} {100 * v[-1] / w:.1f}%" for label, v in b["terms"].items())
-    print(f"{name}: walls' work {w:.4g} J, of it: {parts}; ledger total within "
-          f"{b['drift'] / w:.2g} of the work")
+    parts = ", ".join(f"{label} {100 * v:.1f}%" for label, v in b["shares"].items())
+    print(f"{name}: walls' work {b['work'][-1]:.4g} J, of it: {parts}; ledger total within "
+          f"{b['closure']:.2g} of the work")
 
 
 def load(name):
@@ -169,7 +160,7 @@ def main():
     for name, b in budgets.items():
         if b is not None:
             print_budget(name, b)
-            ok &= b["drift"] < LEDGER_TOL * b["work"][-1]
+            ok &= b["closure"] < LEDGER_TOL
     if "--check" in sys.argv:
         print("check:", "passed" if ok else "FAILED")
         return 0 if ok else 1
@@ -197,11 +188,15 @@ def main():
 
     shown = [(name, b) for name, b in budgets.items() if b is not None]
     if shown:
+        # the same terms in the same colours in both panels
+        labels = [lab for lab, _ in analysis.LEDGER_TERMS if any(lab in b["terms"] for _, b in shown)]
+        colours = {lab: f"C{k}" for k, lab in enumerate(labels)}
         fig, axes = plt.subplots(1, len(shown), figsize=(5.5 * len(shown), 4), squeeze=False)
         for ax, (name, b) in zip(axes[0], shown):
             w = np.where(b["work"] > 0, b["work"], np.nan)
-            ax.stackplot(b["strain"], *[v / w for v in b["terms"].values()],
-                         labels=list(b["terms"]))
+            zero = np.zeros_like(w)
+            ax.stackplot(b["strain"], *[b["terms"].get(lab, zero) / w for lab in labels],
+                         labels=labels, colors=[colours[lab] for lab in labels])
             ax.set_ylim(0, 1.05)
             ax.set_xlabel("strain")
             ax.set_ylabel("fraction of the walls' work")

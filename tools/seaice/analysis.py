@@ -242,3 +242,36 @@ def steady(t, y, fraction=0.25):
     half = len(w) // 2
     return dict(mean=float(w.mean()), std=float(w.std()),
                 drift=float(w[half:].mean() - w[:half].mean()), t_start=float(t0), n=len(w))
+
+
+# where the work of driven boundaries goes: compute seaice/energy's values (1-based, c_led[k])
+# in the order they are reported; the kinetic energy is translational plus rotational (2, 3)
+LEDGER_TERMS = (("post-failure sliding", (12,)), ("released at failure", (15,)),
+                ("pre-failure friction, damping", (11,)), ("contact friction", (9,)),
+                ("contact damping", (10,)), ("bond dampers", (13,)), ("broken bonds", (14,)),
+                ("drag", (8,)), ("potential (gravity, buoyancy)", (6, 7)),
+                ("bonds' elastic energy", (4,)), ("contacts' elastic energy", (5,)),
+                ("kinetic energy", (2, 3)))
+
+
+def ledger_budget(table, prefix="c_led"):
+    """Where the work put in (the ledger's value 16, fix seaice/work) went, from a fix ave/time
+    record of compute seaice/energy's vector (columns prefix[1] ... prefix[16], as
+    lammpsio.read_avetime reads them): a dict with work (the record of value 16), terms (label:
+    the record of each LEDGER_TERMS term's change since the first row; terms that stay 0 are
+    left out), shares (label: its change at the end over the work at the end) and closure (the
+    largest change of the total, value 1, over the work at the end)."""
+    col = lambda k: np.asarray(table[f"{prefix}[{k}]"], float)
+    work = col(16)
+    if not work[-1] > 0:
+        raise ValueError(f"the work put in (value 16) is {work[-1]}: no fix seaice/work, or "
+                         "nothing done")
+    terms = {}
+    for label, ks in LEDGER_TERMS:
+        change = sum(col(k) - col(k)[0] for k in ks)
+        if np.any(change != 0):
+            terms[label] = change
+    total = col(1)
+    return dict(work=work, terms=terms,
+                shares={label: float(v[-1] / work[-1]) for label, v in terms.items()},
+                closure=float(np.abs(total - total[0]).max() / work[-1]))

@@ -177,6 +177,32 @@ class TestCommands(unittest.TestCase):
             self.assertIn("columns: case, hmin, status, peak", err.getvalue())
 
 
+
+class LedgerBudget(unittest.TestCase):
+    def table(self, work, parts, total_drift=0.0):
+        """a ledger record of 3 rows: value 16 the work, the parts {k: final change}"""
+        t = {f"c_led[{k}]": np.zeros(3) for k in range(1, 17)}
+        t["c_led[16]"] = np.array([0.0, work / 2, work])
+        for k, v in parts.items():
+            t[f"c_led[{k}]"] = np.array([5.0, 5.0 + v / 2, 5.0 + v])
+        t["c_led[1]"] = np.array([1.0, 1.0, 1.0 + total_drift])
+        return t
+
+    def test_shares_and_closure(self):
+        b = analysis.ledger_budget(self.table(100.0, {12: 60.0, 8: 30.0, 6: -5.0, 7: 15.0,
+                                                      2: 1.0, 3: 0.5}, total_drift=0.2))
+        self.assertAlmostEqual(b["shares"]["post-failure sliding"], 0.6)
+        self.assertAlmostEqual(b["shares"]["drag"], 0.3)
+        self.assertAlmostEqual(b["shares"]["potential (gravity, buoyancy)"], 0.1)
+        self.assertAlmostEqual(b["shares"]["kinetic energy"], 0.015)
+        self.assertNotIn("broken bonds", b["shares"])
+        self.assertAlmostEqual(b["closure"], 0.002)
+        np.testing.assert_allclose(b["terms"]["drag"], [0.0, 15.0, 30.0])
+
+    def test_no_work_is_an_error(self):
+        with self.assertRaisesRegex(ValueError, "value 16"):
+            analysis.ledger_budget(self.table(0.0, {12: 1.0}))
+
 if __name__ == "__main__":
     unittest.main()
 
