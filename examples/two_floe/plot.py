@@ -14,12 +14,14 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
 unless the run shows what the experiment is about (tolerances below, printed with the
-figures): an elastic rise, a peak, a post-failure drop of more than 100x, and the first broken
-bond away from the outer edges.  With --json: prints the run's figures as JSON (what the
+figures): an elastic rise, a peak, a post-failure drop of more than 100x, the first broken
+bond away from the outer edges, and the energy ledger (ledger.txt) closing with the driven
+edges' work.  With --json: prints the run's figures as JSON (what the
 sweeps' analyze step records): peak stress (Pa) and the shortening there (m), the post-failure
 level and drop ratio, the peak force per metre (N/m), the failure strain (peak shortening over
 the length of the two floes), the K_Ic the peak implies (F_peak / h_min^1.5), broken bonds and
-where the first broke.
+where the first broke, the edges' work (J/m) and the share of it each mechanism took
+(work_share_*, seaice.analysis.ledger_budget).
 """
 import json
 import os
@@ -32,6 +34,7 @@ from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 
 MIN_DROP = 100.0        # peak / median post-failure stress
 EDGE_CLEARANCE = 1.0    # m: the first broken bond lies at least this far from the outer edges
+LEDGER_TOL = 0.02       # the ledger's total within this fraction of the edges' work
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
 # refreezing (in.refreeze, run in refreeze/): the same peak within 5%, and a post-failure level
 # at least 2x the plain run's (measured on the short variant: peaks 0.570 against 0.564 MPa,
@@ -73,6 +76,13 @@ def figures(run="."):
         fig["first_break_edge_distance"] = min(x0 - left, right - sh[-1] - x0)
     # elastic rise: linear in shortening between 20% and 60% of the peak (before the peak)
     fig["rise_slope"], fig["rise_r2"] = analysis.elastic_rise(sh, stress)
+    # where the edges' work went (ledger.txt: compute seaice/energy with fix seaice/work)
+    ledger = os.path.join(run, "ledger.txt")
+    if os.path.exists(ledger):
+        b = analysis.ledger_budget(lammpsio.read_avetime(ledger))
+        fig["work"], fig["ledger_closure"] = float(b["work"][-1]), b["closure"]
+        for label, share in b["shares"].items():
+            fig["work_share_" + "_".join("".join(c if c.isalnum() else " " for c in label).split())] = share
     return fig, t, brk
 
 
@@ -104,6 +114,11 @@ def check(fig, run="."):
              ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
               f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP}, level {fig['level']:.3g} Pa > 0"),
              ("bonds broke", fig["nbroken"] > 0, f"{fig['nbroken']} broken"),
+             ("the energy ledger closes with the edges' work",
+              fig.get("ledger_closure", 0.0) < LEDGER_TOL,
+              f"total within {fig.get('ledger_closure', float('nan')):.2g} of the work "
+              f"{fig.get('work', float('nan')):.4g} J/m < {LEDGER_TOL}" if "work" in fig
+              else "no ledger.txt (skipped)"),
              ("first break away from the edges",
               fig.get("first_break_edge_distance", -1.0) >= EDGE_CLEARANCE,
               f"{fig.get('first_break_edge_distance', float('nan')):.3g} m >= {EDGE_CLEARANCE} m")]
