@@ -7,6 +7,9 @@
 
 #include "force.h"
 #include "pair.h"
+#ifndef SEAICE_PLUGIN_PATH
+#include "seaice_pair_common.h"
+#endif
 
 #include <cmath>
 #include <cstdio>
@@ -579,6 +582,31 @@ TEST_F(Ridge, CountersThroughRestart)
   EXPECT_DOUBLE_EQ(eval("c_rp[6]"), q6);
   remove("test_ridge_counters.restart");
 }
+
+#ifndef SEAICE_PLUGIN_PATH    // the package's functions are linked in only without the plugin
+TEST_F(Ridge, CountersOfAnotherVersionStop)
+{
+  // a restart file whose counters are not this version's (here 2 written, 3 expected) stops
+  // with a message instead of being misread
+  deck("units si\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n");
+  const char *file = "test_counters.bin";
+  double pv[6] = {1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
+  FILE *out = fopen(file, "wb");
+  LAMMPS_NS::Seaice::write_counters(out, pv, {0, 1});
+  fclose(out);
+  FILE *in = fopen(file, "rb");
+  LAMMPS_NS::Seaice::read_counters(lmp, in, pv, {4, 5}, "ridge");    // the same number: read
+  fclose(in);
+  EXPECT_EQ(pv[4], 1.0);
+  EXPECT_EQ(pv[5], 2.0);
+  in = fopen(file, "rb");
+  EXPECT_LMP_ERROR("Pair ridge: the restart file does not hold this version's 3 cumulative "
+                   "counters",
+                   LAMMPS_NS::Seaice::read_counters(lmp, in, pv, {0, 1, 4}, "ridge"));
+  fclose(in);
+  remove(file);
+}
+#endif
 
 TEST_F(Ridge, MPICountersThroughPeriodicRestart)
 {

@@ -153,18 +153,33 @@ bool Seaice::restart_step(LAMMPS *lmp)
   return lmp->output->next_restart == lmp->update->ntimestep && !lmp->update->setupflag;
 }
 
+// their number first: a file whose style kept another number of counters (another version of
+// the package) stops with a message instead of being misread
 void Seaice::write_counters(FILE *fp, const double *pvector, Counters which)
 {
+  const double n = which.size();
+  fwrite(&n, sizeof(double), 1, fp);
   for (int k : which) fwrite(&pvector[k], sizeof(double), 1, fp);
 }
 
-void Seaice::read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which)
+void Seaice::read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which,
+                           const char *style)
 {
-  for (int k : which) {
-    double v = 0.0;
-    if (lmp->comm->me == 0) utils::sfread(FLERR, &v, sizeof(double), 1, fp, nullptr, lmp->error);
-    pvector[k] = v;    // rank 0 holds the sums, the other ranks start from 0
+  std::vector<double> v(which.size() + 1, 0.0);
+  if (lmp->comm->me == 0) {
+    utils::sfread(FLERR, &v[0], sizeof(double), 1, fp, nullptr, lmp->error);
+    if (v[0] == (double)which.size())
+      utils::sfread(FLERR, &v[1], sizeof(double), which.size(), fp, nullptr, lmp->error);
   }
+  MPI_Bcast(&v[0], 1, MPI_DOUBLE, 0, lmp->world);
+  if (v[0] != (double)which.size())
+    lmp->error->all(FLERR,
+                    "Pair {}: the restart file does not hold this version's {} cumulative "
+                    "counters (written by another version of the SEAICE package): write it "
+                    "again with this one, or start from a data file",
+                    style, which.size());
+  // rank 0 holds the sums, the other ranks start from 0
+  for (size_t k = 0; k < which.size(); k++) pvector[which[k]] = v[k + 1];
 }
 
 void Seaice::max_radius_per_type(LAMMPS *lmp, double *maxrad)
@@ -405,7 +420,7 @@ void PairSeaiceContact::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   Seaice::read_coeffs(lmp, fp, setflag, coeff_values());
-  Seaice::read_counters(lmp, fp, pvector, counters);
+  Seaice::read_counters(lmp, fp, pvector, counters, style);
 }
 
 void PairSeaiceContact::write_data(FILE *fp)

@@ -79,7 +79,7 @@ namespace Seaice {
   void gather_counters(LAMMPS *lmp, double *pvector, Counters which);
   bool restart_step(LAMMPS *lmp);
   void write_counters(FILE *fp, const double *pvector, Counters which);
-  void read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which);
+  void read_counters(LAMMPS *lmp, FILE *fp, double *pvector, Counters which, const char *style);
 
   // the largest radius of each type on all ranks (maxrad[1..ntypes])
   void max_radius_per_type(LAMMPS *lmp, double *maxrad);
