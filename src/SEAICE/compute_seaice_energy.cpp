@@ -97,16 +97,7 @@ void ComputeSeaiceEnergy::compute_vector()
                           " (use it in thermo output or on steps a fix asks for)");
 
   double local[NVALUES] = {0.0};
-  double **v = atom->v, **omega = atom->omega;
-  double *rmass = atom->rmass, *radius = atom->radius;
-  for (int i = 0; i < atom->nlocal; i++) {
-    local[KE_TRANS] += rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    local[KE_ROT] +=
-        icoef * rmass[i] * radius[i] * radius[i] *
-        (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
-  }
-  local[KE_TRANS] *= 0.5 * force->mvv2e;
-  local[KE_ROT] *= 0.5 * force->mvv2e;
+  Seaice::kinetic_energy(lmp, groupbit, icoef, local[KE_TRANS], local[KE_ROT]);
   if (force->bond) local[BOND] = force->bond->energy;
   if (force->pair) local[CONTACT] = force->pair->eng_vdwl + force->pair->eng_coul;
   // the contact styles' cumulative dissipation, kept per rank in their compute pair values

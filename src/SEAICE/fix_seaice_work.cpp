@@ -9,7 +9,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "force.h"
 #include "group.h"
 #include "modify.h"
 #include "seaice_cite.h"
@@ -142,19 +141,10 @@ double FixSeaiceWork::stored_power() const
 
 double FixSeaiceWork::kinetic() const
 {
-  double **v = atom->v, **omega = atom->omega;
-  double *rmass = atom->rmass, *radius = atom->radius;
-  int *mask = atom->mask;
-  double ke = 0.0, all = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) {
-      const double w2 =
-          omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2];
-      const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
-      ke += 0.5 * rmass[i] * (v2 + icoef * radius[i] * radius[i] * w2);
-    }
-  MPI_Allreduce(&ke, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  return all * force->mvv2e;
+  double local[2], all[2];
+  Seaice::kinetic_energy(lmp, groupbit, icoef, local[0], local[1]);
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  return all[0] + all[1];
 }
 
 // 1 = the work done on the scene so far (the scalar), 2 = the power against the scene's

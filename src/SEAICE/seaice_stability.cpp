@@ -8,6 +8,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "force.h"
 #include "lammps.h"
 #include "update.h"
 
@@ -74,6 +75,22 @@ void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit
                      " times the smaller radius at the start of the run: such contacts eject "
                      "the particles");
   }
+}
+
+void Seaice::kinetic_energy(LAMMPS *lmp, int groupbit, double icoef, double &trans, double &rot)
+{
+  Atom *atom = lmp->atom;
+  double **v = atom->v, **omega = atom->omega;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  trans = rot = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    trans += rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    rot += icoef * rmass[i] * radius[i] * radius[i] *
+           (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]);
+  }
+  trans *= 0.5 * lmp->force->mvv2e;
+  rot *= 0.5 * lmp->force->mvv2e;
 }
 
 void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)

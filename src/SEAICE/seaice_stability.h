@@ -22,8 +22,8 @@ class LAMMPS;
 namespace Seaice {
 
   struct StepLimit {
-    double omega2 = 0.0;       // largest omega^2 (1/s^2); 0: nothing present
-    tagint id[2] = {0, 0};     // the atoms that set it (id[1] = 0 for a one-atom element)
+    double omega2 = 0.0;      // largest omega^2 (1/s^2); 0: nothing present
+    tagint id[2] = {0, 0};    // the atoms that set it (id[1] = 0 for a one-atom element)
     void consider(double w2, tagint a, tagint b)
     {
       if (w2 > omega2) {
@@ -66,9 +66,16 @@ namespace Seaice {
 
   // the package's moment of inertia factor: 1/2 for 2d disks (fix nve/sphere disc), 2/5 for
   // spheres
-  inline double default_inertia(int dimension) { return dimension == 2 ? 0.5 : 0.4; }
+  inline double default_inertia(int dimension)
+  {
+    return dimension == 2 ? 0.5 : 0.4;
+  }
   // the value of an 'inertia disc|sphere' keyword of style (0.5 or 0.4), else error->all
   double inertia_coef(LAMMPS *lmp, const std::string &style, const std::string &value);
+
+  // this rank's translational and rotational kinetic energy of the local atoms in groupbit
+  // (energy units), with I = icoef m r^2
+  void kinetic_energy(LAMMPS *lmp, int groupbit, double icoef, double &trans, double &rot);
 
   // Something that limits the timestep with one-atom elements (fix buoyancy/drag): the largest
   // omega^2 of its elements on this rank that touch an atom of groupbit
