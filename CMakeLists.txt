@@ -76,6 +76,9 @@ endif()
 # the package never reads errno after a math call: sqrt and friends may then be inlined and
 # vectorised (the results are the same)
 target_compile_options(seaice_styles PRIVATE -fno-math-errno)
+# no fused multiply-adds: the contact kernels compiled for AVX-512 (chosen at run time) then
+# give the same results, bit for bit, as the ones for any x86-64
+target_compile_options(seaice_styles PRIVATE -ffp-contract=off)
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)

@@ -7,6 +7,7 @@
 
 #include "force.h"
 #include "pair.h"
+#include "seaice_contact.h"
 
 #include <cmath>
 #include <cstdio>
@@ -142,6 +143,53 @@ TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
                     "pair_style gran/hertz/history " + num(4.0 / 3.0 * estar) + " " +
                         num(8 * gstar) + " 0 0 0.5 1 limit_damping\npair_coeff * *\n",
                     100);
+}
+
+// ---------------------------------------------------------------- the AVX-512 kernels
+
+// the vector kernels (simd yes, where the processor has AVX-512) give the same bits as the
+// kernels for any x86-64 (simd no): forces, torques, motion and the dissipated energies
+void compare_simd(const std::string &base, const std::string &style, const std::string &coeffs,
+                  int steps)
+{
+  auto a = make_lammps(MPI_COMM_WORLD), b = make_lammps(MPI_COMM_WORLD);
+  const std::string tail = coeffs + "compute e all pair floe_coulomb\n"
+                                    "thermo_style custom step pe c_e[1] c_e[2]\n";
+  run_deck(a, base + style + " simd yes\n" + tail);
+  run_deck(b, base + style + " simd no\n" + tail);
+  for (int s = 0; s <= steps; s += 25) {
+    const std::string run = "run " + std::to_string(s == 0 ? 0 : 25) + "\n";
+    run_deck(a, run);
+    run_deck(b, run);
+    for (const char *name : {"f", "torque", "x", "v", "omega"}) {
+      auto va = gather(a, name, 3), vb = gather(b, name, 3);
+      ASSERT_EQ(va.size(), vb.size());
+      for (size_t i = 0; i < va.size(); i++)
+        ASSERT_EQ(va[i], vb[i]) << style << ": " << name << "[" << i << "] step " << s;
+    }
+    ASSERT_EQ(eval(a, "pe"), eval(b, "pe")) << style;
+    ASSERT_EQ(eval(a, "c_e[1]"), eval(b, "c_e[1]")) << style;
+    ASSERT_EQ(eval(a, "c_e[2]"), eval(b, "c_e[2]")) << style;
+  }
+  delete a;
+  delete b;
+}
+
+TEST(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)
+{
+  if (!LAMMPS_NS::Seaice::have_avx512()) GTEST_SKIP() << "this processor has no AVX-512";
+  const std::string poly2d = packing2d(20, "0.9+0.2*(0.5+0.5*sin(7.3*id))");
+  const std::string poly3d = packing3d("0.95+0.1*sin(7.3*id)");
+  // damped, frictional, the tally; one type pair frictionless (mu = 0 inside the frictional
+  // kernel); undamped; frictionless; 3d linear and Hertz
+  compare_simd(poly2d, "pair_style floe_coulomb dissipation yes",
+               "pair_coeff * * 2e5 0.3 0.4 0.3 0.2\npair_coeff 1 2 2e5 0.3 0.0 0.3 0.2\n", 150);
+  compare_simd(poly2d, "pair_style floe_coulomb dissipation no",
+               "pair_coeff * * 2e5 0.3 0.4 0.0\n", 150);
+  compare_simd(poly2d, "pair_style floe_coulomb", "pair_coeff * * 2e5 0.3 0.0 0.3\n", 150);
+  compare_simd(poly3d, "pair_style floe_coulomb", "pair_coeff * * 1e5 0.3 0.5 0.2\n", 150);
+  compare_simd(poly3d, "pair_style floe_coulomb normal hertz dissipation yes",
+               "pair_coeff * * 1e5 0.3 0.5 0.2 0.1\n", 150);
 }
 
 TEST_F(FloeCoulomb, HertzNormalForceAndEnergy)

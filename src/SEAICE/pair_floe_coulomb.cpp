@@ -40,8 +40,8 @@ using MathConst::MY_PI;
 PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : PairSeaiceContact(lmp, "floe_coulomb", "NEIGH_HISTORY_FLOE_COULOMB", 3, 7, 2,
                         "SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"),
-      width(1.0), dissipation(1), hertz(0), any_damped(true), any_friction(true),
-      freeze_group_bit(0), bonds_broken_seen(0)
+      width(1.0), dissipation(1), hertz(0), any_damped(true), any_friction(true), simd(1),
+      freeze_group_bit(0), pairs_made(false), bonds_broken_seen(0)
 {
   coeff_arrays = {&youngs, &poisson, &friction, &zeta_n, &zeta_t};
   counters = {0, 1};    // the dissipated energies: friction, damping
@@ -49,6 +49,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
 
 /* ----------------------------------------------------------------------
    pair_style floe_coulomb [width w] [normal hooke|hertz] [heat yes|no] [dissipation yes|no]
+                           [simd yes|no]
 ------------------------------------------------------------------------- */
 
 void PairFloeCoulomb::settings(int narg, char **arg)
@@ -57,6 +58,7 @@ void PairFloeCoulomb::settings(int narg, char **arg)
   heat = 0;
   dissipation = 1;
   hertz = 0;
+  simd = 1;
   int iarg = 0;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "width") == 0) {
@@ -78,7 +80,8 @@ void PairFloeCoulomb::settings(int narg, char **arg)
         error->all(FLERR, "Illegal pair_style floe_coulomb normal '" + std::string(arg[iarg + 1]) +
                               "': must be hooke or hertz");
       iarg += 2;
-    } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0) {
+    } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0 ||
+               strcmp(arg[iarg], "simd") == 0) {
       if (iarg + 1 >= narg)
         error->all(FLERR, std::string("Illegal pair_style floe_coulomb: ") + arg[iarg] +
                               " needs yes or no");
@@ -88,7 +91,12 @@ void PairFloeCoulomb::settings(int narg, char **arg)
       if (flag < 0)
         error->all(FLERR, std::string("Illegal pair_style floe_coulomb ") + arg[iarg] + " value '" +
                               arg[iarg + 1] + "': must be yes or no");
-      (strcmp(arg[iarg], "heat") == 0 ? heat : dissipation) = flag;
+      if (strcmp(arg[iarg], "heat") == 0)
+        heat = flag;
+      else if (strcmp(arg[iarg], "dissipation") == 0)
+        dissipation = flag;
+      else
+        simd = flag;
       iarg += 2;
     } else
       error->all(FLERR, "Illegal pair_style floe_coulomb keyword '" + std::string(arg[iarg]) + "'");
@@ -213,15 +221,37 @@ void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double
 
 /* ---------------------------------------------------------------------- */
 
-template <int DIM, int HERTZ>
-PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally)
+template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval_generic()
 {
-  static const Eval table[8] = {
-      &PairFloeCoulomb::eval<DIM, HERTZ, 0, 0, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 0, 0, 1>,
-      &PairFloeCoulomb::eval<DIM, HERTZ, 0, 1, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 0, 1, 1>,
-      &PairFloeCoulomb::eval<DIM, HERTZ, 1, 0, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 1, 0, 1>,
-      &PairFloeCoulomb::eval<DIM, HERTZ, 1, 1, 0>, &PairFloeCoulomb::eval<DIM, HERTZ, 1, 1, 1>};
-  return table[4 * damp + 2 * fric + tally];
+  eval<DIM, HERTZ, DAMP, FRIC, TALLY>();
+}
+
+#ifdef SEAICE_AVX512
+template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY>
+SEAICE_AVX512_TARGET void PairFloeCoulomb::eval_avx512()
+{
+  eval<DIM, HERTZ, DAMP, FRIC, TALLY>();
+}
+#endif
+
+template <int DIM, int HERTZ>
+PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, bool vector)
+{
+#define SEAICE_KERNELS(name)                                                                       \
+  {                                                                                                \
+    &PairFloeCoulomb::name<DIM, HERTZ, 0, 0, 0>, &PairFloeCoulomb::name<DIM, HERTZ, 0, 0, 1>,      \
+        &PairFloeCoulomb::name<DIM, HERTZ, 0, 1, 0>, &PairFloeCoulomb::name<DIM, HERTZ, 0, 1, 1>,  \
+        &PairFloeCoulomb::name<DIM, HERTZ, 1, 0, 0>, &PairFloeCoulomb::name<DIM, HERTZ, 1, 0, 1>,  \
+        &PairFloeCoulomb::name<DIM, HERTZ, 1, 1, 0>, &PairFloeCoulomb::name<DIM, HERTZ, 1, 1, 1>   \
+  }
+  static const Eval generic[8] = SEAICE_KERNELS(eval_generic);
+#ifdef SEAICE_AVX512
+  static const Eval avx512[8] = SEAICE_KERNELS(eval_avx512);
+  if (vector) return avx512[4 * damp + 2 * fric + tally];
+#endif
+#undef SEAICE_KERNELS
+  (void) vector;
+  return generic[4 * damp + 2 * fric + tally];
 }
 
 void PairFloeCoulomb::compute(int eflag, int vflag)
@@ -230,13 +260,14 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
   // the features of this scene and step: dampers, friction, the dissipation tally (not in a
   // run's setup, which does not advance the springs)
   const int damp = any_damped, fric = any_friction, tally = dissipation && !update->setupflag;
+  const bool vector = simd && Seaice::have_avx512();
   Eval eval;
   if (domain->dimension == 2)
-    eval = kernel<2, 0>(damp, fric, tally);
+    eval = kernel<2, 0>(damp, fric, tally, vector);
   else if (hertz)
-    eval = kernel<3, 1>(damp, fric, tally);
+    eval = kernel<3, 1>(damp, fric, tally, vector);
   else
-    eval = kernel<3, 0>(damp, fric, tally);
+    eval = kernel<3, 0>(damp, fric, tally, vector);
   (this->*eval)();
   // at a run's setup: the timestep against the stiffest contact, and start overlaps
   end_of_compute();
@@ -249,211 +280,258 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
 
 void PairFloeCoulomb::scan(const std::function<void(const Touch &)> &visit)
 {
-  if (!list || !allocated) return;
+  if (!list || !allocated || !fix_history) return;
+  flatten_pairs();
   double **x = atom->x;
   double *radius = atom->radius, *rmass = atom->rmass;
   int *type = atom->type, *mask = atom->mask;
   const int dim = domain->dimension;
-  const bool bonds = (atom->molecular == 1);
   const double inf = std::numeric_limits<double>::infinity();
   Seaice::ContactLaw c;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int *jlist = list->firstneigh[i];
-    const bool have_bonded = bonds && (int)bonded_first.size() > i;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (have_bonded && bonded_first[i] + jj < (int)bonded.size() && bonded[bonded_first[i] + jj])
-        continue;
-      double rsq = 0.0;
-      for (int k = 0; k < dim; k++) rsq += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
-      const double radsum = radius[i] + radius[j];
-      if (rsq >= radsum * radsum) continue;
-      const double ov = radsum - sqrt(rsq);
-      if (dim == 2)
-        law<2>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
-      else
-        law<3>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
-      const double kn = (dim == 3 && hertz) ? 1.5 * c.kn : c.kn;
-      const double kt = (c.mu > 0.0) ? c.kt : 0.0;
-      const double mi = (mask[i] & freeze_group_bit) ? inf : rmass[i];
-      const double mj = (mask[j] & freeze_group_bit) ? inf : rmass[j];
-      visit({i, j, kn, kt, mi, mj, ov / std::min(radius[i], radius[j])});
-    }
+  for (size_t p = 0; p < pair_i.size(); p++) {
+    const int i = pair_i[p], j = pair_j[p];
+    if (bonded[p]) continue;
+    double rsq = 0.0;
+    for (int k = 0; k < dim; k++) rsq += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
+    const double radsum = radius[i] + radius[j];
+    if (rsq >= radsum * radsum) continue;
+    const double ov = radsum - sqrt(rsq);
+    if (dim == 2)
+      law<2>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
+    else
+      law<3>(type[i], type[j], radius[i], radius[j], 1.0, ov, c);
+    const double kn = (dim == 3 && hertz) ? 1.5 * c.kn : c.kn;
+    const double kt = (c.mu > 0.0) ? c.kt : 0.0;
+    const double mi = (mask[i] & freeze_group_bit) ? inf : rmass[i];
+    const double mj = (mask[j] & freeze_group_bit) ? inf : rmass[j];
+    visit({i, j, kn, kt, mi, mj, ov / std::min(radius[i], radius[j])});
   }
 }
 
-// The kernel, in blocks of touching pairs: a first pass over the neighbor list finds the
-// touching pairs (and ends the contacts that separated), a second computes their forces.  (A
-// separate pass for the distances and laws, to overlap their square roots and divisions, cost
-// more in stores and reloads than it saved.)  The per-atom arrays are read through their flat
-// storage (x[0] etc., 3 values per atom).
-template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval()
+// The neighbor pairs as flat arrays (atoms i, j and the touch flag of fix neigh/history's slot,
+// mirrored), made again with the neighbor list (and in a run's setup, when anything may have
+// changed), with the bonded pairs flagged (again after a beam bond broke, so that the contact
+// takes over at once).
+void PairFloeCoulomb::flatten_pairs()
+{
+  if (!pairs_made || update->setupflag || neighbor->ago == 0) {
+    pairs_made = true;
+    int np = 0;
+    for (int ii = 0; ii < list->inum; ii++) np += list->numneigh[list->ilist[ii]];
+    pair_i.resize(np);
+    pair_j.resize(np);
+    pair_touch.resize(np);
+    pair_first.assign(atom->nlocal, 0);
+    int p = 0;
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      const int *touch = fix_history->firstflag[i];
+      pair_first[i] = p;
+      for (int jj = 0; jj < list->numneigh[i]; jj++, p++) {
+        pair_i[p] = i;
+        pair_j[p] = jlist[jj] & NEIGHMASK;
+        pair_touch[p] = touch[jj] ? 1 : 0;
+      }
+    }
+    mark_bonded();
+  } else if (atom->molecular == 1 && force->bond) {
+    int dim;
+    auto nbroken = (bigint *)force->bond->extract("seaice_nbroken", dim);
+    if (nbroken && *nbroken != bonds_broken_seen) mark_bonded();
+  }
+}
+
+// The kernel, over chunks of the flat neighbor pairs: a first loop tests their distances, a
+// second gathers the touching ones (and begins or ends contacts), a third computes the
+// touching pairs' forces into arrays, a fourth adds them to the atoms.  The first and third
+// have no branches and no dependences from pair to pair, so that the compiler vectorises them
+// (with gathers of the atoms' values); the adds stay in order, so that the sums are those of a
+// plain loop.  The per-atom arrays are read through their flat storage (x[0] etc., 3 values
+// per atom).
+template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool tally_heat = TALLY && heat;
-  const bool energy = evflag && eflag_either;
 
   if (tally_heat) heat_tally.begin(lmp);
+  flatten_pairs();
 
-  // bonded pairs: flagged at each neighbor list build, and again on the step after a beam
-  // bond broke (bond_style seaice_beam counts them), so that the contact takes over at once
-  const bool bonds = (atom->molecular == 1);
-  if (bonds) {
-    int dim;
-    auto nbroken = force->bond ? (bigint *)force->bond->extract("seaice_nbroken", dim) : nullptr;
-    if (neighbor->ago == 0 || (nbroken && *nbroken != bonds_broken_seen)) mark_bonded();
-    if (nbroken) bonds_broken_seen = *nbroken;
-  }
-
-  const int inum = list->inum;
+  const int np = (int)pair_i.size();
   double efric = 0.0, edamp = 0.0;
   double fsum = 0.0;    // of the contact forces: inf or NaN when a position or velocity is
-  if (inum > 0) {
-    const double *__restrict x = atom->x[0];
-    const double *__restrict v = atom->v[0];
-    const double *__restrict omega = atom->omega[0];
-    double *__restrict f = atom->f[0];
-    double *__restrict torque = atom->torque[0];
-    const double *__restrict radius = atom->radius;
-    const double *__restrict rmass = atom->rmass;
-    const int *__restrict type = atom->type;
-    const int *__restrict mask = atom->mask;
-    const int freeze = freeze_group_bit;
-    const int *ilist = list->ilist;
-    const int *numneigh = list->numneigh;
-    int **firstneigh = list->firstneigh;
-    int **firsttouch = fix_history->firstflag;
-    double **firstshear = fix_history->firstvalue;
+  const double *__restrict x = atom->x[0];
+  const double *__restrict v = atom->v[0];
+  const double *__restrict omega = atom->omega[0];
+  double *__restrict f = atom->f[0];
+  double *__restrict torque = atom->torque[0];
+  const double *__restrict radius = atom->radius;
+  const double *__restrict rmass = atom->rmass;
+  const int *__restrict type = atom->type;
+  const int *__restrict mask = atom->mask;
+  const int *__restrict pi = pair_i.data();
+  const int *__restrict pj = pair_j.data();
+  const int *__restrict first = pair_first.data();
+  const char *__restrict bond = bonded.data();
+  char *__restrict state = pair_touch.data();
+  const TypeLaw *__restrict lawtab = laws.data();
+  const int freeze = freeze_group_bit, ntab = ntp1;
+  int **firsttouch = fix_history->firstflag;
+  double **firstshear = fix_history->firstvalue;
+  const double step = dt;
 
-    // a block of touching pairs
-    constexpr int BLOCK = 64;
-    int bi[BLOCK], bj[BLOCK];
-    double *bshear[BLOCK];
-    const TypeLaw *blaw[BLOCK];
-    double brsq[BLOCK];
-    Seaice::ContactGeometry bg[BLOCK];    // in 2d del[2] and vtr[2] stay 0
-    int n = 0;
+  constexpr int CHUNK = 256;
+  unsigned char code[CHUNK];
+  int blk[CHUNK];                       // the chunk's touching pairs
+  double *bshear[CHUNK];                // their springs in the history fix
+  double sh[3][CHUNK];                  // the springs, before and after the step
+  double fij[3][CHUNK], tor[3][CHUNK];  // force on i, torque / r_i on i (by lever arm r_i)
+  double dl[3][CHUNK], brsq[CHUNK];     // del = x_i - x_j, |del|^2
+  double ben[CHUNK], bfric[CHUNK], bdamp[CHUNK];
 
-    auto flush = [&]() {
-      Seaice::ContactForce out;
-      Seaice::ContactLaw c;
-      for (int k = 0; k < n; k++) {
-        const int i = bi[k], j = bj[k];
-        const double radi = radius[i], radj = radius[j];
-        Seaice::ContactGeometry &g = bg[k];
-        Seaice::contact_distance(brsq[k], radi + radj, g);
-        double meff = 0.0;    // only the dampers need it
-        if (DAMP) {
-          const double mi = rmass[i], mj = rmass[j];
-          meff = mi * mj / (mi + mj);
-          if (mask[i] & freeze) meff = mj;
-          if (mask[j] & freeze) meff = mi;
-        }
-        law<DIM, HERTZ, DAMP>(*blaw[k], radi, radj, meff, g.overlap, c);
-        Seaice::contact_geometry<DIM>(&v[3 * i], &v[3 * j], &omega[3 * i], &omega[3 * j], radi,
-                                      radj, g);
-        Seaice::contact_force<DIM, DAMP, FRIC>(c, g, bshear[k], update_history, dt, TALLY, energy,
-                                               out);
-
-        double fij[3] = {0.0, 0.0, 0.0};
-        for (int d = 0; d < DIM; d++) {
-          fij[d] = g.del[d] * out.ccel + out.fs[d];
-          f[3 * i + d] += fij[d];
-        }
-        fsum += fij[0] + fij[1] + fij[2];
-        const bool jown = newton_pair || j < nlocal;
-        if (jown)
-          for (int d = 0; d < DIM; d++) f[3 * j + d] -= fij[d];
-        if (FRIC) {
-          double tor[3] = {0.0, 0.0, 0.0};
-          tor[2] = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
-          if (DIM == 3) {
-            tor[0] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
-            tor[1] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
-          }
-          constexpr int d0 = (DIM == 2) ? 2 : 0;    // in 2d only the z component
-          for (int d = d0; d < 3; d++) torque[3 * i + d] -= radi * tor[d];
-          if (jown)
-            for (int d = d0; d < 3; d++) torque[3 * j + d] -= radj * tor[d];
-        }
-
-        // a pair with a ghost j and newton off is computed on both ranks: count half here
-        if (TALLY) {
-          const double share = jown ? 1.0 : 0.5;
-          efric += share * out.pfric;
-          edamp += share * out.pdamp;
-          if (tally_heat) {
-            heat_tally.add(i, j, 0, out.pfric);
-            heat_tally.add(i, j, 1, out.pdamp);
-          }
-        }
-        if (evflag)
-          ev_tally_xyz(i, j, nlocal, newton_pair, out.energy, 0.0, fij[0], fij[1], fij[2], g.del[0],
-                       g.del[1], g.del[2]);
+  for (int p0 = 0; p0 < np; p0 += CHUNK) {
+    const int m = std::min(CHUNK, np - p0);
+    // bit 0: touching now (a NaN distance counts as touching, so that the forces show it),
+    // bit 1: touching before
+    SEAICE_SIMD
+    for (int q = 0; q < m; q++) {
+      const int p = p0 + q, i = pi[p], j = pj[p];
+      double rsq = 0.0;
+      for (int d = 0; d < DIM; d++) {
+        const double dd = x[3 * i + d] - x[3 * j + d];
+        rsq += dd * dd;
       }
-      n = 0;
-    };
-
-    for (int ii = 0; ii < inum; ii++) {
-      const int i = ilist[ii];
-      const TypeLaw *lawrow = &laws[type[i] * ntp1];
-      const double radi = radius[i];
-      const double xi[3] = {x[3 * i], x[3 * i + 1], x[3 * i + 2]};
-      int *__restrict touch = firsttouch[i];
-      double *__restrict allshear = firstshear[i];
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      const char *bonded_ij = bonds ? &bonded[bonded_first[i]] : nullptr;
-
-      for (int jj = 0; jj < jnum; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        double *shear = &allshear[3 * jj];
-        double del[3], rsq = 0.0;
-        for (int d = 0; d < DIM; d++) {
-          del[d] = xi[d] - x[3 * j + d];
-          rsq += del[d] * del[d];
-        }
-        const double radj = radius[j];
-        const double radsum = radi + radj;
-
-        if (rsq >= radsum * radsum) {
-          if (!touch[jj]) continue;    // not touching before either: its spring is already 0
-          // a contact that just ended: the energy left in its tangential spring is dissipated
-          if (TALLY) {
-            const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
-            if (s2 > 0.0) {
-              Seaice::ContactLaw c;
-              law<DIM, HERTZ, 0>(lawrow[type[j]], radi, radj, 1.0, 0.0, c);
-              const double q = 0.5 * c.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-              efric += share * q;
-              if (tally_heat) heat_tally.add(i, j, 0, q);
-            }
-          }
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
-        if (bonded_ij && bonded_ij[jj]) {    // bonded: the bond acts, not the contact
-          touch[jj] = 0;
-          shear[0] = shear[1] = shear[2] = 0.0;
-          continue;
-        }
-        if (rsq == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
-        touch[jj] = 1;
-        bi[n] = i;
-        bj[n] = j;
-        bshear[n] = shear;
-        blaw[n] = &lawrow[type[j]];
-        for (int d = 0; d < 3; d++) bg[n].del[d] = (d < DIM) ? del[d] : 0.0;
-        bg[n].vtr[2] = 0.0;
-        brsq[n] = rsq;
-        if (++n == BLOCK) flush();
-      }
+      const double radsum = radius[i] + radius[j];
+      const int now = !(rsq >= radsum * radsum) & (bond[p] == 0);
+      code[q] = (unsigned char)(now | (state[p] << 1));
     }
-    flush();
+
+    // the touching pairs; a contact that begins (code 1) or ends (2: separated or bonded)
+    // sets the history fix's flag, and when it ends its spring is released (dissipated)
+    int n = 0;
+    for (int q = 0; q < m; q++) {
+      const int c = code[q], p = p0 + q;
+      blk[n] = p;
+      n += c & 1;
+      if (c != 1 && c != 2) continue;
+      const int i = pi[p], j = pj[p], jj = p - first[i];
+      state[p] = (c == 1);
+      firsttouch[i][jj] = (c == 1);
+      if (c == 1) continue;
+      double *shear = &firstshear[i][3 * jj];
+      if (TALLY && !bond[p]) {
+        const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
+        if (s2 > 0.0) {
+          Seaice::ContactLaw law0;
+          law<DIM, HERTZ, 0>(lawtab[type[i] * ntab + type[j]], radius[i], radius[j], 1.0, 0.0,
+                             law0);
+          const double e0 = 0.5 * law0.kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
+          efric += share * e0;
+          if (tally_heat) heat_tally.add(i, j, 0, e0);
+        }
+      }
+      shear[0] = shear[1] = shear[2] = 0.0;
+    }
+    if (n == 0) continue;
+
+    for (int k = 0; k < n; k++) {
+      const int p = blk[k], i = pi[p];
+      double *shear = &firstshear[i][3 * (p - first[i])];
+      bshear[k] = shear;
+      for (int d = 0; d < DIM; d++) sh[d][k] = shear[d];
+    }
+
+    // the forces of the touching pairs
+    SEAICE_SIMD
+    for (int k = 0; k < n; k++) {
+      const int p = blk[k], i = pi[p], j = pj[p];
+      Seaice::ContactGeometry g;
+      double rsq = 0.0;
+      for (int d = 0; d < 3; d++) {
+        g.del[d] = (d < DIM) ? x[3 * i + d] - x[3 * j + d] : 0.0;
+        rsq += g.del[d] * g.del[d];
+      }
+      const double radi = radius[i], radj = radius[j];
+      Seaice::contact_distance(rsq, radi + radj, g);
+      double meff = 0.0;    // only the dampers need it
+      if (DAMP) {
+        const double mi = rmass[i], mj = rmass[j];
+        meff = mi * mj / (mi + mj);
+        meff = (mask[i] & freeze) ? mj : meff;
+        meff = (mask[j] & freeze) ? mi : meff;
+      }
+      Seaice::ContactLaw c;
+      law<DIM, HERTZ, DAMP>(lawtab[type[i] * ntab + type[j]], radi, radj, meff, g.overlap, c);
+      g.vtr[2] = 0.0;
+      double vi[3], vj[3], wi[3], wj[3];    // (indexed loads: the compiler gathers them)
+      for (int d = 0; d < 3; d++) {
+        vi[d] = (d < DIM) ? v[3 * i + d] : 0.0;
+        vj[d] = (d < DIM) ? v[3 * j + d] : 0.0;
+        wi[d] = (FRIC && (DIM == 3 || d == 2)) ? omega[3 * i + d] : 0.0;
+        wj[d] = (FRIC && (DIM == 3 || d == 2)) ? omega[3 * j + d] : 0.0;
+      }
+      Seaice::contact_geometry<DIM>(vi, vj, wi, wj, radi, radj, g);
+      double s[3] = {sh[0][k], sh[1][k], (DIM == 3) ? sh[2][k] : 0.0};
+      Seaice::ContactForce out;
+      // (the energy always: a branch on the step's eflag would stop the vectorisation)
+      Seaice::contact_force<DIM, DAMP, FRIC>(c, g, s, update_history, step, TALLY, true, out);
+      for (int d = 0; d < DIM; d++) {
+        sh[d][k] = s[d];
+        fij[d][k] = g.del[d] * out.ccel + out.fs[d];
+        dl[d][k] = g.del[d];
+      }
+      brsq[k] = rsq;
+      if (FRIC) {
+        tor[2][k] = g.rinv * (g.del[0] * out.fs[1] - g.del[1] * out.fs[0]);
+        if (DIM == 3) {
+          tor[0][k] = g.rinv * (g.del[1] * out.fs[2] - g.del[2] * out.fs[1]);
+          tor[1][k] = g.rinv * (g.del[2] * out.fs[0] - g.del[0] * out.fs[2]);
+        }
+      }
+      ben[k] = out.energy;
+      bfric[k] = out.pfric;
+      bdamp[k] = out.pdamp;
+    }
+
+    // onto the atoms, in order
+    for (int k = 0; k < n; k++) {
+      const int p = blk[k], i = pi[p], j = pj[p];
+      if (brsq[k] == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
+      for (int d = 0; d < DIM; d++) bshear[k][d] = sh[d][k];
+      const double fx = fij[0][k], fy = fij[1][k], fz = (DIM == 3) ? fij[2][k] : 0.0;
+      f[3 * i] += fx;
+      f[3 * i + 1] += fy;
+      if (DIM == 3) f[3 * i + 2] += fz;
+      fsum += fx + fy + fz;
+      const bool jown = newton_pair || j < nlocal;
+      if (jown) {
+        f[3 * j] -= fx;
+        f[3 * j + 1] -= fy;
+        if (DIM == 3) f[3 * j + 2] -= fz;
+      }
+      if (FRIC) {
+        constexpr int d0 = (DIM == 2) ? 2 : 0;    // in 2d only the z component
+        const double radi = radius[i], radj = radius[j];
+        for (int d = d0; d < 3; d++) torque[3 * i + d] -= radi * tor[d][k];
+        if (jown)
+          for (int d = d0; d < 3; d++) torque[3 * j + d] -= radj * tor[d][k];
+      }
+      // a pair with a ghost j and newton off is computed on both ranks: count half here
+      if (TALLY) {
+        const double share = jown ? 1.0 : 0.5;
+        efric += share * bfric[k];
+        edamp += share * bdamp[k];
+        if (tally_heat) {
+          heat_tally.add(i, j, 0, bfric[k]);
+          heat_tally.add(i, j, 1, bdamp[k]);
+        }
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, ben[k], 0.0, fx, fy, fz, dl[0][k], dl[1][k],
+                     (DIM == 3) ? dl[2][k] : 0.0);
+    }
   }
 
   if (!std::isfinite(fsum)) Seaice::check_finite(lmp, "Pair floe_coulomb");
@@ -463,36 +541,27 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulom
 }
 
 /* ----------------------------------------------------------------------
-   flag the neighbor pairs that are bonded (1-2 special neighbors), once per neighbor
-   list build: they interact through their bond only.  LAMMPS 29Sep2021 keeps bonded pairs
-   in size (granular) lists whatever special_bonds says; later versions drop them when
-   the 1-2 weight is 0, and keep them (to be flagged here) when it is not.
+   flag the neighbor pairs that are bonded (1-2 special neighbors): they interact through
+   their bond only.  LAMMPS 29Sep2021 keeps bonded pairs in size (granular) lists whatever
+   special_bonds says; later versions drop them when the 1-2 weight is 0, and keep them (to
+   be flagged here) when it is not.
 ------------------------------------------------------------------------- */
 
 void PairFloeCoulomb::mark_bonded()
 {
+  bonded.assign(pair_i.size(), 0);
+  if (atom->molecular != 1) return;
+  int dim;
+  auto nbroken = force->bond ? (bigint *)force->bond->extract("seaice_nbroken", dim) : nullptr;
+  if (nbroken) bonds_broken_seen = *nbroken;
   tagint *tag = atom->tag;
   tagint **special = atom->special;
   int **nspecial = atom->nspecial;
-  bonded_first.assign(atom->nlocal + 1, 0);
-  int total = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    bonded_first[i] = total;
-    total += list->numneigh[i];
-  }
-  bonded.assign(total, 0);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int n12 = nspecial[i][0];
-    if (n12 == 0) continue;
-    int *jlist = list->firstneigh[i];
-    char *flag = &bonded[bonded_first[i]];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const tagint tj = tag[jlist[jj] & NEIGHMASK];
-      for (int k = 0; k < n12; k++)
-        if (special[i][k] == tj) flag[jj] = 1;
-    }
+  for (size_t p = 0; p < pair_i.size(); p++) {
+    const int i = pair_i[p], n12 = nspecial[i][0];
+    const tagint tj = tag[pair_j[p]];
+    for (int k = 0; k < n12; k++)
+      if (special[i][k] == tj) bonded[p] = 1;
   }
 }
 

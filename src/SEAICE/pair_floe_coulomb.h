@@ -36,18 +36,29 @@ class PairFloeCoulomb : public PairSeaiceContact {
   int dissipation;                  // tally the dissipated energy at all
   int hertz;                        // 3d Hertz-Mindlin instead of the linear contact
   bool any_damped, any_friction;    // features of the scene's type pairs (init_one())
+  int simd;                         // use the AVX-512 kernels where the processor has them
   int freeze_group_bit;
-  std::vector<int> bonded_first;    // offset of atom i's neighbors in bonded
-  std::vector<char> bonded;         // 1 for a neighbor pair joined by a bond
-  bigint bonds_broken_seen;         // beam bonds broken when they were last flagged
+  // the neighbor list as flat arrays of pairs p (flatten_pairs())
+  std::vector<int> pair_i, pair_j;    // the two atoms
+  std::vector<int> pair_first;        // per local atom i: p of its first neighbor
+  std::vector<char> pair_touch;       // the history fix's touch flag, mirrored
+  std::vector<char> bonded;           // 1 for a pair joined by a bond
+  bool pairs_made;
+  bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
 
   void scan(const std::function<void(const Touch &)> &visit) override;
+  void flatten_pairs();
   void mark_bonded();
 
-  // the kernel, specialised for the features a scene uses (chosen in compute())
+  // the kernel, specialised for the features a scene uses (chosen in compute()), for any
+  // processor and for AVX-512
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval();
+  template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_generic();
+#ifdef SEAICE_AVX512
+  template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_avx512();
+#endif
   using Eval = void (PairFloeCoulomb::*)();
-  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally);
+  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally, bool vector);
   template <int DIM, int HERTZ, int DAMP>
   static void law(const TypeLaw &, double, double, double, double, Seaice::ContactLaw &);
   template <int DIM> void law(int, int, double, double, double, double, Seaice::ContactLaw &) const;

@@ -22,8 +22,41 @@
 #define SEAICE_INLINE inline
 #endif
 
+// a loop over contacts without dependences from one to the next: have it vectorised
+// (-fopenmp-simd gives the OpenMP pragma; GCC's ivdep otherwise)
+#if defined(SEAICE_OMP_SIMD)
+#define SEAICE_SIMD _Pragma("omp simd")
+#elif defined(__GNUC__) && !defined(__clang__)
+#define SEAICE_SIMD _Pragma("GCC ivdep")
+#else
+#define SEAICE_SIMD
+#endif
+
+// x86-64 processors with AVX-512: the contact loops again, compiled for them and chosen at run
+// time (Seaice::have_avx512()), so that a build for any x86-64 uses the vector units it finds
+#if defined(__GNUC__) && defined(__x86_64__)
+#define SEAICE_AVX512 1
+#define SEAICE_AVX512_TARGET \
+  __attribute__((target("avx512f,avx512cd,avx512vl,avx512bw,avx512dq,avx2,fma,bmi,bmi2")))
+#endif
+
 namespace LAMMPS_NS {
 namespace Seaice {
+
+  // this processor runs the AVX-512 kernels
+  inline bool have_avx512()
+  {
+#ifdef SEAICE_AVX512
+    static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+        __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx2") &&
+        __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
+        __builtin_cpu_supports("bmi2");
+    return yes;
+#else
+    return false;
+#endif
+  }
 
   struct ContactLaw {
     double kn, kt;    // normal (secant: F_n = kn overlap) and tangential stiffness (N/m)
@@ -102,7 +135,8 @@ namespace Seaice {
   // stored spring (m); update: advance it (false in a run's setup and in single());
   // tally: the dissipated works; energy: the elastic energy.  DAMP = 0: the law has no
   // dashpots (gn = gt = 0), FRIC = 0: no friction (mu = 0); their terms are then left out at
-  // compile time, with the same results.
+  // compile time, with the same results.  Written without branches on the contact's state
+  // (selects instead), so that a loop over contacts can be vectorised.
   template <int DIM, int DAMP = 1, int FRIC = 1>
   SEAICE_INLINE void contact_force(const ContactLaw &c, const ContactGeometry &g, double *shear,
                                    bool update, double dt, bool tally, bool energy,
@@ -114,12 +148,12 @@ namespace Seaice {
     // normal: spring and dashpot, never attractive
     double ccel = c.kn * g.overlap * g.rinv;
     if (DAMP) ccel -= c.gn * g.vnnr * g.rsqinv;
-    if (ccel < 0.0) ccel = 0.0;
+    ccel = (ccel < 0.0) ? 0.0 : ccel;
+    out.ccel = ccel;
 
     // frictionless: no tangential spring, at no cost
-    if (!FRIC || c.mu == 0.0) {
+    if (!FRIC) {
       shear[0] = shear[1] = shear[2] = 0.0;
-      out.ccel = ccel;
       out.fs[0] = out.fs[1] = out.fs[2] = 0.0;
       out.sliding = false;
       out.energy = 0.5 * c.en * g.overlap * g.overlap;
@@ -128,16 +162,15 @@ namespace Seaice {
     }
 
     // tangential spring: advance, then project onto the current tangent plane
-    if (update)
-      for (int k = 0; k < DIM; k++) shear[k] += vtr[k] * dt;
+    const double step = update ? dt : 0.0, keep = update ? 1.0 : 0.0;
+    for (int k = 0; k < DIM; k++) shear[k] += vtr[k] * step;
     double shr2 = 0.0, rsht = 0.0;
     for (int k = 0; k < DIM; k++) {
       shr2 += shear[k] * shear[k];
       rsht += shear[k] * del[k];
     }
-    rsht *= g.rsqinv;
-    if (update)
-      for (int k = 0; k < DIM; k++) shear[k] -= rsht * del[k];
+    rsht *= g.rsqinv * keep;
+    for (int k = 0; k < DIM; k++) shear[k] -= rsht * del[k];
 
     double fs[3] = {0.0, 0.0, 0.0}, fs2 = 0.0;
     for (int k = 0; k < DIM; k++) {
@@ -145,23 +178,27 @@ namespace Seaice {
       fs2 += fs[k] * fs[k];
     }
 
-    // Coulomb: rescale spring and force to the limit mu F_n
+    // Coulomb: rescale spring and force to the limit mu F_n (sliding means fs2 > fn^2 >= 0, so
+    // that the square root is not 0); a spring of zero length leaves no force
     const double fn = c.mu * std::fabs(ccel * g.r);
     double trial[3] = {shear[0], shear[1], shear[2]};
-    out.sliding = (fs2 > fn * fn);
-    if (out.sliding) {
-      if (shr2 != 0.0) {
-        const double scale = fn / std::sqrt(fs2);
-        if (DAMP) {
-          const double gk = c.gt / c.kt;
-          for (int k = 0; k < DIM; k++) shear[k] = scale * (shear[k] + gk * vtr[k]) - gk * vtr[k];
-        } else
-          for (int k = 0; k < DIM; k++) shear[k] *= scale;
-        for (int k = 0; k < DIM; k++) fs[k] *= scale;
-      } else
-        fs[0] = fs[1] = fs[2] = 0.0;
+    const bool fric = (c.mu != 0.0);
+    const bool sliding = fric & (fs2 > fn * fn);    // (& of masks, not a branch)
+    const bool spring = sliding & (shr2 != 0.0);
+    const double scale = sliding ? fn / std::sqrt(sliding ? fs2 : 1.0) : 1.0;
+    if (DAMP) {
+      const double gk = c.gt / c.kt;
+      for (int k = 0; k < DIM; k++)
+        shear[k] = spring ? scale * (shear[k] + gk * vtr[k]) - gk * vtr[k] : shear[k];
+    } else
+      for (int k = 0; k < DIM; k++) shear[k] = spring ? shear[k] * scale : shear[k];
+    const double fscale = sliding ? (spring ? scale : 0.0) : 1.0;
+    for (int k = 0; k < DIM; k++) {
+      // mu = 0: no tangential spring
+      shear[k] = fric ? shear[k] : 0.0;
+      fs[k] = fric ? fs[k] * fscale : 0.0;
     }
-    out.ccel = ccel;
+    out.sliding = sliding;
     for (int k = 0; k < 3; k++) out.fs[k] = fs[k];
 
     if (energy || tally) {
@@ -173,7 +210,7 @@ namespace Seaice {
         // this step's slip b = vtr dt at the new (capped) spring force, less the energy the
         // spring kept: k_t s.b - (k_t/2)(|s|^2 - |s_old|^2), s_old = trial - b.  Steady
         // sliding gives mu F_n |b|; a spring released as F_n vanishes gives its energy.
-        if (DAMP) out.pdamp = -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt;
+        double pdamp = DAMP ? -(ccel * g.r - c.kn * g.overlap) * g.vnnr * g.rinv * dt : 0.0;
         double v2 = 0.0, sb = 0.0, old2 = 0.0;
         for (int k = 0; k < DIM; k++) {
           const double bk = vtr[k] * dt;
@@ -181,11 +218,12 @@ namespace Seaice {
           sb += shear[k] * bk;
           old2 += (trial[k] - bk) * (trial[k] - bk);
         }
-        const double dash = DAMP ? c.gt * v2 * dt : 0.0;
-        if (out.sliding)
-          out.pfric = dash + c.kt * sb - 0.5 * c.kt * (new2 - old2);
-        else
-          out.pdamp += dash;
+        const double dash = (DAMP && fric) ? c.gt * v2 * dt : 0.0;
+        // (weights 1 and 0 instead of a select: the compiler would make the products
+        // conditional, which it cannot vectorise)
+        const double slid = sliding ? 1.0 : 0.0;
+        out.pfric = slid * (dash + c.kt * sb - 0.5 * c.kt * (new2 - old2));
+        out.pdamp = pdamp + (1.0 - slid) * dash;
       }
     }
   }
