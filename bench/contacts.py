@@ -39,6 +39,8 @@ PACKING = {
     "floe +damp": {"style": "floe", "mu": "0.0"},
     "floe +fric": {"style": "floe", "zeta": "0.0"},
     "floe bare+tally": {"style": "floe", "mu": "0.0", "zeta": "0.0", "dissipation": "yes"},
+    "floe simd no": {"style": "floe", "dissipation": "no", "simd": "no"},
+    "floe+tally simd no": {"style": "floe", "dissipation": "yes", "simd": "no"},
 }
 CHUTE = {
     "floe": {"style": "floe", "dissipation": "no"},
@@ -46,6 +48,8 @@ CHUTE = {
     "gran": {"style": "gran"},
     "floe bare": {"style": "floe", "mu": "0.0", "zeta": "0.0"},
     "floe hertz": {"style": "floe", "normal": "hertz"},
+    "floe simd no": {"style": "floe", "dissipation": "no", "simd": "no"},
+    "floe+tally simd no": {"style": "floe", "dissipation": "yes", "simd": "no"},
 }
 FLOES = {
     "floe+tally": {"style": "floe", "dissipation": "yes"},

@@ -152,27 +152,29 @@ TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
 void compare_simd(const std::string &base, const std::string &style, const std::string &coeffs,
                   int steps)
 {
-  auto a = make_lammps(MPI_COMM_WORLD), b = make_lammps(MPI_COMM_WORLD);
-  const std::string tail = coeffs + "compute e all pair floe_coulomb\n"
-                                    "thermo_style custom step pe c_e[1] c_e[2]\n";
-  run_deck(a, base + style + " simd yes\n" + tail);
-  run_deck(b, base + style + " simd no\n" + tail);
-  for (int s = 0; s <= steps; s += 25) {
-    const std::string run = "run " + std::to_string(s == 0 ? 0 : 25) + "\n";
-    run_deck(a, run);
-    run_deck(b, run);
-    for (const char *name : {"f", "torque", "x", "v", "omega"}) {
-      auto va = gather(a, name, 3), vb = gather(b, name, 3);
-      ASSERT_EQ(va.size(), vb.size());
-      for (size_t i = 0; i < va.size(); i++)
-        ASSERT_EQ(va[i], vb[i]) << style << ": " << name << "[" << i << "] step " << s;
+  // one instance after the other (the plugin's styles are in one instance at a time): the
+  // values at each checkpoint
+  std::vector<std::vector<double>> seen[2];
+  for (int pass = 0; pass < 2; pass++) {
+    auto lmp = make_lammps(MPI_COMM_WORLD);
+    run_deck(lmp, base + style + (pass == 0 ? " simd yes\n" : " simd no\n") + coeffs +
+                      "compute e all pair floe_coulomb\n"
+                      "thermo_style custom step pe c_e[1] c_e[2]\n");
+    for (int s = 0; s <= steps; s += 25) {
+      run_deck(lmp, "run " + std::to_string(s == 0 ? 0 : 25) + "\n");
+      for (const char *name : {"f", "torque", "x", "v", "omega"})
+        seen[pass].push_back(gather(lmp, name, 3));
+      seen[pass].push_back({eval(lmp, "pe"), eval(lmp, "c_e[1]"), eval(lmp, "c_e[2]")});
     }
-    ASSERT_EQ(eval(a, "pe"), eval(b, "pe")) << style;
-    ASSERT_EQ(eval(a, "c_e[1]"), eval(b, "c_e[1]")) << style;
-    ASSERT_EQ(eval(a, "c_e[2]"), eval(b, "c_e[2]")) << style;
+    delete lmp;
   }
-  delete a;
-  delete b;
+  ASSERT_EQ(seen[0].size(), seen[1].size());
+  for (size_t k = 0; k < seen[0].size(); k++) {
+    ASSERT_EQ(seen[0][k].size(), seen[1][k].size());
+    for (size_t i = 0; i < seen[0][k].size(); i++)
+      ASSERT_EQ(seen[0][k][i], seen[1][k][i]) << style << ": checkpoint " << k / 6 << ", value "
+                                              << k % 6 << " [" << i << "]";
+  }
 }
 
 TEST(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)

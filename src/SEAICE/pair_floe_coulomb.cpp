@@ -32,6 +32,10 @@
 #include <cstring>
 #include <limits>
 
+#ifdef SEAICE_AVX512
+#include <immintrin.h>
+#endif
+
 using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
@@ -223,14 +227,14 @@ void PairFloeCoulomb::law(int itype, int jtype, double radi, double radj, double
 
 template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void PairFloeCoulomb::eval_generic()
 {
-  eval<DIM, HERTZ, DAMP, FRIC, TALLY>();
+  eval<0, DIM, HERTZ, DAMP, FRIC, TALLY>();
 }
 
 #ifdef SEAICE_AVX512
 template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY>
 SEAICE_AVX512_TARGET void PairFloeCoulomb::eval_avx512()
 {
-  eval<DIM, HERTZ, DAMP, FRIC, TALLY>();
+  eval<1, DIM, HERTZ, DAMP, FRIC, TALLY>();
 }
 #endif
 
@@ -250,7 +254,7 @@ PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, boo
   if (vector) return avx512[4 * damp + 2 * fric + tally];
 #endif
 #undef SEAICE_KERNELS
-  (void) vector;
+  (void)vector;
   return generic[4 * damp + 2 * fric + tally];
 }
 
@@ -290,7 +294,7 @@ void PairFloeCoulomb::scan(const std::function<void(const Touch &)> &visit)
   Seaice::ContactLaw c;
   for (size_t p = 0; p < pair_i.size(); p++) {
     const int i = pair_i[p], j = pair_j[p];
-    if (bonded[p]) continue;
+    if (pair_state[p] & 2) continue;    // bonded
     double rsq = 0.0;
     for (int k = 0; k < dim; k++) rsq += (x[i][k] - x[j][k]) * (x[i][k] - x[j][k]);
     const double radsum = radius[i] + radius[j];
@@ -320,7 +324,7 @@ void PairFloeCoulomb::flatten_pairs()
     for (int ii = 0; ii < list->inum; ii++) np += list->numneigh[list->ilist[ii]];
     pair_i.resize(np);
     pair_j.resize(np);
-    pair_touch.resize(np);
+    pair_state.resize(np);
     pair_first.assign(atom->nlocal, 0);
     int p = 0;
     for (int ii = 0; ii < list->inum; ii++) {
@@ -331,7 +335,7 @@ void PairFloeCoulomb::flatten_pairs()
       for (int jj = 0; jj < list->numneigh[i]; jj++, p++) {
         pair_i[p] = i;
         pair_j[p] = jlist[jj] & NEIGHMASK;
-        pair_touch[p] = touch[jj] ? 1 : 0;
+        pair_state[p] = touch[jj] ? 1 : 0;
       }
     }
     mark_bonded();
@@ -342,6 +346,56 @@ void PairFloeCoulomb::flatten_pairs()
   }
 }
 
+namespace {
+
+// a chunk's touching pairs (bit 0 of their code) and contacts that begin or end (code 1 or
+// 2), as lists of their places q in the chunk, made without branches; the lists need room for
+// m + 16 entries
+void touching_pairs(const int *code, int m, int *touching, int &n, int *changed, int &nchange)
+{
+  n = nchange = 0;
+  for (int q = 0; q < m; q++) {
+    const int c = code[q];
+    touching[n] = q;
+    n += c & 1;
+    changed[nchange] = q;
+    nchange += (c == 1) | (c == 2);
+  }
+}
+
+#ifdef SEAICE_AVX512
+// the same, 16 places at a time
+SEAICE_AVX512_TARGET void touching_pairs_avx512(const int *code, int m, int *touching, int &n,
+                                                int *changed, int &nchange)
+{
+  n = nchange = 0;
+  const __m512i one = _mm512_set1_epi32(1), two = _mm512_set1_epi32(2);
+  const __m512i sixteen = _mm512_set1_epi32(16);
+  __m512i q = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  int q0 = 0;
+  for (; q0 + 16 <= m; q0 += 16) {
+    const __m512i c = _mm512_loadu_si512(code + q0);
+    const __mmask16 now = _mm512_test_epi32_mask(c, one);
+    const __mmask16 change = _mm512_cmpeq_epi32_mask(c, one) | _mm512_cmpeq_epi32_mask(c, two);
+    // (compressed into a register, then stored: a compressing store is slow on some processors)
+    _mm512_storeu_si512(touching + n, _mm512_maskz_compress_epi32(now, q));
+    n += __builtin_popcount(now);
+    _mm512_storeu_si512(changed + nchange, _mm512_maskz_compress_epi32(change, q));
+    nchange += __builtin_popcount(change);
+    q = _mm512_add_epi32(q, sixteen);
+  }
+  for (; q0 < m; q0++) {
+    const int c = code[q0];
+    touching[n] = q0;
+    n += c & 1;
+    changed[nchange] = q0;
+    nchange += (c == 1) | (c == 2);
+  }
+}
+#endif
+
+}    // namespace
+
 // The kernel, over chunks of the flat neighbor pairs: a first loop tests their distances, a
 // second gathers the touching ones (and begins or ends contacts), a third computes the
 // touching pairs' forces into arrays, a fourth adds them to the atoms.  The first and third
@@ -349,7 +403,8 @@ void PairFloeCoulomb::flatten_pairs()
 // (with gathers of the atoms' values); the adds stay in order, so that the sums are those of a
 // plain loop.  The per-atom arrays are read through their flat storage (x[0] etc., 3 values
 // per atom).
-template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void PairFloeCoulomb::eval()
+template <int VEC, int DIM, int HERTZ, int DAMP, int FRIC, int TALLY>
+SEAICE_INLINE void PairFloeCoulomb::eval()
 {
   const bool update_history = !update->setupflag;
   const int nlocal = atom->nlocal;
@@ -374,8 +429,7 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
   const int *__restrict pi = pair_i.data();
   const int *__restrict pj = pair_j.data();
   const int *__restrict first = pair_first.data();
-  const char *__restrict bond = bonded.data();
-  char *__restrict state = pair_touch.data();
+  int *__restrict state = pair_state.data();
   const TypeLaw *__restrict lawtab = laws.data();
   const int freeze = freeze_group_bit, ntab = ntp1;
   int **firsttouch = fix_history->firstflag;
@@ -383,12 +437,13 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
   const double step = dt;
 
   constexpr int CHUNK = 256;
-  unsigned char code[CHUNK];
-  int blk[CHUNK];                       // the chunk's touching pairs
-  double *bshear[CHUNK];                // their springs in the history fix
-  double sh[3][CHUNK];                  // the springs, before and after the step
-  double fij[3][CHUNK], tor[3][CHUNK];  // force on i, torque / r_i on i (by lever arm r_i)
-  double dl[3][CHUNK], brsq[CHUNK];     // del = x_i - x_j, |del|^2
+  int code[CHUNK];
+  int touching[CHUNK + 16];               // a chunk's touching pairs (their places in the chunk)
+  int changed[CHUNK + 16];                // its contacts that begin or end
+  double *springs[CHUNK];                 // the touching pairs' springs in the history fix
+  double sh[3][CHUNK];                    // the springs, before and after the step
+  double fij[3][CHUNK], tor[3][CHUNK];    // force on i, torque / r_i on i (by lever arm r_i)
+  double dl[3][CHUNK], brsq[CHUNK];       // del = x_i - x_j, |del|^2
   double ben[CHUNK], bfric[CHUNK], bdamp[CHUNK];
 
   for (int p0 = 0; p0 < np; p0 += CHUNK) {
@@ -404,24 +459,30 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
         rsq += dd * dd;
       }
       const double radsum = radius[i] + radius[j];
-      const int now = !(rsq >= radsum * radsum) & (bond[p] == 0);
-      code[q] = (unsigned char)(now | (state[p] << 1));
+      const int st = state[p];
+      const int now = !(rsq >= radsum * radsum) & ((st & 2) == 0);
+      code[q] = now | ((st & 1) << 1);
     }
 
-    // the touching pairs; a contact that begins (code 1) or ends (2: separated or bonded)
-    // sets the history fix's flag, and when it ends its spring is released (dissipated)
-    int n = 0;
-    for (int q = 0; q < m; q++) {
-      const int c = code[q], p = p0 + q;
-      blk[n] = p;
-      n += c & 1;
-      if (c != 1 && c != 2) continue;
+    // the touching pairs, and the contacts that begin (code 1) or end (2: separated or
+    // bonded)
+    int n, nchange;
+#ifdef SEAICE_AVX512
+    if constexpr (VEC)
+      touching_pairs_avx512(code, m, touching, n, changed, nchange);
+    else
+#endif
+      touching_pairs(code, m, touching, n, changed, nchange);
+    // a contact that begins or ends sets the history fix's flag; one that ends releases its
+    // spring (dissipated)
+    for (int k = 0; k < nchange; k++) {
+      const int q = changed[k], c = code[q], p = p0 + q;
       const int i = pi[p], j = pj[p], jj = p - first[i];
-      state[p] = (c == 1);
+      state[p] = (state[p] & 2) | (c == 1);
       firsttouch[i][jj] = (c == 1);
       if (c == 1) continue;
       double *shear = &firstshear[i][3 * jj];
-      if (TALLY && !bond[p]) {
+      if (TALLY && !(state[p] & 2)) {
         const double s2 = shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2];
         if (s2 > 0.0) {
           Seaice::ContactLaw law0;
@@ -437,16 +498,15 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
     if (n == 0) continue;
 
     for (int k = 0; k < n; k++) {
-      const int p = blk[k], i = pi[p];
-      double *shear = &firstshear[i][3 * (p - first[i])];
-      bshear[k] = shear;
-      for (int d = 0; d < DIM; d++) sh[d][k] = shear[d];
+      const int p = p0 + touching[k], i = pi[p];
+      springs[k] = &firstshear[i][3 * (p - first[i])];
+      for (int d = 0; d < DIM; d++) sh[d][k] = FRIC ? springs[k][d] : 0.0;
     }
 
     // the forces of the touching pairs
     SEAICE_SIMD
     for (int k = 0; k < n; k++) {
-      const int p = blk[k], i = pi[p], j = pj[p];
+      const int p = p0 + touching[k], i = pi[p], j = pj[p];
       Seaice::ContactGeometry g;
       double rsq = 0.0;
       for (int d = 0; d < 3; d++) {
@@ -497,9 +557,9 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
 
     // onto the atoms, in order
     for (int k = 0; k < n; k++) {
-      const int p = blk[k], i = pi[p], j = pj[p];
+      const int p = p0 + touching[k], i = pi[p], j = pj[p];
       if (brsq[k] == 0.0) Seaice::coincident_error(lmp, "floe_coulomb", i, j);
-      for (int d = 0; d < DIM; d++) bshear[k][d] = sh[d][k];
+      for (int d = 0; d < DIM; d++) springs[k][d] = sh[d][k];
       const double fx = fij[0][k], fy = fij[1][k], fz = (DIM == 3) ? fij[2][k] : 0.0;
       f[3 * i] += fx;
       f[3 * i + 1] += fy;
@@ -549,7 +609,7 @@ template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> SEAICE_INLINE void 
 
 void PairFloeCoulomb::mark_bonded()
 {
-  bonded.assign(pair_i.size(), 0);
+  for (int &st : pair_state) st &= 1;
   if (atom->molecular != 1) return;
   int dim;
   auto nbroken = force->bond ? (bigint *)force->bond->extract("seaice_nbroken", dim) : nullptr;
@@ -561,7 +621,7 @@ void PairFloeCoulomb::mark_bonded()
     const int i = pair_i[p], n12 = nspecial[i][0];
     const tagint tj = tag[pair_j[p]];
     for (int k = 0; k < n12; k++)
-      if (special[i][k] == tj) bonded[p] = 1;
+      if (special[i][k] == tj) pair_state[p] |= 2;
   }
 }
 

@@ -41,8 +41,8 @@ class PairFloeCoulomb : public PairSeaiceContact {
   // the neighbor list as flat arrays of pairs p (flatten_pairs())
   std::vector<int> pair_i, pair_j;    // the two atoms
   std::vector<int> pair_first;        // per local atom i: p of its first neighbor
-  std::vector<char> pair_touch;       // the history fix's touch flag, mirrored
-  std::vector<char> bonded;           // 1 for a pair joined by a bond
+  std::vector<int> pair_state;        // bit 0: touching (the history fix's flag, mirrored),
+                                      // bit 1: joined by a bond
   bool pairs_made;
   bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
 
@@ -52,7 +52,7 @@ class PairFloeCoulomb : public PairSeaiceContact {
 
   // the kernel, specialised for the features a scene uses (chosen in compute()), for any
   // processor and for AVX-512
-  template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval();
+  template <int VEC, int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval();
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_generic();
 #ifdef SEAICE_AVX512
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_avx512();
