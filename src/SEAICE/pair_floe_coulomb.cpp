@@ -364,6 +364,10 @@ void touching_pairs(const int *code, int m, int *touching, int &n, int *changed,
 }
 
 #ifdef SEAICE_AVX512
+// (GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
 // the same, 16 places at a time
 SEAICE_AVX512_TARGET void touching_pairs_avx512(const int *code, int m, int *touching, int &n,
                                                 int *changed, int &nchange)
@@ -392,6 +396,68 @@ SEAICE_AVX512_TARGET void touching_pairs_avx512(const int *code, int m, int *tou
     nchange += (c == 1) | (c == 2);
   }
 }
+
+// the packed records {x, y, z, r} of 8 atoms as x, y, z, r vectors, lane k for atoms[k]
+SEAICE_AVX512_TARGET inline __attribute__((always_inline)) void
+load_packed(const double *xr, const int *atoms, __m512d &vx, __m512d &vy, __m512d &vz, __m512d &vr)
+{
+  // t[k]: atoms k and k + 4; u0 = x0 x1 z0 z1 x4 x5 z4 z5, u1 the same of y and r, u2 and
+  // u3 of atoms 2, 3, 6, 7
+  __m512d t[4];
+  for (int k = 0; k < 4; k++)
+    t[k] = _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(xr + 4 * atoms[k])),
+                              _mm256_loadu_pd(xr + 4 * atoms[k + 4]), 1);
+  const __m512d u0 = _mm512_unpacklo_pd(t[0], t[1]), u1 = _mm512_unpackhi_pd(t[0], t[1]);
+  const __m512d u2 = _mm512_unpacklo_pd(t[2], t[3]), u3 = _mm512_unpackhi_pd(t[2], t[3]);
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13);
+  const __m512i odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  vx = _mm512_permutex2var_pd(u0, even, u2);
+  vy = _mm512_permutex2var_pd(u1, even, u3);
+  vz = _mm512_permutex2var_pd(u0, odd, u2);
+  vr = _mm512_permutex2var_pd(u1, odd, u3);
+}
+
+// the codes of a chunk's pairs (as the plain loop in eval() makes them), 8 pairs at a time
+// from the packed atoms xr = {x, y, z, r}: two 32-byte loads per pair, transposed, instead of
+// eight gathered values (the same operations in the same order, so the same bits)
+template <int DIM>
+SEAICE_AVX512_TARGET void pair_codes_avx512(const double *xr, const int *pi, const int *pj,
+                                            const int *state, int m, int *code)
+{
+  int q = 0;
+  for (; q + 8 <= m; q += 8) {
+    __m512d xi, yi, zi, ri, xj, yj, zj, rj;
+    load_packed(xr, pi + q, xi, yi, zi, ri);
+    load_packed(xr, pj + q, xj, yj, zj, rj);
+    const __m512d dx = _mm512_sub_pd(xi, xj), dy = _mm512_sub_pd(yi, yj);
+    __m512d rsq = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    if (DIM == 3) {
+      const __m512d dz = _mm512_sub_pd(zi, zj);
+      rsq = _mm512_add_pd(rsq, _mm512_mul_pd(dz, dz));
+    }
+    const __m512d radsum = _mm512_add_pd(ri, rj);
+    // touching: not rsq >= radsum^2 (so NaN touches), and not bonded
+    const __mmask8 apart = _mm512_cmp_pd_mask(rsq, _mm512_mul_pd(radsum, radsum), _CMP_GE_OQ);
+    const __m256i st = _mm256_loadu_si256((const __m256i *)(state + q));
+    const __mmask8 bonded = _mm256_test_epi32_mask(st, _mm256_set1_epi32(2));
+    const __mmask8 now = (__mmask8)(~apart & ~bonded);
+    const __m256i before = _mm256_slli_epi32(_mm256_and_si256(st, _mm256_set1_epi32(1)), 1);
+    const __m256i c = _mm256_mask_or_epi32(before, now, before, _mm256_set1_epi32(1));
+    _mm256_storeu_si256((__m256i *)(code + q), c);
+  }
+  for (; q < m; q++) {
+    const int i = pi[q], j = pj[q];
+    double rsq = 0.0;
+    for (int d = 0; d < DIM; d++) {
+      const double dd = xr[4 * i + d] - xr[4 * j + d];
+      rsq += dd * dd;
+    }
+    const double radsum = xr[4 * i + 3] + xr[4 * j + 3];
+    const int now = !(rsq >= radsum * radsum) & ((state[q] & 2) == 0);
+    code[q] = now | ((state[q] & 1) << 1);
+  }
+}
+#pragma GCC diagnostic pop
 #endif
 
 }    // namespace
@@ -435,22 +501,38 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
   int **firsttouch = fix_history->firstflag;
   double **firstshear = fix_history->firstvalue;
   const double step = dt;
+  const double *xr = nullptr;    // the atoms packed as {x, y, z, r} (AVX-512)
+  if (VEC) {
+    const int nall = atom->nlocal + atom->nghost;
+    packed.resize(4 * (size_t)nall);
+    for (int a = 0; a < nall; a++) {
+      for (int d = 0; d < 3; d++) packed[4 * a + d] = x[3 * a + d];
+      packed[4 * a + 3] = radius[a];
+    }
+    xr = packed.data();
+  }
 
   constexpr int CHUNK = 256;
   int code[CHUNK];
-  int touching[CHUNK + 16];               // a chunk's touching pairs (their places in the chunk)
-  int changed[CHUNK + 16];                // its contacts that begin or end
-  double *springs[CHUNK];                 // the touching pairs' springs in the history fix
-  double sh[3][CHUNK];                    // the springs, before and after the step
-  double fij[3][CHUNK], tor[3][CHUNK];    // force on i, torque / r_i on i (by lever arm r_i)
-  double dl[3][CHUNK], brsq[CHUNK];       // del = x_i - x_j, |del|^2
-  double ben[CHUNK], bfric[CHUNK], bdamp[CHUNK];
+  int touching[CHUNK + 16];           // a chunk's touching pairs (their places in the chunk)
+  int changed[CHUNK + 16];            // its contacts that begin or end
+  constexpr int PAD = CHUNK + 16;     // (room for a block padded to whole vectors)
+  double *springs[PAD];               // the touching pairs' springs in the history fix
+  double sh[3][PAD];                  // the springs, before and after the step
+  double fij[3][PAD], tor[3][PAD];    // force on i, torque / r_i on i (by lever arm r_i)
+  double dl[3][PAD], brsq[PAD];       // del = x_i - x_j, |del|^2
+  double ben[PAD], bfric[PAD], bdamp[PAD];
 
   for (int p0 = 0; p0 < np; p0 += CHUNK) {
     const int m = std::min(CHUNK, np - p0);
     // bit 0: touching now (a NaN distance counts as touching, so that the forces show it),
     // bit 1: touching before
-    SEAICE_SIMD
+#ifdef SEAICE_AVX512
+    if constexpr (VEC)
+      pair_codes_avx512<DIM>(xr, pi + p0, pj + p0, state + p0, m, code);
+    else
+#endif
+      SEAICE_SIMD
     for (int q = 0; q < m; q++) {
       const int p = p0 + q, i = pi[p], j = pj[p];
       double rsq = 0.0;
@@ -496,8 +578,12 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
       shear[0] = shear[1] = shear[2] = 0.0;
     }
     if (n == 0) continue;
+    // the block padded to whole vectors with copies of its last pair (computed and not used),
+    // so that no pair goes through a scalar remainder of the vector loop
+    const int npad = (n + 7) & ~7;
+    for (int k = n; k < npad; k++) touching[k] = touching[n - 1];
 
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < npad; k++) {
       const int p = p0 + touching[k], i = pi[p];
       springs[k] = &firstshear[i][3 * (p - first[i])];
       for (int d = 0; d < DIM; d++) sh[d][k] = FRIC ? springs[k][d] : 0.0;
@@ -505,7 +591,7 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
 
     // the forces of the touching pairs
     SEAICE_SIMD
-    for (int k = 0; k < n; k++) {
+    for (int k = 0; k < npad; k++) {
       const int p = p0 + touching[k], i = pi[p], j = pj[p];
       Seaice::ContactGeometry g;
       double rsq = 0.0;

@@ -44,7 +44,8 @@ class PairFloeCoulomb : public PairSeaiceContact {
   std::vector<int> pair_state;        // bit 0: touching (the history fix's flag, mirrored),
                                       // bit 1: joined by a bond
   bool pairs_made;
-  bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
+  std::vector<double> packed;    // the atoms as {x, y, z, r} (the AVX-512 kernels)
+  bigint bonds_broken_seen;      // beam bonds broken when they were last flagged
 
   void scan(const std::function<void(const Touch &)> &visit) override;
   void flatten_pairs();

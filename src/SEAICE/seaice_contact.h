@@ -36,7 +36,7 @@
 // time (Seaice::have_avx512()), so that a build for any x86-64 uses the vector units it finds
 #if defined(__GNUC__) && defined(__x86_64__)
 #define SEAICE_AVX512 1
-#define SEAICE_AVX512_TARGET \
+#define SEAICE_AVX512_TARGET                                                                       \
   __attribute__((target("avx512f,avx512cd,avx512vl,avx512bw,avx512dq,avx2,fma,bmi,bmi2")))
 #endif
 
@@ -47,7 +47,8 @@ namespace Seaice {
   inline bool have_avx512()
   {
 #ifdef SEAICE_AVX512
-    static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+    static const bool yes =
+        __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
         __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx2") &&
         __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&

@@ -150,7 +150,8 @@ void Seaice::gather_counters(LAMMPS *lmp, double *pvector, Counters which)
 
 bool Seaice::restart_step(LAMMPS *lmp)
 {
-  return lmp->output->next_restart == lmp->update->ntimestep && !lmp->update->setupflag;
+  // (the setup flag first: in a run's setup next_restart may not be set yet)
+  return !lmp->update->setupflag && lmp->output->next_restart == lmp->update->ntimestep;
 }
 
 // their number first: a file whose style kept another number of counters (another version of
