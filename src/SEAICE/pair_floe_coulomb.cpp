@@ -578,9 +578,9 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
       shear[0] = shear[1] = shear[2] = 0.0;
     }
     if (n == 0) continue;
-    // the block padded to whole vectors with copies of its last pair (computed and not used),
-    // so that no pair goes through a scalar remainder of the vector loop
-    const int npad = (n + 7) & ~7;
+    // AVX-512: the block padded to whole vectors with copies of its last pair (computed and
+    // not used), so that no pair goes through a scalar remainder of the vector loop
+    const int npad = VEC ? (n + 7) & ~7 : n;
     for (int k = n; k < npad; k++) touching[k] = touching[n - 1];
 
     for (int k = 0; k < npad; k++) {
@@ -762,6 +762,18 @@ double PairFloeCoulomb::single(int i, int j, int itype, int jtype, double rsq,
   svector[5] = g.overlap;
   svector[6] = Seaice::at_coulomb_limit(svector[1], c.mu * std::fabs(svector[0])) ? 1.0 : 0.0;
   return out.energy;
+}
+
+/* ----------------------------------------------------------------------
+   the flat pairs (12 bytes per neighbor pair, 4 per local atom) and the packed atoms
+------------------------------------------------------------------------- */
+
+double PairFloeCoulomb::memory_usage()
+{
+  return PairSeaiceContact::memory_usage() +
+         sizeof(int) * (double)(pair_i.capacity() + pair_j.capacity() + pair_state.capacity() +
+                                pair_first.capacity()) +
+         sizeof(double) * (double)packed.capacity();
 }
 
 /* ---------------------------------------------------------------------- */

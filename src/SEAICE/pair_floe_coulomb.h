@@ -30,6 +30,7 @@ class PairFloeCoulomb : public PairSeaiceContact {
   void write_restart_settings(FILE *) override;
   void read_restart_settings(FILE *) override;
   double single(int, int, int, int, double, double, double, double &) override;
+  double memory_usage() override;
 
  private:
   double width;                     // out-of-plane length of a 2d disk (m)
