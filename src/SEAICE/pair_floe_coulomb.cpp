@@ -483,11 +483,12 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
   const int np = (int)pair_i.size();
   double efric = 0.0, edamp = 0.0;
   double fsum = 0.0;    // of the contact forces: inf or NaN when a position or velocity is
-  const double *__restrict x = atom->x[0];
-  const double *__restrict v = atom->v[0];
-  const double *__restrict omega = atom->omega[0];
-  double *__restrict f = atom->f[0];
-  double *__restrict torque = atom->torque[0];
+  // (a rank that never held atoms has no arrays)
+  const double *__restrict x = atom->x ? atom->x[0] : nullptr;
+  const double *__restrict v = atom->v ? atom->v[0] : nullptr;
+  const double *__restrict omega = atom->omega ? atom->omega[0] : nullptr;
+  double *__restrict f = atom->f ? atom->f[0] : nullptr;
+  double *__restrict torque = atom->torque ? atom->torque[0] : nullptr;
   const double *__restrict radius = atom->radius;
   const double *__restrict rmass = atom->rmass;
   const int *__restrict type = atom->type;
