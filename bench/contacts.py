@@ -56,6 +56,7 @@ FLOES = {
     "floe": {"style": "floe"},
     "ridge": {"style": "ridge"},
     "ridge no failure": {"style": "ridge", "kic": "0"},
+    "floe+tally simd no": {"style": "floe", "dissipation": "yes", "simd": "no"},
 }
 SCENES = {"packing": ("in.contacts", PACKING), "chute": ("in.chute", CHUTE),
           "floes": ("in.floes", FLOES)}

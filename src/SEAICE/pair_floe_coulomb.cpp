@@ -348,27 +348,14 @@ void PairFloeCoulomb::flatten_pairs()
 
 namespace {
 
-// a chunk's touching pairs (bit 0 of their code) and contacts that begin or end (code 1 or
-// 2), as lists of their places q in the chunk, made without branches; the lists need room for
-// m + 16 entries
-void touching_pairs(const int *code, int m, int *touching, int &n, int *changed, int &nchange)
-{
-  n = nchange = 0;
-  for (int q = 0; q < m; q++) {
-    const int c = code[q];
-    touching[n] = q;
-    n += c & 1;
-    changed[nchange] = q;
-    nchange += (c == 1) | (c == 2);
-  }
-}
-
 #ifdef SEAICE_AVX512
 // (GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
-// the same, 16 places at a time
+// a chunk's touching pairs (bit 0 of their code) and contacts that begin or end (code 1 or
+// 2), as lists of their places q in the chunk, 16 places at a time (compressed); the lists
+// need room for m + 16 entries
 SEAICE_AVX512_TARGET void touching_pairs_avx512(const int *code, int m, int *touching, int &n,
                                                 int *changed, int &nchange)
 {
@@ -526,36 +513,33 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
 
   for (int p0 = 0; p0 < np; p0 += CHUNK) {
     const int m = std::min(CHUNK, np - p0);
-    // bit 0: touching now (a NaN distance counts as touching, so that the forces show it),
-    // bit 1: touching before
+    // each pair's code: bit 0 touching now (a NaN distance counts as touching, so that the
+    // forces show it), bit 1 touching before; and the lists of the touching pairs and of the
+    // contacts that begin (code 1) or end (2: separated or bonded)
+    int n = 0, nchange = 0;
 #ifdef SEAICE_AVX512
-    if constexpr (VEC)
+    if constexpr (VEC) {
       pair_codes_avx512<DIM>(xr, pi + p0, pj + p0, state + p0, m, code);
-    else
-#endif
-      SEAICE_SIMD
-    for (int q = 0; q < m; q++) {
-      const int p = p0 + q, i = pi[p], j = pj[p];
-      double rsq = 0.0;
-      for (int d = 0; d < DIM; d++) {
-        const double dd = x[3 * i + d] - x[3 * j + d];
-        rsq += dd * dd;
-      }
-      const double radsum = radius[i] + radius[j];
-      const int st = state[p];
-      const int now = !(rsq >= radsum * radsum) & ((st & 2) == 0);
-      code[q] = now | ((st & 1) << 1);
-    }
-
-    // the touching pairs, and the contacts that begin (code 1) or end (2: separated or
-    // bonded)
-    int n, nchange;
-#ifdef SEAICE_AVX512
-    if constexpr (VEC)
       touching_pairs_avx512(code, m, touching, n, changed, nchange);
-    else
+    } else
 #endif
-      touching_pairs(code, m, touching, n, changed, nchange);
+      for (int q = 0; q < m; q++) {    // (one loop without branches)
+        const int p = p0 + q, i = pi[p], j = pj[p];
+        double rsq = 0.0;
+        for (int d = 0; d < DIM; d++) {
+          const double dd = x[3 * i + d] - x[3 * j + d];
+          rsq += dd * dd;
+        }
+        const double radsum = radius[i] + radius[j];
+        const int st = state[p];
+        const int now = !(rsq >= radsum * radsum) & ((st & 2) == 0);
+        const int c = now | ((st & 1) << 1);
+        code[q] = c;
+        touching[n] = q;
+        n += c & 1;
+        changed[nchange] = q;
+        nchange += (c == 1) | (c == 2);
+      }
     // a contact that begins or ends sets the history fix's flag; one that ends releases its
     // spring (dissipated)
     for (int k = 0; k < nchange; k++) {
