@@ -469,7 +469,7 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
 
   const int np = (int)pair_i.size();
   double efric = 0.0, edamp = 0.0;
-  double fsum = 0.0;    // of the contact forces: inf or NaN when a position or velocity is
+  double fsum = 0.0;    // of the contact forces: inf or NaN after a blow-up
   // (a rank that never held atoms has no arrays)
   const double *__restrict x = atom->x ? atom->x[0] : nullptr;
   const double *__restrict v = atom->v ? atom->v[0] : nullptr;
