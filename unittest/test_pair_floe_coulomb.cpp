@@ -172,8 +172,8 @@ void compare_simd(const std::string &base, const std::string &style, const std::
   for (size_t k = 0; k < seen[0].size(); k++) {
     ASSERT_EQ(seen[0][k].size(), seen[1][k].size());
     for (size_t i = 0; i < seen[0][k].size(); i++)
-      ASSERT_EQ(seen[0][k][i], seen[1][k][i]) << style << ": checkpoint " << k / 6 << ", value "
-                                              << k % 6 << " [" << i << "]";
+      ASSERT_EQ(seen[0][k][i], seen[1][k][i])
+          << style << ": checkpoint " << k / 6 << ", value " << k % 6 << " [" << i << "]";
   }
 }
 
@@ -186,8 +186,8 @@ TEST(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)
   // kernel); undamped; frictionless; 3d linear and Hertz
   compare_simd(poly2d, "pair_style floe_coulomb dissipation yes",
                "pair_coeff * * 2e5 0.3 0.4 0.3 0.2\npair_coeff 1 2 2e5 0.3 0.0 0.3 0.2\n", 150);
-  compare_simd(poly2d, "pair_style floe_coulomb dissipation no",
-               "pair_coeff * * 2e5 0.3 0.4 0.0\n", 150);
+  compare_simd(poly2d, "pair_style floe_coulomb dissipation no", "pair_coeff * * 2e5 0.3 0.4 0.0\n",
+               150);
   compare_simd(poly2d, "pair_style floe_coulomb", "pair_coeff * * 2e5 0.3 0.0 0.3\n", 150);
   compare_simd(poly3d, "pair_style floe_coulomb", "pair_coeff * * 1e5 0.3 0.5 0.2\n", 150);
   compare_simd(poly3d, "pair_style floe_coulomb normal hertz dissipation yes",
