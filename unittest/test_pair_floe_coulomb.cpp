@@ -710,6 +710,9 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style floe_coulomb colour 1"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("pair_style floe_coulomb width -1"));
   EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
+  EXPECT_LMP_ERROR("simd value 'fast': must be yes or no",
+                   deck("pair_style floe_coulomb simd fast"));
+  EXPECT_LMP_ERROR("simd needs yes or no", deck("pair_style floe_coulomb simd"));
   EXPECT_LMP_ERROR("normal 'soft': must be hooke or hertz",
                    deck("pair_style floe_coulomb normal soft"));
   EXPECT_LMP_ERROR("heat yes needs dissipation yes",

@@ -44,9 +44,9 @@ class PairFloeCoulomb : public PairSeaiceContact {
   std::vector<int> pair_first;        // per local atom i: p of its first neighbor
   std::vector<int> pair_state;        // bit 0: touching (the history fix's flag, mirrored),
                                       // bit 1: joined by a bond
-  bool pairs_made;
-  std::vector<double> packed;    // the atoms as {x, y, z, r} (the AVX-512 kernels)
-  bigint bonds_broken_seen;      // beam bonds broken when they were last flagged
+  bool pairs_made;                    // the arrays exist (flatten_pairs() remakes them)
+  std::vector<double> packed;         // the atoms as {x, y, z, r} (the AVX-512 kernels)
+  bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
 
   void scan(const std::function<void(const Touch &)> &visit) override;
   void flatten_pairs();

@@ -23,10 +23,7 @@
 #endif
 
 // a loop over contacts without dependences from one to the next: have it vectorised
-// (-fopenmp-simd gives the OpenMP pragma; GCC's ivdep otherwise)
-#if defined(SEAICE_OMP_SIMD)
-#define SEAICE_SIMD _Pragma("omp simd")
-#elif defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__)
 #define SEAICE_SIMD _Pragma("GCC ivdep")
 #else
 #define SEAICE_SIMD
