@@ -348,6 +348,14 @@ void PairFloeCoulomb::flatten_pairs()
 
 namespace {
 
+// a pair's code from its squared distance, radius sum and state: bit 0 touching now (a NaN
+// distance counts as touching, so that the forces show it; a bonded pair does not touch),
+// bit 1 touching before
+SEAICE_INLINE int pair_code(double rsq, double radsum, int state)
+{
+  return (!(rsq >= radsum * radsum) & ((state & 2) == 0)) | ((state & 1) << 1);
+}
+
 #ifdef SEAICE_AVX512
 // (GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from)
 #pragma GCC diagnostic push
@@ -404,7 +412,7 @@ load_packed(const double *xr, const int *atoms, __m512d &vx, __m512d &vy, __m512
   vr = _mm512_permutex2var_pd(u1, odd, u3);
 }
 
-// the codes of a chunk's pairs (as the plain loop in eval() makes them), 8 pairs at a time
+// the codes of a chunk's pairs (as pair_code() makes them), 8 pairs at a time
 // from the packed atoms xr = {x, y, z, r}: two 32-byte loads per pair, transposed, instead of
 // eight gathered values (the same operations in the same order, so the same bits)
 template <int DIM>
@@ -439,9 +447,7 @@ SEAICE_AVX512_TARGET void pair_codes_avx512(const double *xr, const int *pi, con
       const double dd = xr[4 * i + d] - xr[4 * j + d];
       rsq += dd * dd;
     }
-    const double radsum = xr[4 * i + 3] + xr[4 * j + 3];
-    const int now = !(rsq >= radsum * radsum) & ((state[q] & 2) == 0);
-    code[q] = now | ((state[q] & 1) << 1);
+    code[q] = pair_code(rsq, xr[4 * i + 3] + xr[4 * j + 3], state[q]);
   }
 }
 #pragma GCC diagnostic pop
@@ -513,9 +519,8 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
 
   for (int p0 = 0; p0 < np; p0 += CHUNK) {
     const int m = std::min(CHUNK, np - p0);
-    // each pair's code: bit 0 touching now (a NaN distance counts as touching, so that the
-    // forces show it), bit 1 touching before; and the lists of the touching pairs and of the
-    // contacts that begin (code 1) or end (2: separated or bonded)
+    // each pair's code (pair_code()), and the lists of the touching pairs and of the contacts
+    // that begin (code 1) or end (2: separated or bonded)
     int n = 0, nchange = 0;
 #ifdef SEAICE_AVX512
     if constexpr (VEC) {
@@ -530,10 +535,7 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
           const double dd = x[3 * i + d] - x[3 * j + d];
           rsq += dd * dd;
         }
-        const double radsum = radius[i] + radius[j];
-        const int st = state[p];
-        const int now = !(rsq >= radsum * radsum) & ((st & 2) == 0);
-        const int c = now | ((st & 1) << 1);
+        const int c = pair_code(rsq, radius[i] + radius[j], state[p]);
         code[q] = c;
         touching[n] = q;
         n += c & 1;
