@@ -25,10 +25,19 @@ def _cmd_build_floes(a):
         after = f.startswith("+")
         x0, length, h = _numbers(f[1:] if after else f, 3, "--floe X0,LENGTH,H")
         floes.append((f"+{x0!r}" if after else x0, length, h))
-    scene = build.side_floes(floes, diameter=a.diameter, rows=a.rows, rho_ice=a.rho_ice,
-                             rho_water=a.rho_water, poly=a.poly, seed=a.seed,
-                             box=_numbers(a.box, 4, "--box") if a.box else None,
-                             ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type)
+    box = _numbers(a.box, 4, "--box") if a.box else None
+    if a.width is not None:  # 3d slabs, z vertical
+        from . import slab
+        scene = slab.slab_floes(floes, a.width, diameter=a.diameter, rows=a.rows,
+                                rho_ice=a.rho_ice, rho_water=a.rho_water, poly=a.poly,
+                                seed=a.seed, box=box, zlim=_numbers(a.ylim, 2, "--ylim"),
+                                periodic=not a.free_edges, single_type=a.single_type)
+    elif a.free_edges:
+        raise ValueError("--free-edges: only with --width (3d slabs)")
+    else:
+        scene = build.side_floes(floes, diameter=a.diameter, rows=a.rows, rho_ice=a.rho_ice,
+                                 rho_water=a.rho_water, poly=a.poly, seed=a.seed, box=box,
+                                 ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type)
     return _write_scene(scene, a)
 
 
@@ -173,6 +182,13 @@ def _parser():
         "left end of the first floe), edge_right (same, right end of the last floe), and\n"
         "variables nfloes, diameter, rho_ice, rho_water, hmin, h<k>, draft<k>, freeboard<k>,\n"
         "m<k> (kg/m), xlo<k>, xhi<k>.\n\n"
+        "With --width W: 3d slab floes (x along the compression, y along the ridge line, z\n"
+        "vertical, sea level z = 0), W wide: close-packed spheres in layers across the\n"
+        "thickness (face-centred cubic, layers sqrt(2/3) d apart; --rows counts layers; real\n"
+        "thickness d + (n-1) sqrt(2/3) d), every pair of lattice neighbours bonded, each floe\n"
+        "floating at its own equilibrium on sphere caps.  y is periodic (an even number of\n"
+        "rows >= 4 fills W = ny d sin60, bonds cross the boundary) unless --free-edges.  The\n"
+        "same groups and variables, the masses m<k> per metre of width, and width, periodic_y.\n\n"
         "example: seaice build floes --floe -20,19.5,1.0 --floe 0.5,19.5,0.5 \\\n"
         "             --diameter 0.25 -o two_floes.data"))
     f.add_argument("--floe", action="append", required=True, metavar="X0,LENGTH,H",
@@ -194,6 +210,11 @@ def _parser():
                    help="default vertical box extent (m; -10,10), widened to 4 D beyond the "
                         "particles")
     f.add_argument("--single-type", action="store_true", help="all particles atom type 1")
+    f.add_argument("--width", type=float, metavar="W",
+                   help="3d slab floes W wide along y (m); --box is then XLO,XHI,ZLO,ZHI and "
+                        "--ylim the vertical (z) extent")
+    f.add_argument("--free-edges", action="store_true",
+                   help="with --width: free lateral edges instead of periodic in y")
     f.add_argument("-o", "--output", required=True, help="data file to write")
     f.add_argument("--include", help="include file to write (default OUTPUT.in)")
     f.set_defaults(func=_cmd_build_floes)

@@ -163,18 +163,9 @@ def hex_floe(n, m, d):
     return x, y, np.concatenate(pairs).reshape(-1, 2)
 
 
-def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0, poly=0.0,
-               seed=None, box=None, ylim=(-10.0, 10.0), single_type=False):
-    """Build a scene of floes given as (x0, length, h) tuples (m): left end, length, thickness.
-    x0 may be a string '+G': the floe starts G beyond the right end of the floe before it.
-
-    Give `diameter` d (m), or `rows`: the number of rows across the thinnest floe, which sets
-    d = hmin / (1 + (rows-1) sin60).  Each floe's rows follow from d and its h
-    (rows_for_thickness).  `poly` p > 0 draws radii uniformly in [r(1-p), r(1+p)] on the same
-    lattice sites.  Each floe floats at its own equilibrium (floating_offset).  `box`
-    (xlo, xhi, ylo, yhi) defaults to 2 d beyond the floes in x and `ylim`, widened to 4 d
-    beyond the particles, in y.
-    """
+def _check_floes(floes, diameter, rows, poly, thickness):
+    """Check a builder's floes (x0, length, h), diameter or rows and poly; return the diameter
+    (from `rows` across the thinnest floe, with `thickness`(rows, 1.0) its thickness in d)."""
     if not floes:
         raise ValueError("no floes given")
     if (diameter is None) == (rows is None):
@@ -188,12 +179,28 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
     if rows is not None:
         if rows < 1:
             raise ValueError(f"rows must be >= 1, got {rows}")
-        diameter = min(h for _, _, h in floes) / thickness_of_rows(rows, 1.0)
+        diameter = min(h for _, _, h in floes) / thickness(rows, 1.0)
     d = float(diameter)
     if d <= 0:
         raise ValueError(f"diameter must be > 0, got {d}")
     if not 0.0 <= poly < 1.0:
         raise ValueError(f"polydispersity must be in [0, 1), got {poly}")
+    return d
+
+
+def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0, poly=0.0,
+               seed=None, box=None, ylim=(-10.0, 10.0), single_type=False):
+    """Build a scene of floes given as (x0, length, h) tuples (m): left end, length, thickness.
+    x0 may be a string '+G': the floe starts G beyond the right end of the floe before it.
+
+    Give `diameter` d (m), or `rows`: the number of rows across the thinnest floe, which sets
+    d = hmin / (1 + (rows-1) sin60).  Each floe's rows follow from d and its h
+    (rows_for_thickness).  `poly` p > 0 draws radii uniformly in [r(1-p), r(1+p)] on the same
+    lattice sites.  Each floe floats at its own equilibrium (floating_offset).  `box`
+    (xlo, xhi, ylo, yhi) defaults to 2 d beyond the floes in x and `ylim`, widened to 4 d
+    beyond the particles, in y.
+    """
+    d = _check_floes(floes, diameter, rows, poly, thickness_of_rows)
     rng = np.random.default_rng(seed)
     xs, ys, rs, fl, bonds, info = [], [], [], [], [], []
     count = 0
