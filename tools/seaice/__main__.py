@@ -188,7 +188,8 @@ def _parser():
         "thickness d + (n-1) sqrt(2/3) d), every pair of lattice neighbours bonded, each floe\n"
         "floating at its own equilibrium on sphere caps.  y is periodic (an even number of\n"
         "rows >= 4 fills W = ny d sin60, bonds cross the boundary) unless --free-edges.  The\n"
-        "same groups and variables, the masses m<k> per metre of width, and width, periodic_y.\n\n"
+        "same groups and variables, the masses m<k> per metre of width, and slab_width (m),\n"
+        "periodic_y.\n\n"
         "example: seaice build floes --floe -20,19.5,1.0 --floe 0.5,19.5,0.5 \\\n"
         "             --diameter 0.25 -o two_floes.data"))
     f.add_argument("--floe", action="append", required=True, metavar="X0,LENGTH,H",

@@ -275,3 +275,26 @@ def ledger_budget(table, prefix="c_led"):
     return dict(work=work, terms=terms,
                 shares={label: float(v[-1] / work[-1]) for label, v in terms.items()},
                 closure=float(np.abs(total - total[0]).max() / work[-1]))
+
+
+def first_failure_by_strip(t, x, y, ylo, width, nstrips):
+    """Where and when each strip along the ridge line failed first, from the broken bonds'
+    times t and midpoints (x, y): the box's y extent [ylo, ylo + width) in `nstrips` equal
+    strips (periodic: y wrapped into it).  Returns a dict of per-strip arrays y (centres),
+    t, x (the strip's first broken bond; NaN where none broke), and the spread: t_spread and
+    x_spread (max - min over the strips that broke), t_std, x_std, and broken (how many)."""
+    t, x, y = (np.asarray(v, float) for v in (t, x, y))
+    if nstrips < 1 or width <= 0:
+        raise ValueError(f"need nstrips >= 1 and width > 0, got {nstrips} and {width}")
+    k = np.clip(np.floor(((y - ylo) % width) / (width / nstrips)).astype(int), 0, nstrips - 1)
+    first_t = np.full(nstrips, np.nan)
+    first_x = np.full(nstrips, np.nan)
+    for i in np.argsort(t, kind="stable")[::-1]:  # the earliest last: it stays
+        first_t[k[i]], first_x[k[i]] = t[i], x[i]
+    ok = ~np.isnan(first_t)
+    out = dict(y=ylo + (np.arange(nstrips) + 0.5) * width / nstrips, t=first_t, x=first_x,
+               broken=int(ok.sum()))
+    for name, v in (("t", first_t[ok]), ("x", first_x[ok])):
+        out[f"{name}_spread"] = float(np.ptp(v)) if len(v) else math.nan
+        out[f"{name}_std"] = float(np.std(v)) if len(v) else math.nan
+    return out

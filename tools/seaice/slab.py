@@ -156,7 +156,7 @@ class Slabs(Scene):
         out.append(f"variable rho_ice equal {self.rho_ice:.15g}")
         out.append(f"variable rho_water equal {self.rho_water:.15g}")
         out.append(f"variable hmin equal {min(f['h'] for f in self.floes):.15g}")
-        out.append(f"variable width equal {self.width:.15g}")
+        out.append(f"variable slab_width equal {self.width:.15g}")
         out.append(f"variable periodic_y equal {int(self.periodic)}")
         for k, f in enumerate(self.floes, start=1):
             for key, name in (("h", "h"), ("draft", "draft"), ("freeboard", "freeboard"),
@@ -181,6 +181,23 @@ class Slabs(Scene):
         return "\n".join(lines)
 
 
+def _shift_to_gap(xa, ya, za, ra, xb, yb, zb, rb, gap, width):
+    """Shift along x that leaves particles b (to the right) `gap` from particles a at the
+    closest: max over pairs of sqrt((r_a + r_b + gap)^2 - dy^2 - dz^2) - (x_b - x_a), over the
+    pairs that can touch (minimum image in y when `width` is given)."""
+    near_a = xa > xa.max() - 2.5 * ra.max()
+    near_b = xb < xb.min() + 2.5 * rb.max()
+    xa, ya, za, ra = xa[near_a], ya[near_a], za[near_a], ra[near_a]
+    xb, yb, zb, rb = xb[near_b], yb[near_b], zb[near_b], rb[near_b]
+    dy = yb[None, :] - ya[:, None]
+    if width is not None:
+        dy -= width * np.round(dy / width)
+    reach = (ra[:, None] + rb[None, :] + gap) ** 2 - dy**2 - (zb[None, :] - za[:, None]) ** 2
+    ok = reach > 0
+    need = np.sqrt(reach[ok]) - (xb[None, :] - xa[:, None])[ok]
+    return float(need.max()) if need.size else 0.0
+
+
 def rows_for_width(width, d, periodic):
     """Rows along y: the even number >= 4 nearest width / (d sin60) when periodic, else the
     number whose extent d + (ny-1) d sin60 is nearest the width (at least 1)."""
@@ -193,7 +210,8 @@ def slab_floes(floes, width, diameter=None, rows=None, rho_ice=917.0, rho_water=
                poly=0.0, seed=None, box=None, zlim=(-10.0, 10.0), periodic=True,
                single_type=False):
     """Build a 3D scene of slab floes given as (x0, length, h) tuples (m), all `width` wide in
-    y; x0 = '+G' starts a floe G beyond the right end of the one before (as side_floes).
+    y; x0 = '+G' puts a floe's closest particle G from the floe before it (the ends are
+    staggered, so the floe's xlo lies up to d/2 closer than xhi + G).
 
     Give `diameter` d (m), or `rows`: the number of layers across the thinnest floe, which
     sets d = hmin / (1 + (rows-1) sqrt(2/3)).  `poly` p > 0 draws radii uniformly in
@@ -218,9 +236,13 @@ def slab_floes(floes, width, diameter=None, rows=None, rho_ice=917.0, rho_water=
         if poly > 0:
             r = rng.uniform(d / 2 * (1 - poly), d / 2 * (1 + poly), len(x))
         z = z + floating_offset(z, r, rho_ice, rho_water)
-        if isinstance(x0, str):
-            x0 = info[-1]["xhi"] + float(x0[1:])
-        x = x + x0
+        if isinstance(x0, str):  # the smallest surface gap to the floe before is G
+            gap = float(x0[1:])
+            x = x + info[-1]["xhi"] + gap - d / 2
+            x = x + _shift_to_gap(xs[-1], ys[-1], zs[-1], rs[-1], x, y, z, r, gap,
+                                  ny * d * SIN60 if periodic else None)
+        else:
+            x = x + x0
         ext = float(np.max(y + r) - np.min(y - r))
         w = ny * d * SIN60 if periodic else ext
         info.append(dict(layers=n, rows=ny, cols=m, h=thickness_of_layers(n, d),
@@ -232,8 +254,8 @@ def slab_floes(floes, width, diameter=None, rows=None, rho_ice=917.0, rho_water=
         bonds.append(pairs + count)
         count += len(x)
     spans = sorted((f["xlo"], f["xhi"], k) for k, f in enumerate(info, start=1))
-    for (_, hi, a), (lo, _, b) in zip(spans, spans[1:]):
-        if lo < hi:
+    for (_, hi, a), (lo, _, b) in zip(spans, spans[1:]):  # a '+G' floe interleaves its ends
+        if lo < hi and not (b == a + 1 and isinstance(floes[b - 1][0], str)):
             raise ValueError(f"floes {a} and {b} overlap ({lo:g} < {hi:g} m): move their X0")
     x, y, z, r = (np.concatenate(v) for v in (xs, ys, zs, rs))
     if periodic:

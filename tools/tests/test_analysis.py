@@ -203,6 +203,25 @@ class LedgerBudget(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "value 16"):
             analysis.ledger_budget(self.table(0.0, {12: 1.0}))
 
+class TestFirstFailureByStrip(unittest.TestCase):
+    def test_each_strip_keeps_its_earliest_break(self):
+        # 4 strips of 1 m over y in [2, 6); strip 3 never breaks; y = 6.5 wraps to strip 0
+        t = [0.5, 0.2, 0.9, 0.3, 0.4, 0.1]
+        x = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0]
+        y = [2.5, 2.9, 3.5, 3.1, 4.9, 6.5]
+        f = analysis.first_failure_by_strip(t, x, y, 2.0, 4.0, 4)
+        np.testing.assert_allclose(f["y"], [2.5, 3.5, 4.5, 5.5])
+        np.testing.assert_allclose(f["t"][:3], [0.1, 0.3, 0.4])
+        np.testing.assert_allclose(f["x"][:3], [6.0, 4.0, 5.0])
+        self.assertTrue(math.isnan(f["t"][3]) and math.isnan(f["x"][3]))
+        self.assertEqual(f["broken"], 3)
+        self.assertAlmostEqual(f["t_spread"], 0.3)
+        self.assertAlmostEqual(f["x_spread"], 2.0)
+        self.assertAlmostEqual(f["t_std"], float(np.std([0.1, 0.3, 0.4])))
+        with self.assertRaisesRegex(ValueError, "nstrips >= 1"):
+            analysis.first_failure_by_strip(t, x, y, 2.0, 4.0, 0)
+
+
 if __name__ == "__main__":
     unittest.main()
 

@@ -118,6 +118,22 @@ class TestSlab(unittest.TestCase):
             if poly:
                 self.assertGreater(np.ptp(s.radius), 0.1 * s.diameter)
 
+    def test_gap_to_the_floe_before(self):
+        """'+G': the closest two particles of neighbouring floes are G apart (surface to
+        surface, across the periodic boundary too), though the staggered ends interleave"""
+        for periodic in (True, False):
+            s = slab.slab_floes([(0, 2, 0.5), ("+0.002", 2, 0.25)], 0.8, rows=3,
+                                periodic=periodic)
+            a, b = s.floe == 1, s.floe == 2
+            dy = s.y[b][None, :] - s.y[a][:, None]
+            if periodic:
+                dy -= s.width * np.round(dy / s.width)
+            dist = np.sqrt((s.x[b][None, :] - s.x[a][:, None]) ** 2 + dy**2
+                           + (s.z[b][None, :] - s.z[a][:, None]) ** 2)
+            gap = dist - s.radius[a][:, None] - s.radius[b][None, :]
+            self.assertAlmostEqual(gap.min(), 0.002, places=12)
+            self.assertLess(s.floes[1]["xlo"], s.floes[0]["xhi"])
+
     def test_errors(self):
         with self.assertRaisesRegex(ValueError, "width must be > 0"):
             slab.slab_floes([(0, 1, 0.3)], 0.0, diameter=0.1)
@@ -182,7 +198,7 @@ compute dmax all reduce max c_bl
 compute dmin all reduce min c_bl
 thermo_style custom step c_dmin c_dmax
 thermo_modify format float %.15g
-print "MASS1 $(mass(floe1)) M1 $(v_m1*v_width)"
+print "MASS1 $(mass(floe1)) M1 $(v_m1*v_slab_width)"
 fix g all gravity 9.81 vector 0 0 -1
 fix water all buoyancy/drag side rho_water ${{rho_water}}
 run 0
