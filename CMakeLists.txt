@@ -40,6 +40,24 @@ else()
 endif()
 message(STATUS "SEAICE: FFTW3 ${FFTW3_LIBRARY}${FFTW3_LINK_LIBRARIES}")
 
+# NetCDF (optional) for currents and winds from gridded model output (fix buoyancy/drag
+# current|wind netcdf): AUTO uses libnetcdf where it is found, ON requires it, OFF leaves it
+# out (the keyword then stops with an error saying so); runs without it never touch it
+set(SEAICE_NETCDF AUTO CACHE STRING "NetCDF forcing: AUTO, ON or OFF")
+set_property(CACHE SEAICE_NETCDF PROPERTY STRINGS AUTO ON OFF)
+set(SEAICE_HAVE_NETCDF OFF)
+if(NOT SEAICE_NETCDF STREQUAL "OFF" AND PKG_CONFIG_FOUND)
+  pkg_check_modules(NETCDF QUIET IMPORTED_TARGET netcdf)
+  if(NETCDF_FOUND)
+    set(SEAICE_HAVE_NETCDF ON)
+  endif()
+endif()
+if(SEAICE_NETCDF STREQUAL "ON" AND NOT SEAICE_HAVE_NETCDF)
+  message(FATAL_ERROR "SEAICE: SEAICE_NETCDF=ON but libnetcdf (pkg-config netcdf) was not "
+                      "found: apt-get install libnetcdf-dev (tools/setup.sh --debs installs it)")
+endif()
+message(STATUS "SEAICE: NetCDF forcing ${SEAICE_HAVE_NETCDF} ${NETCDF_VERSION}")
+
 # Eigen (header only) for the small eigenproblems of fix seaice/timestep
 find_package(Eigen3 3.3 QUIET NO_MODULE)
 if(NOT TARGET Eigen3::Eigen)
@@ -70,6 +88,10 @@ target_include_directories(seaice_styles SYSTEM PUBLIC ${SEAICE_LAMMPS_HEADERS})
 target_link_libraries(seaice_styles PUBLIC LAMMPS::lammps MPI::MPI_CXX ${SEAICE_FFTW3}
                                     Eigen3::Eigen)
 target_compile_options(seaice_styles PRIVATE ${SEAICE_WARNINGS})
+if(SEAICE_HAVE_NETCDF)
+  target_link_libraries(seaice_styles PUBLIC PkgConfig::NETCDF)
+  target_compile_definitions(seaice_styles PUBLIC SEAICE_NETCDF)
+endif()
 if(SEAICE_HAVE_MACRO_PREFIX_MAP)
   target_compile_options(seaice_styles PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
 endif()

@@ -14,7 +14,10 @@ CURRENT_VERSION=20250204+dfsg.1-2
 CURRENT_SUITE=trixie
 DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libeigen3-dev
       libfftw3-dev libgtest-dev googletest python3-numpy python3-matplotlib dpkg-dev xz-utils
-      ca-certificates)
+      ca-certificates
+      libnetcdf-dev                  # gridded forcing (optional in the build, tested in CI)
+      munge slurmctld slurmd         # the single-node Slurm that the sweep_slurm test starts
+      )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }
 die() { printf '[seaice-setup] ERROR: %s\n' "$*" >&2; exit 1; }

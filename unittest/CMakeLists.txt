@@ -45,6 +45,11 @@ seaice_test(test_ridge_timestep)
 seaice_test(test_compute_seaice_energy)
 seaice_test(test_extreme_cases)
 seaice_test(test_fix_seaice_work)
+seaice_test(test_fix_buoyancy_drag_netcdf)
+if(SEAICE_HAVE_NETCDF)    # the test writes its files with libnetcdf
+  target_link_libraries(test_fix_buoyancy_drag_netcdf PRIVATE PkgConfig::NETCDF)
+  target_compile_definitions(test_fix_buoyancy_drag_netcdf PRIVATE SEAICE_NETCDF)
+endif()
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
@@ -118,4 +123,13 @@ if(SEAICE_PYTHON)
   list(APPEND _tools_env ${SEAICE_LAMMPS_ENV} OMPI_MCA_rmaps_base_oversubscribe=1
        OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
   set_tests_properties(python_tools PROPERTIES ENVIRONMENT "${_tools_env}")
+  # seaice sweep --scheduler slurm against a real single-node Slurm that the test starts and
+  # stops (munged, slurmctld, slurmd); exit 77, SKIPPED, only when Slurm cannot start here.
+  # Once per CI run (on the Debian target): its cases use only LAMMPS's own styles.
+  if(NOT SEAICE_LAMMPS STREQUAL "current")
+    add_test(NAME sweep_slurm COMMAND ${SEAICE_PYTHON} -m tests.slurm_sweep
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tools)
+    set_tests_properties(sweep_slurm PROPERTIES ENVIRONMENT "${_tools_env}" SKIP_RETURN_CODE 77
+                                                TIMEOUT 600)
+  endif()
 endif()

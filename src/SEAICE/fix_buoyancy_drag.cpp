@@ -18,6 +18,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "seaice_cite.h"
+#include "seaice_grid_flow.h"
 #include "seaice_thickness.h"
 #include "update.h"
 #include "variable.h"
@@ -45,7 +46,8 @@ static inline double implicit_drag(double a, double g, double v, double f, doubl
 /* ---------------------------------------------------------------------- */
 
 FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), thickness_index(-1), nmax(0), ediss(0.0), epending(0.0), vec_step(-1)
+    : Fix(lmp, narg, arg), thickness_index(-1), grid_time_offset(0.0), grid_lon0(0.0),
+      grid_lat0(0.0), grid_origin(false), nmax(0), ediss(0.0), epending(0.0), vec_step(-1)
 {
   Seaice::cite(lmp);
   Seaice::require_si(lmp, "Fix buoyancy/drag");
@@ -147,6 +149,20 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
     } else if (strcmp(key, "wind") == 0) {
       only(key, PLAN);
       iarg = parse_flow(wind, iarg, narg, arg);
+    } else if (strcmp(key, "time_offset") == 0) {
+      need(iarg, 1);
+      grid_time_offset = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (strcmp(key, "origin") == 0) {
+      only(key, PLAN);
+      need(iarg, 2);
+      grid_lon0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      grid_lat0 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (std::fabs(grid_lat0) >= 89.0)
+        error->all(FLERR, std::string("Illegal fix buoyancy/drag origin latitude ") +
+                              arg[iarg + 2] + ": must lie within 89 degrees of the equator");
+      grid_origin = true;
+      iarg += 3;
     } else {
       error->all(FLERR, std::string("Illegal fix buoyancy/drag keyword '") + key + "'");
     }
@@ -163,6 +179,8 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
   dynamic_group_allow = 1;
   for (double &v : fsum) v = 0.0;
   for (double &v : vec_all) v = 0.0;
+  make_grid(current, "current");
+  make_grid(wind, "wind");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -173,6 +191,8 @@ FixBuoyancyDrag::~FixBuoyancyDrag()
     memory->destroy(current.peratom[k]);
     memory->destroy(wind.peratom[k]);
   }
+  delete current.grid;
+  delete wind.grid;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -188,6 +208,22 @@ int FixBuoyancyDrag::setmask()
 
 int FixBuoyancyDrag::parse_flow(Flow &flow, int iarg, int narg, char **arg)
 {
+  // keyword netcdf FILE U [V]: the horizontal components, from gridded model output
+  const int ngrid = (mode == PLAN) ? 2 : dim - 1;
+  if (iarg + 1 < narg && strcmp(arg[iarg + 1], "netcdf") == 0) {
+    if (iarg + 2 + ngrid >= narg)
+      error->all(FLERR, std::string("Illegal fix buoyancy/drag command: '") + arg[iarg] +
+                            " netcdf' needs a file and " + std::to_string(ngrid) +
+                            " variable name(s)" + (ngrid > 1 ? " (x and y components)" : ""));
+    flow.netcdf.assign(arg + iarg + 2, arg + iarg + 3 + ngrid);
+    flow.varying = true;
+    flow.zero = false;
+    for (int k = 0; k < dim; k++) {
+      flow.style[k] = (k < ngrid) ? ATOM : CONSTANT;
+      flow.value[k] = 0.0;
+    }
+    return iarg + 3 + ngrid;
+  }
   if (iarg + dim >= narg)
     error->all(FLERR, std::string("Illegal fix buoyancy/drag command: keyword '") + arg[iarg] +
                           "' needs " + std::to_string(dim) + " values (one per dimension)");
@@ -213,6 +249,26 @@ int FixBuoyancyDrag::parse_flow(Flow &flow, int iarg, int narg, char **arg)
                           std::to_string(dim) + " values in " + std::to_string(dim) +
                           "d (one per dimension), not '" + arg[next] + "' as well");
   return next;
+}
+
+/* ----------------------------------------------------------------------
+   a flow's keyword netcdf: open and check its file now (all keywords are read)
+------------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::make_grid(Flow &flow, const char *key)
+{
+  if (flow.netcdf.empty()) return;
+  Seaice::GridFlow::Options opt;
+  opt.kind = (mode == PLAN) ? Seaice::GridFlow::PLAN : Seaice::GridFlow::PROFILE;
+  opt.vert = vert;
+  opt.sea_level = sea_level;
+  opt.time_offset = grid_time_offset;
+  opt.has_origin = grid_origin;
+  opt.lon0 = grid_lon0;
+  opt.lat0 = grid_lat0;
+  const std::vector<std::string> names(flow.netcdf.begin() + 1, flow.netcdf.end());
+  flow.grid = new Seaice::GridFlow(lmp, std::string("Fix buoyancy/drag ") + key + " netcdf",
+                                   flow.netcdf[0], names, opt);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -246,6 +302,13 @@ void FixBuoyancyDrag::eval_flow(Flow &flow, const char *key)
       memory->destroy(current.peratom[k]);
       memory->destroy(wind.peratom[k]);
     }
+  }
+  if (flow.grid) {
+    for (int k = 0; k < flow.grid->components(); k++)
+      if (!flow.peratom[k]) memory->create(flow.peratom[k], nmax, "buoyancy/drag:flow");
+    const double t = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    flow.grid->sample(t, atom->x, atom->mask, groupbit, atom->nlocal, flow.peratom);
+    return;
   }
   modify->clearstep_compute();
   // a non-finite velocity would make every drag force NaN: stop with the variable's name
@@ -700,5 +763,7 @@ double FixBuoyancyDrag::memory_usage()
     if (current.peratom[k]) bytes += nmax * sizeof(double);
     if (wind.peratom[k]) bytes += nmax * sizeof(double);
   }
+  if (current.grid) bytes += current.grid->memory_usage();
+  if (wind.grid) bytes += wind.grid->memory_usage();
   return bytes;
 }

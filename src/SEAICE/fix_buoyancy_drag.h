@@ -16,8 +16,12 @@ FixStyle(buoyancy/drag,FixBuoyancyDrag);
 #include "seaice_stability.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
+namespace Seaice {
+  class GridFlow;
+}
 
 class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
  public:
@@ -56,6 +60,8 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
     double *peratom[3] = {nullptr, nullptr, nullptr};
     bool varying = false;    // any component from a variable
     bool zero = true;        // all components constant zero
+    std::vector<std::string> netcdf;      // keyword netcdf: the file, then the variables
+    Seaice::GridFlow *grid = nullptr;     // ... read from it (per atom)
   };
 
   int mode, dim, vert;
@@ -65,6 +71,8 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   std::string thickness_name;
   int thickness_index;
   Flow current, wind;
+  double grid_time_offset, grid_lon0, grid_lat0;    // keywords time_offset, origin
+  bool grid_origin;
   int nmax;
 
   double ediss;         // energy taken out of the particles by drag on this rank (J)
@@ -74,6 +82,7 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   bigint vec_step;
 
   int parse_flow(Flow &, int, int, char **);
+  void make_grid(Flow &, const char *);
   void init_flow(Flow &, const char *);
   void eval_flow(Flow &, const char *);
   double flow_at(const Flow &, int, int) const;

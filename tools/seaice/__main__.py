@@ -114,16 +114,29 @@ def _cmd_fit_powerlaw(a):
 
 
 def _cmd_sweep(a):
-    from . import sweep
+    from . import slurm, sweep
     s = sweep.Sweep(a.grid, out=a.out, csv_path=a.csv, jobs=a.jobs, np=a.np, lmp=a.lmp,
                     retry_failed=a.retry_failed)
+    if a.slurm_task:
+        return slurm.run_task(s, a.slurm_task)
     if a.dry_run:
-        sweep.dry_run(s)
+        if a.scheduler == "slurm":
+            names = [c["name"] for c in s.todo()]
+            if names:
+                print(slurm.batch_script(s, names, os.path.join(s.out, "slurm", "cases.txt")),
+                      end="")
+            print("cases: " + " ".join(names) if names else "nothing to do")
+        else:
+            sweep.dry_run(s)
         return 0
     try:
+        if a.scheduler == "slurm":
+            return 1 if slurm.run_slurm(s, wait=not a.no_wait) else 0
         return 1 if s.run() else 0
     except KeyboardInterrupt:
         return 130
+    except sweep.Stopped as e:
+        return 128 + e.signum
 
 
 def _cmd_plot_stress(a):
@@ -291,7 +304,15 @@ def _parser():
         "  dt = [1e-5, 2e-5]\n"
         "  [[case]]                      # optional extra cases, one table of -var values each\n"
         "  hmin = 2.0\n"
-        "  dt = 1e-5"))
+        "  dt = 1e-5\n"
+        "  [slurm]                       # optional, for --scheduler slurm\n"
+        '  sbatch = ["--time=02:00:00", "--partition=compute"]   # #SBATCH lines\n'
+        '  srun = ["--mpi=pmix"]         # options of the srun that starts each case\n\n'
+        "--scheduler slurm submits the cases still to do as one job array (a task per case,\n"
+        "--ntasks=NP; -j K lets K tasks run at once), waits for it and writes the same\n"
+        "results.csv; failed and unfinished tasks are listed with the tails of their logs.\n"
+        "SIGTERM or Ctrl-C stops the running cases (with slurm: scancel); a case stopped\n"
+        "mid-run is never counted done and reruns next time."))
     sw.add_argument("grid", metavar="GRID.toml", help="the grid file")
     sw.add_argument("-j", "--jobs", type=int, help="runs at once (default: the grid's jobs, or 1)")
     sw.add_argument("--np", type=int, help="MPI ranks per run (default: the grid's np, or 1)")
@@ -300,7 +321,14 @@ def _parser():
     sw.add_argument("--csv", help="results table (default GRIDDIR/results.csv)")
     sw.add_argument("--retry-failed", action="store_true", help="rerun the failed cases too")
     sw.add_argument("--dry-run", action="store_true",
-                    help="print the command of every case still to do, run nothing")
+                    help="print the command of every case still to do (with --scheduler slurm: "
+                         "the batch script), run nothing")
+    sw.add_argument("--scheduler", choices=("local", "slurm"), default="local",
+                    help="local processes (default), or a Slurm job array: one task per case, "
+                         "srun for its ranks")
+    sw.add_argument("--no-wait", action="store_true",
+                    help="slurm: submit and return; the same command later gathers the CSV")
+    sw.add_argument("--slurm-task", metavar="LIST", help=argparse.SUPPRESS)
     sw.set_defaults(func=_cmd_sweep)
 
     columns = ("Columns are named as in the file (the last '#' line of a fix ave/time file, the\n"

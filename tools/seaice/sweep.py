@@ -1,7 +1,11 @@
 """Parameter sweeps: a TOML grid file in, one folder per case, one CSV out.
 
 A case is done when its folder holds done.json (parameters, status, figures, times); a
-rerun skips done cases, so an interrupted sweep resumes where it stopped.
+rerun skips done cases, so an interrupted sweep resumes where it stopped.  The cases run as
+local processes (Sweep.run: mpirun for their ranks) or as the tasks of a Slurm job array
+(Sweep.run_slurm: one task per case, srun for its ranks).  SIGTERM (a kill, Slurm's time limit
+or scancel) and Ctrl-C stop the running cases; a case stopped mid-run has no done.json and
+runs again next time.
 """
 
 import csv
@@ -11,12 +15,14 @@ import os
 import re
 import shlex
 import shutil
+import signal
 import subprocess
 import sys
 import time
 import tomllib
 
-KEYS = {"deck", "copy", "np", "jobs", "analyze", "vars", "grid", "case"}
+KEYS = {"deck", "copy", "np", "jobs", "analyze", "vars", "grid", "case", "slurm"}
+SLURM_KEYS = {"sbatch", "srun"}
 TOOLS_BIN = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "bin")
 
 
@@ -42,6 +48,15 @@ def load_grid(path):
     for k, v in g["grid"].items():
         if not isinstance(v, list) or not v:
             raise ValueError(f"{path}: grid '{k}' must be a non-empty list of values")
+    g.setdefault("slurm", {})
+    unknown = set(g["slurm"]) - SLURM_KEYS
+    if unknown:
+        raise ValueError(f"{path}: unknown key(s) in [slurm]: {', '.join(sorted(unknown))}; "
+                         f"known: {', '.join(sorted(SLURM_KEYS))}")
+    for k in SLURM_KEYS:
+        v = g["slurm"].setdefault(k, [])
+        if not isinstance(v, list) or not all(isinstance(a, str) for a in v):
+            raise ValueError(f"{path}: [slurm] {k} must be a list of strings (options)")
     return g
 
 
@@ -80,10 +95,13 @@ def lammps_command(lmp=None):
     return [exe] + (["-var", "plugin", "yes", "-var", "so", plugin] if plugin else [])
 
 
-def case_command(case, deck, lmp_cmd, np):
-    """The command line of one case (under mpirun when np > 1)."""
+def case_command(case, deck, lmp_cmd, np, srun=None):
+    """The command line of one case: under mpirun when np > 1, or, inside a Slurm job (srun:
+    a list of srun options), always under srun with np tasks."""
     mpi = []
-    if np > 1:
+    if srun is not None:
+        mpi = ["srun", f"--ntasks={np}"] + list(srun)
+    elif np > 1:
         if not shutil.which("mpirun"):
             raise ValueError(f"np = {np} needs mpirun, which is not on PATH")
         mpi = ["mpirun", "-np", str(np), "--oversubscribe"]
@@ -143,6 +161,46 @@ def _tail(folder, n=10):
     return "(no output)"
 
 
+class Stopped(Exception):
+    """A sweep stopped by a signal (SIGTERM, SIGINT); `signum` says which."""
+
+    def __init__(self, signum):
+        super().__init__(f"stopped by {signal.Signals(signum).name}")
+        self.signum = signum
+
+
+class _on_signals:
+    """Within it, SIGTERM raises Stopped (SIGINT: KeyboardInterrupt, as always)."""
+
+    def __enter__(self):
+        def stop(signum, frame):
+            raise Stopped(signum)
+        self.old = signal.signal(signal.SIGTERM, stop)
+        return self
+
+    def __exit__(self, *exc):
+        signal.signal(signal.SIGTERM, self.old)
+        return False
+
+
+def _stop_group(pid, grace=10.0):
+    """SIGTERM to a case's process group (its own session), SIGKILL after `grace` seconds;
+    reaps the case's process."""
+    for sig, wait in ((signal.SIGTERM, grace), (signal.SIGKILL, None)):
+        try:
+            os.killpg(pid, sig)
+        except OSError:
+            pass
+        end = time.monotonic() + (wait or 5.0)
+        while time.monotonic() < end:
+            try:
+                if os.waitpid(pid, os.WNOHANG)[0]:
+                    return
+            except ChildProcessError:
+                return
+            time.sleep(0.05)
+
+
 def _clock(s):
     s = int(round(s))
     return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}"
@@ -152,7 +210,7 @@ class Sweep:
     """Runs the cases of a grid file; see run()."""
 
     def __init__(self, grid_path, out=None, csv_path=None, jobs=None, np=None, lmp=None,
-                 retry_failed=False, stream=sys.stderr):
+                 retry_failed=False, stream=sys.stderr, srun=None):
         self.grid_path = os.path.abspath(grid_path)
         self.dir = os.path.dirname(self.grid_path)
         self.g = load_grid(grid_path)
@@ -162,6 +220,8 @@ class Sweep:
         self.jobs = max(1, jobs or self.g["jobs"])
         self.np = np or self.g["np"]
         self.lmp = lmp
+        self.jobs_given = jobs
+        self.srun = srun  # inside a Slurm task: the case runs under srun with these options
         self.retry_failed = retry_failed
         self.stream = stream
         self.cases = expand(self.g)
@@ -189,7 +249,8 @@ class Sweep:
 
     def commands(self):
         lmp_cmd = lammps_command(self.lmp)
-        return [(c, case_command(c, os.path.basename(self.g["deck"]), lmp_cmd, self.np))
+        return [(c, case_command(c, os.path.basename(self.g["deck"]), lmp_cmd, self.np,
+                                 self.srun))
                 for c in self.todo()]
 
     def _start(self, case, cmd):
@@ -267,11 +328,35 @@ class Sweep:
 
     def run(self):
         """Run every case still to do, `jobs` at a time; write the CSV; return the list of
-        done.json dicts of the failed cases (all cases of the grid, not only this run's)."""
+        done.json dicts of the failed cases (all cases of the grid, not only this run's).
+        SIGTERM or Ctrl-C stops the running cases (Stopped, KeyboardInterrupt): they rerun
+        next time."""
         todo = self.commands()
         skipped = len(self.cases) - len(todo)
         if skipped:
             self.stream.write(f"sweep: {skipped} of {len(self.cases)} cases already done\n")
+        try:
+            with _on_signals():
+                self._run_cases(todo)
+        except (KeyboardInterrupt, Stopped):
+            self.write_csv()
+            raise
+        self.write_csv()
+        return self.report_failed(self.cases)
+
+    def report_failed(self, cases):
+        """List the failed ones of `cases` with the tail of their log; returns their done."""
+        failed = [d for d in map(self.done, cases) if d and d["status"] != "ok"]
+        for d in failed:
+            self.stream.write(f"FAILED {d['name']}: {d['status']}\n"
+                              f"  {_tail(self.folder(d))}\n")
+        if failed:
+            self.stream.write(f"sweep: {len(failed)} case(s) failed; --retry-failed reruns "
+                              "them\n")
+        return failed
+
+    def _run_cases(self, todo):
+        """Run the (case, command) pairs of todo, `jobs` at a time, writing their done.json."""
         running, ndone, nfailed, t0 = {}, 0, 0, time.monotonic()
         try:
             while todo or running:
@@ -288,25 +373,14 @@ class Sweep:
                     (ndone, nfailed + 1)
                 self._progress(ndone, nfailed, len(running), len(todo), t0,
                                final=not (todo or running))
-        except KeyboardInterrupt:
+        except (KeyboardInterrupt, Stopped) as e:
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)  # one stop is enough
             for pid in running:  # the runs' own process groups (start_new_session)
-                try:
-                    os.killpg(pid, 15)
-                    os.waitpid(pid, 0)
-                except OSError:
-                    pass
-            self.stream.write("\nsweep: interrupted; the unfinished cases rerun next time\n")
-            self.write_csv()
+                _stop_group(pid)
+            why = "interrupted" if isinstance(e, KeyboardInterrupt) else str(e)
+            self.stream.write(f"\nsweep: {why}; {len(running)} running case(s) stopped: "
+                              "they and the unfinished ones rerun next time\n")
             raise
-        self.write_csv()
-        failed = [d for d in map(self.done, self.cases) if d and d["status"] != "ok"]
-        for d in failed:
-            self.stream.write(f"FAILED {d['name']}: {d['status']}\n"
-                              f"  {_tail(self.folder(d))}\n")
-        if failed:
-            self.stream.write(f"sweep: {len(failed)} case(s) failed; --retry-failed reruns "
-                              "them\n")
-        return failed
 
     def write_csv(self):
         """results.csv from the done.json of every case of the grid."""

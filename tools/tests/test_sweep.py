@@ -5,9 +5,12 @@ import io
 import json
 import os
 import shutil
+import signal
+import subprocess
 import sys
 import tempfile
 import textwrap
+import time
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -44,6 +47,19 @@ FAKE = textwrap.dedent("""\
     log.write("Total wall time: 0:00:01\\n")
     record("end")
     """)
+
+
+def processes_in(folder):
+    """PIDs of the processes whose working directory lies in `folder` (orphaned runs)."""
+    out = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cwd = os.readlink(f"/proc/{pid}/cwd")
+        except OSError:
+            continue
+        if cwd == folder or cwd.startswith(folder + os.sep):
+            out.append(int(pid))
+    return out
 
 
 class TestSweep(unittest.TestCase):
@@ -193,6 +209,36 @@ class TestSweep(unittest.TestCase):
         s, failed, err = self.run_sweep(path, retry_failed=True)
         self.assertEqual(failed, [])
         self.assertEqual(len(self.records("start")), 9)
+
+    def test_sigterm_stops_the_cases_and_they_rerun(self):
+        # as Slurm's time limit or `kill PID` does: the running cases (and their children)
+        # stop, none of them is counted done, and the next sweep runs them again
+        path = self.grid("""\
+            deck = "in.fake"
+            jobs = 2
+            [grid]
+            hmin = [0.5, 1.0, 2.0]
+            [vars]
+            sleep = 60
+            child = 60
+            """)
+        seaice = os.path.join(sweep.TOOLS_BIN, "seaice")
+        proc = subprocess.Popen([sys.executable, seaice, "sweep", path, "--lmp", self.lmp],
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        end = time.monotonic() + 30
+        while len(self.records("start")) < 2 and time.monotonic() < end:
+            time.sleep(0.1)
+        self.assertEqual(len(self.records("start")), 2)
+        time.sleep(0.5)  # the fakes start their children
+        proc.send_signal(signal.SIGTERM)
+        out = proc.communicate(timeout=30)[0]
+        self.assertEqual(proc.returncode, 128 + signal.SIGTERM, out)
+        self.assertIn("stopped by SIGTERM; 2 running case(s) stopped", out)
+        runs = os.path.join(self.tmp, "g.runs")
+        self.assertEqual(processes_in(runs), [], "a case's process outlived the sweep")
+        self.assertEqual(self.records("end"), [])
+        s = sweep.Sweep(path, lmp=self.lmp, stream=io.StringIO())
+        self.assertEqual(len(s.todo()), 3)  # none done: all rerun
 
     def test_analyze_failure_and_dry_run(self):
         path = self.grid("""\
