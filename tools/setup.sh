@@ -17,6 +17,9 @@ DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libe
       ca-certificates
       libnetcdf-dev                  # gridded forcing (optional in the build, tested in CI)
       munge slurmctld slurmd         # the single-node Slurm that the sweep_slurm test starts
+      python3-sphinx                 # the manual as HTML (doc/, tools/test.sh)
+      ffmpeg                         # seaice movie
+      python3-venv python3-pip python3-wheel   # pip install ./tools in a venv (tested)
       )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }

@@ -25,6 +25,10 @@ run_target() { # target builddir
 status=0
 run_target debian build || status=1
 
+# the manual as HTML (doc/*.rst), warnings as errors: open build/doc/html/index.html
+echo "=== SEAICE: the manual (Sphinx, build/doc/html) ==="
+sphinx-build -W --keep-going -q -b html doc build/doc/html || { echo "SEAICE test: the manual has warnings or errors" >&2; status=1; }
+
 bash tools/setup.sh --lammps-current
 rc=$?
 if [ $rc -eq 2 ]; then

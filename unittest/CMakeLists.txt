@@ -108,6 +108,15 @@ foreach(deck ${SEAICE_EXAMPLES})
   endforeach()
 endforeach()
 
+# pip install ./tools in a venv gives `seaice`; examples/wind/plot.py copied out of the tree
+# runs with it on the wind example's CI run (once per CI run, on the Debian target)
+if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
+  add_test(NAME python_install COMMAND bash ${CMAKE_SOURCE_DIR}/tools/tests/install_check.sh
+                                       ${CMAKE_CURRENT_BINARY_DIR}/examples/wind)
+  set_tests_properties(python_install PROPERTIES FIXTURES_REQUIRED example_wind_in.wind
+                                                 RESOURCE_LOCK example_wind_1)
+endif()
+
 # the Python tools (tools/seaice): their unit tests, with the floe builder's data file read by
 # this target's LAMMPS (SEAICE_LMP, plus SEAICE_PLUGIN where the styles come from the plugin)
 if(SEAICE_PYTHON)

@@ -139,6 +139,32 @@ def _cmd_sweep(a):
         return 128 + e.signum
 
 
+def _movie_style(a):
+    from . import movie, snapshot
+    frames = snapshot.read_dump(a.dump)[::a.every]
+    clim = _numbers(a.clim, 2, "--clim") if a.clim else None
+    style = movie.Style(view=a.view, color=a.color, clim=clim, cmap=a.cmap,
+                        exaggeration=a.exaggeration, sea_level=a.sea_level, dt=a.dt,
+                        width=a.width, label=a.label)
+    lims = [_numbers(v, 2, n) if v else None for v, n in ((a.xlim, "--xlim"), (a.ylim, "--ylim"))]
+    return movie, frames, style, lims
+
+
+def _cmd_movie(a):
+    movie, frames, style, (xlim, ylim) = _movie_style(a)
+    n = movie.movie(frames, a.output, style, fps=a.fps, xlim=xlim, ylim=ylim)
+    print(f"wrote {a.output} ({n} frames, {n / a.fps:.1f} s at {a.fps} frames/s)")
+    return 0
+
+
+def _cmd_snapshot(a):
+    movie, frames, style, (xlim, ylim) = _movie_style(a)
+    movie.snapshots(frames, _numbers(a.frames, len(a.frames.split(",")), "--frames"), a.output,
+                    style, xlim=xlim, ylim=ylim)
+    print(f"wrote {a.output}")
+    return 0
+
+
 def _cmd_plot_stress(a):
     from . import plot
     plot.stress(a.file, a.output, a.x, a.y, a.label, a.xlabel, a.ylabel, a.logy, a.run, a.title)
@@ -330,6 +356,48 @@ def _parser():
                     help="slurm: submit and return; the same command later gathers the CSV")
     sw.add_argument("--slurm-task", metavar="LIST", help=argparse.SUPPRESS)
     sw.set_defaults(func=_cmd_sweep)
+
+    def pictures(sp):
+        sp.add_argument("dump", metavar="DUMP", help="a LAMMPS dump custom file with x y radius")
+        sp.add_argument("-o", "--output", required=True, help="file to write")
+        sp.add_argument("--view", choices=("side", "plan"), default="side",
+                        help="side: a vertical section with the sea level; plan: from above")
+        sp.add_argument("--color", metavar="COLUMN",
+                        help="per-atom column that colours the floes (default: one colour)")
+        sp.add_argument("--clim", metavar="LO,HI", help="its colour limits (default: its range)")
+        sp.add_argument("--label", help="colour bar label (default: the column name)")
+        sp.add_argument("--cmap", default="viridis", help="matplotlib colour map (viridis)")
+        sp.add_argument("--exaggeration", type=float, default=1.0,
+                        help="side view: vertical scale factor (1)")
+        sp.add_argument("--sea-level", type=float, default=0.0, help="side view (m; 0)")
+        sp.add_argument("--dt", type=float, help="timestep (s): titles give the time")
+        sp.add_argument("--every", type=int, default=1, help="use every N-th frame (1)")
+        sp.add_argument("--xlim", metavar="LO,HI", help="x range (m; default: the floes)")
+        sp.add_argument("--ylim", metavar="LO,HI", help="y range (m; default: the floes)")
+        sp.add_argument("--width", type=int, default=1280, help="image width in pixels (1280)")
+
+    mv = sub.add_parser("movie", formatter_class=fmt, help="a movie (mp4, gif) from a dump",
+                        description=(
+        "Draw every frame of a LAMMPS 'dump custom' file (columns x y radius, and the one of\n"
+        "--color) on the same axes and join them with ffmpeg into an .mp4 (H.264) or .gif.\n"
+        "The axes hold every floe of every frame (their extent plus 5%), the figure has the\n"
+        "data's shape (times --exaggeration in the side view).\n\n"
+        "examples:\n"
+        "  seaice movie snap.dump -o two_floe.mp4 --color f_SEAICE_BEAM_STATE --clim 0,6 \\\n"
+        "      --label 'intact bonds' --exaggeration 4 --dt 2e-5\n"
+        "  seaice movie snap_k0.dump -o uniaxial.mp4 --view plan --fps 15"))
+    pictures(mv)
+    mv.add_argument("--fps", type=int, default=10, help="frames per second (10)")
+    mv.set_defaults(func=_cmd_movie)
+    sn = sub.add_parser("snapshot", formatter_class=fmt, help="snapshots from a dump (PNG)",
+                        description=(
+        "A column of frames of a LAMMPS 'dump custom' file in one PNG, framed as 'seaice\n"
+        "movie' frames them.  --frames: indices (negative from the end) or shares of the run\n"
+        "(0.5: the middle frame).\n\n"
+        "example: seaice snapshot snap.dump -o snaps.png --frames 0,0.5,-1 --exaggeration 4"))
+    pictures(sn)
+    sn.add_argument("--frames", default="0,-1", help="frames to show (0,-1: first and last)")
+    sn.set_defaults(func=_cmd_snapshot)
 
     columns = ("Columns are named as in the file (the last '#' line of a fix ave/time file, the\n"
                "'Step ...' header of a log's thermo block, the header row of a CSV) or numbered\n"

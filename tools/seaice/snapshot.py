@@ -39,7 +39,8 @@ def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cma
         disks.set_array(frame[color])
         disks.set_clim(*clim)
     ax.add_collection(disks)
-    ax.axhline(sea_level, color="m", lw=0.8)
+    if sea_level is not None:  # None: a plan view
+        ax.axhline(sea_level, color="m", lw=0.8)
     ax.set_aspect(exaggeration)
     return disks
 
