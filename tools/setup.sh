@@ -15,7 +15,7 @@ CURRENT_SUITE=trixie
 DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libeigen3-dev
       libfftw3-dev libgtest-dev googletest python3-numpy python3-matplotlib dpkg-dev xz-utils
       ca-certificates
-      libnetcdf-dev                  # gridded forcing (optional in the build, tested in CI)
+      libnetcdf-dev netcdf-bin       # gridded forcing (optional in the build, tested in CI)
       munge slurmctld slurmd         # the single-node Slurm that the sweep_slurm test starts
       python3-sphinx                 # the manual as HTML (doc/, tools/test.sh)
       ffmpeg                         # seaice movie

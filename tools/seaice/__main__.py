@@ -165,6 +165,23 @@ def _cmd_snapshot(a):
     return 0
 
 
+def _cmd_forcing_cyclone(a):
+    import numpy as np
+    from . import forcing
+    x0, x1, nx, y0, y1, ny = _numbers(a.grid, 6, "--grid X0,X1,NX,Y0,Y1,NY")
+    t0, t1, nt = _numbers(a.times, 3, "--times T0,T1,NT")
+    if min(nx, ny) < 2 or nt < 1 or x1 <= x0 or y1 <= y0:
+        raise ValueError("--grid needs X1 > X0, Y1 > Y0 and 2 or more points on each axis; "
+                         "--times 1 or more records")
+    c = forcing.Cyclone(_numbers(a.start, 2, "--start X,Y"),
+                        _numbers(a.velocity, 2, "--velocity U,V"), a.rmax, a.vmax,
+                        decay=a.decay, inflow=a.inflow, hemisphere=a.hemisphere)
+    forcing.write_cyclone(a.output, c, np.linspace(x0, x1, int(nx)), np.linspace(y0, y1, int(ny)),
+                          np.linspace(t0, t1, int(nt)))
+    print(f"wrote {a.output}: u10, v10 on {int(nx)} x {int(ny)} points, {int(nt)} records")
+    return 0
+
+
 def _cmd_plot_stress(a):
     from . import plot
     plot.stress(a.file, a.output, a.x, a.y, a.label, a.xlabel, a.ylabel, a.logy, a.run, a.title)
@@ -399,6 +416,33 @@ def _parser():
     sn.add_argument("--frames", default="0,-1", help="frames to show (0,-1: first and last)")
     sn.set_defaults(func=_cmd_snapshot)
 
+    fo = sub.add_parser("forcing", help="write forcing files (NetCDF) for fix buoyancy/drag"
+                        ).add_subparsers(dest="what", required=True, metavar="WHAT")
+    cy = fo.add_parser("cyclone", formatter_class=fmt, help="a moving cyclone's wind field",
+                       description=(
+        "Write the 10 m wind (u10, v10, m s-1) of a cyclone moving in a straight line as a\n"
+        "CF NetCDF file on a regular x/y grid (m) and a time axis (seconds since the start),\n"
+        "for 'fix buoyancy/drag plan wind netcdf FILE u10 v10'.  The vortex: tangential\n"
+        "wind VMAX r/RMAX inside RMAX, VMAX (RMAX/r)^DECAY outside, turned INFLOW degrees\n"
+        "towards the centre (anticlockwise in the north), plus the translation velocity\n"
+        "weighted by v(r)/VMAX.\n\n"
+        "example: seaice forcing cyclone --grid -20e3,20e3,201,-15e3,15e3,151 \\\n"
+        "             --times 0,3600,13 --start -15e3,0 --velocity 8,0 --rmax 3e3 --vmax 25 \\\n"
+        "             -o storm.nc"))
+    cy.add_argument("--grid", required=True, metavar="X0,X1,NX,Y0,Y1,NY",
+                    help="grid extent (m) and points along x and y")
+    cy.add_argument("--times", required=True, metavar="T0,T1,NT",
+                    help="first and last record (s) and the number of records")
+    cy.add_argument("--start", required=True, metavar="X,Y", help="centre at t = 0 (m)")
+    cy.add_argument("--velocity", required=True, metavar="U,V", help="its velocity (m/s)")
+    cy.add_argument("--rmax", type=float, required=True, help="radius of maximum wind (m)")
+    cy.add_argument("--vmax", type=float, required=True, help="maximum tangential wind (m/s)")
+    cy.add_argument("--decay", type=float, default=0.6, help="outer decay exponent (0.6)")
+    cy.add_argument("--inflow", type=float, default=20.0, help="inflow angle (degrees; 20)")
+    cy.add_argument("--hemisphere", choices=("north", "south"), default="north")
+    cy.add_argument("-o", "--output", required=True, help="NetCDF file to write")
+    cy.set_defaults(func=_cmd_forcing_cyclone)
+
     columns = ("Columns are named as in the file (the last '#' line of a fix ave/time file, the\n"
                "'Step ...' header of a log's thermo block, the header row of a CSV) or numbered\n"
                "from 1.")
@@ -498,7 +542,8 @@ def _parser():
     return p
 
 
-_NUMBER_LISTS = ("--floe", "--box", "--ylim")
+_NUMBER_LISTS = ("--floe", "--box", "--ylim", "--xlim", "--clim", "--grid", "--start",
+                 "--velocity")
 
 
 def main(argv=None):
