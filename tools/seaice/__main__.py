@@ -401,7 +401,7 @@ def _parser():
         "data's shape (times --exaggeration in the side view).\n\n"
         "examples:\n"
         "  seaice movie snap.dump -o two_floe.mp4 --color f_SEAICE_BEAM_STATE --clim 0,6 \\\n"
-        "      --label 'intact bonds' --exaggeration 4 --dt 2e-5\n"
+        "      --label 'intact bonds' --exaggeration 4 --dt 8.3e-5\n"
         "  seaice movie snap_k0.dump -o uniaxial.mp4 --view plan --fps 15"))
     pictures(mv)
     mv.add_argument("--fps", type=int, default=10, help="frames per second (10)")

@@ -133,3 +133,10 @@ def write_rows(path, rows):
         w = csv.DictWriter(out, keys)
         w.writeheader()
         w.writerows(rows)
+
+
+def read_params(path):
+    """'name value' pairs (a deck's `print ... file params.txt`) as a dict of floats."""
+    with open(path) as f:
+        words = f.read().split()
+    return {k: float(v) for k, v in zip(words[::2], words[1::2])}
