@@ -50,6 +50,9 @@ elseif(SEAICE_LAMMPS STREQUAL "current")
   set(SEAICE_LAMMPS_BIN "${_root}/install/bin/lmp")
   # so that its lmp finds its own liblammps.so, not Debian's
   set(SEAICE_LAMMPS_ENV "LD_LIBRARY_PATH=${_root}/install/lib")
+  # its Python module, used in place from its source tree (no build step: pure Python that
+  # loads liblammps.so through LD_LIBRARY_PATH)
+  set(SEAICE_LAMMPS_PYTHON "${_root}/src/python")
 else()
   message(FATAL_ERROR "SEAICE_LAMMPS must be 'debian' or 'current', not '${SEAICE_LAMMPS}'")
 endif()

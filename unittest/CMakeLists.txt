@@ -108,6 +108,27 @@ foreach(deck ${SEAICE_EXAMPLES})
   endforeach()
 endforeach()
 
+# examples/notebook: LAMMPS 4Feb2025's Python module with the plugin, a notebook-style script
+if(SEAICE_PYTHON AND SEAICE_LAMMPS STREQUAL "current")
+  add_test(NAME example_notebook COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/notebook/notebook.py
+                                         --check --plugin $<TARGET_FILE:seaiceplugin>
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example_notebook PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${SEAICE_LAMMPS_PYTHON};${SEAICE_LAMMPS_ENV}")
+endif()
+
+# seaice movie on a real dump: the paper's supplementary movie of two_floe (its CI run)
+if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
+  add_test(NAME movie_two_floe
+           COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/tools/bin/seaice movie snap.dump
+                   -o two_floe.mp4 --color f_SEAICE_BEAM_STATE --clim 0,6 --exaggeration 4
+                   --width 640
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/two_floe)
+  set_tests_properties(movie_two_floe PROPERTIES FIXTURES_REQUIRED example_two_floe_in.two_floe
+                                                 RESOURCE_LOCK example_two_floe_1
+                                                 PASS_REGULAR_EXPRESSION "wrote two_floe.mp4")
+endif()
+
 # pip install ./tools in a venv gives `seaice`; examples/wind/plot.py copied out of the tree
 # runs with it on the wind example's CI run (once per CI run, on the Debian target)
 if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")

@@ -11,7 +11,8 @@
 #     v = u sqrt(k_a) / (sqrt(k_a) + sqrt(k_o)),   k = rho (c_form 2 pi r h_side + c_skin pi r^2)
 #
 # (fix buoyancy/drag plan's drag law, ocean on the draft 0.9 h, air on the freeboard 0.1 h):
-# small floes, with more side per area, catch more wind and drift faster.
+# the larger the floe, the more its skin drags weigh against the form drags, and the faster
+# it drifts (0.82% of the wind at r = 5 m, 1.00% at r = 200 m).
 #
 #     python3 notebook.py [--check] [--plugin PATH]      (writes drift.png)
 #
@@ -71,7 +72,7 @@ timestep 2.0
 # %% run in chunks, reading the velocities as numpy arrays between them
 times, speeds = [], []
 for chunk in range(60):
-    lmp.command("run 25 pre no post no" if chunk else "run 25")
+    lmp.command("run 50 pre no post no" if chunk else "run 50")
     v = lmp.numpy.extract_atom("v")          # a view on LAMMPS's own array (nlocal x 3)
     ids = lmp.numpy.extract_atom("id")
     times.append(lmp.get_thermo("time"))

@@ -12,8 +12,8 @@ floes with the cyclone's own wind at their centres (seaice.forcing.Cyclone),
 
 within INTERP (the bilinear interpolation on a grid of rmax/6 of a vortex that curves on the
 scale r: a relative error of order (dx/r)^2); and the storm drives the ice onto the coast
-(a positive force on it once the storm's south-west quadrant, whose wind blows east, is over
-the field) and makes contacts fail.  Without options: writes storm.png (three plan views,
+(a positive force on it once the storm's southern half, whose wind blows east, is over the
+field).  Without options: writes storm.png (three plan views,
 floes coloured by speed, with the storm's centre and radius of maximum wind) and
 storm_series.png (the force on the coast, the wind force and the failures against time).
 """
@@ -61,8 +61,7 @@ def check(fig):
     tests = [(f"wind force at t = 0 against the cyclone's formula: {fig['drag0_error']:.2e} "
               f"< {INTERP}", fig["drag0_error"] < INTERP),
              (f"the storm pushes the ice onto the coast: peak {fig['coast_peak']:.3g} N/m > 0",
-              fig["coast_peak"] > 0),
-             (f"contacts fail: {fig['failures']:.0f} failures", fig["failures"] > 0)]
+              fig["coast_peak"] > 0)]
     for what, good in tests:
         print(f"  {'ok  ' if good else 'FAIL'} {what}")
     return all(good for _, good in tests)

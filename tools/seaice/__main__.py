@@ -145,7 +145,7 @@ def _movie_style(a):
     clim = _numbers(a.clim, 2, "--clim") if a.clim else None
     style = movie.Style(view=a.view, color=a.color, clim=clim, cmap=a.cmap,
                         exaggeration=a.exaggeration, sea_level=a.sea_level, dt=a.dt,
-                        width=a.width, label=a.label)
+                        width=a.width, label=a.label, log=a.log)
     lims = [_numbers(v, 2, n) if v else None for v, n in ((a.xlim, "--xlim"), (a.ylim, "--ylim"))]
     return movie, frames, style, lims
 
@@ -383,6 +383,8 @@ def _parser():
                         help="per-atom column that colours the floes (default: one colour)")
         sp.add_argument("--clim", metavar="LO,HI", help="its colour limits (default: its range)")
         sp.add_argument("--label", help="colour bar label (default: the column name)")
+        sp.add_argument("--log", action="store_true",
+                        help="colours on a log scale (from 1e-6 of the top when LO <= 0)")
         sp.add_argument("--cmap", default="viridis", help="matplotlib colour map (viridis)")
         sp.add_argument("--exaggeration", type=float, default=1.0,
                         help="side view: vertical scale factor (1)")

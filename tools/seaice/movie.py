@@ -60,13 +60,14 @@ class Style:
     the timestep (titles in seconds) and the width in pixels."""
 
     def __init__(self, view="side", color=None, clim=None, cmap="viridis", exaggeration=1.0,
-                 sea_level=0.0, dt=None, width=1280, label=None):
+                 sea_level=0.0, dt=None, width=1280, label=None, log=False):
         if view not in ("side", "plan"):
             raise ValueError(f"view must be side or plan, not '{view}'")
         self.view, self.color, self.clim, self.cmap = view, color, clim, cmap
         self.exaggeration = exaggeration if view == "side" else 1.0
         self.sea_level = sea_level if view == "side" else None
         self.dt, self.width, self.label = dt, width, label or color
+        self.log = log  # colours on a log scale (values <= 0 take the lowest colour)
 
     def title(self, step):
         return f"t = {step * self.dt:.4g} s (step {step})" if self.dt else f"step {step}"
@@ -97,6 +98,13 @@ class Style:
                               exaggeration=self.exaggeration)
         if not self.color:
             disks.set_facecolor("#4a7fb5")
+        elif self.log:
+            from matplotlib.colors import LogNorm
+
+            hi = max(clim[1], 1e-300)
+            lo = clim[0] if clim[0] > 0 else hi * 1e-6
+            disks.set_norm(LogNorm(vmin=lo, vmax=hi))
+            disks.set_array(np.maximum(frame[self.color], lo))
         ax.set_xlim(*xlim)
         ax.set_ylim(*ylim)
         ax.set_xlabel("x (m)")
