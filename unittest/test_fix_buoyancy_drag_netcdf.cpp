@@ -22,6 +22,7 @@ namespace {
 
 const double PI = 3.14159265358979323846;
 const double RHO_W = 1000.0;
+const double MASS = 916.0 * PI * 20.0 * 20.0 * 1.0;    // a floe of 40 m across, 1 m thick
 
 #ifndef SEAICE_NETCDF
 
@@ -138,7 +139,9 @@ std::string plan_deck(int n, double dt)
     d += "create_atoms 1 single " + num(-480 + 960.0 * ((i * 37) % n) / n) + " " +
          num(-330 + 660.0 * ((i * 53) % n) / n) + " 0\n";
   d += "set group all diameter 40\n"
-       "set group all density 1000\n"
+       "set group all mass " +
+       num(MASS) +
+       "\n"
        "set group all d_thickness 1\n"
        "variable vx atom 0.3*sin(id)\n"
        "variable vy atom 0.2*cos(id)\n"
@@ -148,23 +151,28 @@ std::string plan_deck(int n, double dt)
   return d;
 }
 
-// the ocean drag of a 40 m, 1 m floe in a current u against velocity v (air drag off)
-double ocean_drag(double u, double v, double w, double vw)
+// the drag force (x) over a step dt of a floe of MASS at velocity (v, vw) with no other force,
+// in a flow (u, w) with the quadratic drag coefficient k |u - v| (N s/m): the implicit update
+// v' = (v + a c u) / (1 + a c), a = dt / MASS, of fix buoyancy/drag, m (v' - v) / dt
+double drag(double k, double u, double v, double w, double vw, double dt)
 {
-  const double r = 20.0, ko = RHO_W * (0.85 * 2 * PI * r * 0.9 + 5e-4 * PI * r * r);
-  return ko * std::hypot(u - v, w - vw) * (u - v);
+  const double c = k * std::hypot(u - v, w - vw);
+  return c * (u - v) / (1.0 + dt / MASS * c);
 }
+// ocean drag of the 40 m, 1 m floes (air drag off)
+const double KO = RHO_W * (0.85 * 2 * PI * 20.0 * 0.9 + 5e-4 * PI * 20.0 * 20.0);
 
 class BuoyancyDragNetcdf : public Fixture {
  protected:
   // every atom's ocean drag at time t from the linear field, against the closed form
   void expect_linear_drag(double t, double tol)
   {
+    const double dt = eval("dt");
     auto x = gather("x", 3), v = gather("v", 3), f = gather("f", 3);
     for (size_t i = 0; i < x.size() / 3; i++) {
       const double u = lin_u(t, x[3 * i], x[3 * i + 1]), w = lin_v(t, x[3 * i], x[3 * i + 1]);
-      const double fx = ocean_drag(u, v[3 * i], w, v[3 * i + 1]);
-      const double fy = ocean_drag(w, v[3 * i + 1], u, v[3 * i]);
+      const double fx = drag(KO, u, v[3 * i], w, v[3 * i + 1], dt);
+      const double fy = drag(KO, w, v[3 * i + 1], u, v[3 * i], dt);
       const double scale = std::hypot(fx, fy);
       EXPECT_NEAR(f[3 * i], fx, tol * scale) << "atom " << i + 1 << " t = " << t;
       EXPECT_NEAR(f[3 * i + 1], fy, tol * scale) << "atom " << i + 1 << " t = " << t;
@@ -192,8 +200,8 @@ TEST_F(BuoyancyDragNetcdf, ConstantFieldEqualsTheConstantCurrent)
   // the same floes in the constant current: atom i of a against the closed form, to round-off
   auto v = gather("v", 3), f = gather("f", 3);
   for (int i = 0; i < 12; i++) {
-    const double fx = ocean_drag(0.37, v[3 * i], -0.21, v[3 * i + 1]);
-    const double fy = ocean_drag(-0.21, v[3 * i + 1], 0.37, v[3 * i]);
+    const double fx = drag(KO, 0.37, v[3 * i], -0.21, v[3 * i + 1], 7.0);
+    const double fy = drag(KO, -0.21, v[3 * i + 1], 0.37, v[3 * i], 7.0);
     const double scale = std::hypot(fx, fy);
     EXPECT_NEAR(f[3 * i], fx, 1e-13 * scale) << "atom " << i + 1;
     EXPECT_NEAR(f[3 * i + 1], fy, 1e-13 * scale) << "atom " << i + 1;
@@ -258,10 +266,12 @@ TEST_F(BuoyancyDragNetcdf, WindFromALonLatGrid)
   auto x = gather("x", 3), v = gather("v", 3), f = gather("f", 3);
   for (int i = 0; i < 10; i++) {
     const double lon = lon0 + x[3 * i] * dlon, lat = lat0 + x[3 * i + 1] * dlat;
-    const double du = u(lon, lat) - v[3 * i], dw = w(lon, lat) - v[3 * i + 1];
-    const double s = std::hypot(du, dw);
-    EXPECT_NEAR(f[3 * i], ka * s * du, 1e-9 * ka * s * s) << "atom " << i + 1;
-    EXPECT_NEAR(f[3 * i + 1], ka * s * dw, 1e-9 * ka * s * s) << "atom " << i + 1;
+    const double uu = u(lon, lat), ww = w(lon, lat);
+    const double fx = drag(ka, uu, v[3 * i], ww, v[3 * i + 1], 1.0);
+    const double fy = drag(ka, ww, v[3 * i + 1], uu, v[3 * i], 1.0);
+    const double scale = std::hypot(fx, fy);
+    EXPECT_NEAR(f[3 * i], fx, 1e-9 * scale) << "atom " << i + 1;
+    EXPECT_NEAR(f[3 * i + 1], fy, 1e-9 * scale) << "atom " << i + 1;
   }
   remove_shared(file.c_str());
 }
@@ -342,13 +352,18 @@ TEST_F(BuoyancyDragNetcdf, BadFilesAreClearErrors)
   // units, and grids that are not regular
   write_nc(file,
            {{"time", "s since 2000-01-01", "", "", {0, 1}},
-            {"y", "m", "", "", {0, 1, 3}},
+            {"y", "m", "", "", range(0, 1, 3)},
             {"x", "m", "", "", range(0, 1, 3)}},
            {{"u", "cm s-1"}, {"v", "m s-1"}}, grid);
   EXPECT_LMP_ERROR("variable 'u' has units 'cm s-1': expected a velocity in m s-1",
                    deck(fix + " u v"));
-  EXPECT_LMP_ERROR("axis 'y' is not a regular grid: point 2 is 3.000000, expected 2.000000",
-                   deck(fix + " v v"));
+  write_nc(file,
+           {{"time", "s since 2000-01-01", "", "", {0, 1}},
+            {"y", "m", "", "", {0, 1, 2, 4}},
+            {"x", "m", "", "", range(0, 1, 3)}},
+           {{"u", "m s-1"}, {"v", "m s-1"}}, grid);
+  EXPECT_LMP_ERROR("axis 'y' is not a regular grid: point 1 is 1.000000, expected 1.333333",
+                   deck(fix + " u v"));
 
   remove_shared(file.c_str());
 }
