@@ -89,11 +89,11 @@ void write_nc(const std::string &path, const std::vector<Axis> &axes, const std:
       std::vector<double> data(total), c(axes.size());
       for (size_t p = 0; p < total; p++) {
         size_t rest = p;
-        for (int d = (int) axes.size() - 1; d >= 0; d--) {
+        for (int d = (int)axes.size() - 1; d >= 0; d--) {
           c[d] = axes[d].values[rest % axes[d].values.size()];
           rest /= axes[d].values.size();
         }
-        data[p] = value((int) k, c);
+        data[p] = value((int)k, c);
       }
       nc_put_var_double(nc, vids[k], data.data());
     }
@@ -115,14 +115,14 @@ double lin_v(double t, double x, double y)
 // records at uneven times: 0, 2, 3, 10 minutes; x -600..600 m, y -400..400 m
 void write_plan(const std::string &path)
 {
-  const std::vector<Axis> axes = {{"time", "minutes since 2000-01-01 00:00:00", "", "", {0, 2, 3, 10}},
-                                  {"y", "m", "", "", range(-400, 100, 9)},
-                                  {"x", "km", "", "", range(-0.6, 0.15, 9)}};
-  write_nc(path, axes, {{"uo", "m s-1"}, {"vo", "m/s"}},
-           [](int k, const std::vector<double> &c) {
-             const double t = c[0] * 60, y = c[1], x = c[2] * 1000;
-             return k == 0 ? lin_u(t, x, y) : lin_v(t, x, y);
-           });
+  const std::vector<Axis> axes = {
+      {"time", "minutes since 2000-01-01 00:00:00", "", "", {0, 2, 3, 10}},
+      {"y", "m", "", "", range(-400, 100, 9)},
+      {"x", "km", "", "", range(-0.6, 0.15, 9)}};
+  write_nc(path, axes, {{"uo", "m s-1"}, {"vo", "m/s"}}, [](int k, const std::vector<double> &c) {
+    const double t = c[0] * 60, y = c[1], x = c[2] * 1000;
+    return k == 0 ? lin_u(t, x, y) : lin_v(t, x, y);
+  });
 }
 
 // floes at rest (no time integration) at spread positions, thickness 1 m
@@ -147,7 +147,7 @@ std::string plan_deck(int n, double dt)
        "variable vy atom 0.2*cos(id)\n"
        "velocity all set v_vx v_vy 0\n"
        "timestep " +
-      num(dt) + "\n";
+       num(dt) + "\n";
   return d;
 }
 
@@ -249,14 +249,19 @@ TEST_F(BuoyancyDragNetcdf, WindFromALonLatGrid)
   const std::string file = "test_netcdf_lonlat.nc";
   const double lon0 = 10.0, lat0 = 60.0, R = 6371000.0;
   const double dlat = 180.0 / (PI * R), dlon = dlat / std::cos(lat0 * PI / 180.0);
-  auto u = [&](double lon, double lat) { return 12.0 + 300.0 * (lon - lon0) - 200.0 * (lat - lat0); };
-  auto w = [&](double lon, double lat) { return -4.0 + 100.0 * (lon - lon0) + 400.0 * (lat - lat0); };
+  auto u = [&](double lon, double lat) {
+    return 12.0 + 300.0 * (lon - lon0) - 200.0 * (lat - lat0);
+  };
+  auto w = [&](double lon, double lat) {
+    return -4.0 + 100.0 * (lon - lon0) + 400.0 * (lat - lat0);
+  };
   write_nc(file,
            {{"time", "hours since 2020-01-01", "", "", {0, 1}},
             {"latitude", "degrees_north", "", "", range(59.99, 0.005, 5)},
             {"longitude", "degrees_east", "", "", range(9.98, 0.01, 5)}},
-           {{"u10", "m s-1"}, {"v10", "m s-1"}},
-           [&](int k, const std::vector<double> &c) { return k == 0 ? u(c[2], c[1]) : w(c[2], c[1]); });
+           {{"u10", "m s-1"}, {"v10", "m s-1"}}, [&](int k, const std::vector<double> &c) {
+             return k == 0 ? u(c[2], c[1]) : w(c[2], c[1]);
+           });
   deck(plan_deck(10, 1.0));
   EXPECT_LMP_ERROR("its grid is in longitude and latitude: give the keyword 'origin LON LAT'",
                    deck("fix bad all buoyancy/drag plan wind netcdf " + file + " u10 v10"));
@@ -291,15 +296,16 @@ TEST_F(BuoyancyDragNetcdf, SideViewCurrentProfile)
   for (int twin = 0; twin < 2; twin++)
     for (int i = 0; i < 6; i++)
       d += "create_atoms 1 single " + num(-10 + 3.0 * i) + " " + num(0.4 - 0.6 * i) + " 0\n";
-  deck(d + "set group all diameter 1\nset group all density 900\n"
-           "group a id 1:6\ngroup b id 7:12\n"
-           "variable vx atom 0.5*sin(id%6)\nvelocity all set v_vx 0 0\n"
-           "variable u atom 0.2+0.05*(y-1)+0.002*time\n"
-           "fix pa a buoyancy/drag side g 0 drag 1 lin_drag 3 sea_level 1 current netcdf " +
-           file +
-           " u\n"
-           "fix pb b buoyancy/drag side g 0 drag 1 lin_drag 3 sea_level 1 current v_u 0\n"
-           "timestep 4.5\nrun 5\n");
+  deck(d +
+       "set group all diameter 1\nset group all density 900\n"
+       "group a id 1:6\ngroup b id 7:12\n"
+       "variable vx atom 0.5*sin(id%6)\nvelocity all set v_vx 0 0\n"
+       "variable u atom 0.2+0.05*(y-1)+0.002*time\n"
+       "fix pa a buoyancy/drag side g 0 drag 1 lin_drag 3 sea_level 1 current netcdf " +
+       file +
+       " u\n"
+       "fix pb b buoyancy/drag side g 0 drag 1 lin_drag 3 sea_level 1 current v_u 0\n"
+       "timestep 4.5\nrun 5\n");
   auto f = gather("f", 3);
   for (int i = 0; i < 6; i++) {
     EXPECT_NEAR(f[3 * i], f[3 * (i + 6)], 1e-12 * std::fabs(f[3 * (i + 6)])) << "atom " << i + 1;
@@ -322,7 +328,8 @@ TEST_F(BuoyancyDragNetcdf, BadFilesAreClearErrors)
 
   // wrong dimensions: too few, the axes swapped, time not first
   auto grid = [](int k, const std::vector<double> &) { return 0.1 * k; };
-  write_nc(file, {{"time", "s since 2000-01-01", "", "", {0, 1}}, {"x", "m", "", "", range(0, 1, 3)}},
+  write_nc(file,
+           {{"time", "s since 2000-01-01", "", "", {0, 1}}, {"x", "m", "", "", range(0, 1, 3)}},
            {{"u", "m s-1"}, {"v", "m s-1"}}, grid);
   EXPECT_LMP_ERROR("variable 'u' has dimensions \\(time, x\\): expected \\(time, y, x\\) or "
                    "\\(time, lat, lon\\)",
@@ -415,7 +422,8 @@ TEST(BuoyancyDragNetcdfMPI, TwoRanksMatchOneRank)
   const std::string file = "test_netcdf_mpi.nc";
   write_plan(file);
   const std::string deck = plan_deck(40, 10.0) + "fix nve all nve/sphere disc\n" +
-      "fix bd all buoyancy/drag plan current netcdf " + file + " uo vo wind 5 2\nrun 40\n";
+                           "fix bd all buoyancy/drag plan current netcdf " + file +
+                           " uo vo wind 5 2\nrun 40\n";
   auto lmp = make_lammps(MPI_COMM_WORLD);
   run_deck(lmp, deck);
   auto x = gather(lmp, "x", 3), v = gather(lmp, "v", 3);

@@ -58,10 +58,10 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
     std::string name[3];
     int ivar[3] = {-1, -1, -1};
     double *peratom[3] = {nullptr, nullptr, nullptr};
-    bool varying = false;    // any component from a variable
-    bool zero = true;        // all components constant zero
-    std::vector<std::string> netcdf;      // keyword netcdf: the file, then the variables
-    Seaice::GridFlow *grid = nullptr;     // ... read from it (per atom)
+    bool varying = false;                // any component from a variable
+    bool zero = true;                    // all components constant zero
+    std::vector<std::string> netcdf;     // keyword netcdf: the file, then the variables
+    Seaice::GridFlow *grid = nullptr;    // ... read from it (per atom)
   };
 
   int mode, dim, vert;

@@ -26,9 +26,9 @@ using namespace LAMMPS_NS::Seaice;
 
 #ifndef SEAICE_NETCDF
 
-GridFlow::GridFlow(LAMMPS *lmp, const std::string &who_, const std::string &, const
-                   std::vector<std::string> &, const Options &) :
-    Pointers(lmp), ncid(-1), lonlat(false), loaded(-1), points(0)
+GridFlow::GridFlow(LAMMPS *lmp, const std::string &who_, const std::string &,
+                   const std::vector<std::string> &, const Options &)
+    : Pointers(lmp), ncid(-1), lonlat(false), loaded(-1), points(0)
 {
   error->all(FLERR, who_ + ": this build of the SEAICE package has no NetCDF support (libnetcdf "
                            "was not found when it was configured): install libnetcdf-dev "
@@ -55,9 +55,9 @@ bool one_of(const std::string &s, std::initializer_list<const char *> set)
 }    // namespace
 
 GridFlow::GridFlow(LAMMPS *lmp, const std::string &who_, const std::string &file_,
-                   const std::vector<std::string> &names, const Options &opt_) :
-    Pointers(lmp), who(who_), file(file_), opt(opt_), ncid(-1), lonlat(false), loaded(-1),
-    points(1)
+                   const std::vector<std::string> &names, const Options &opt_)
+    : Pointers(lmp), who(who_), file(file_), opt(opt_), ncid(-1), lonlat(false), loaded(-1),
+      points(1)
 {
   check(nc_open(file.c_str(), NC_NOWRITE, &ncid), "cannot open it");
   open_variables(names);
@@ -100,8 +100,8 @@ std::string GridFlow::text_attribute(int varid, const char *name)
 void GridFlow::open_variables(const std::vector<std::string> &names)
 {
   const int rank = (opt.kind == PLAN) ? 3 : 2;
-  const std::string expect = (opt.kind == PLAN) ? "(time, y, x) or (time, lat, lon)"
-                                                : "(time, z) or (time, depth)";
+  const std::string expect =
+      (opt.kind == PLAN) ? "(time, y, x) or (time, lat, lon)" : "(time, z) or (time, depth)";
   std::vector<int> dims0;
   for (const auto &name : names) {
     Var v;
@@ -112,7 +112,8 @@ void GridFlow::open_variables(const std::vector<std::string> &names)
       std::string have;
       for (int id = 0; id < nvars; id++) {
         char buf[NC_MAX_NAME + 1];
-        if (nc_inq_varname(ncid, id, buf) == NC_NOERR) have += (have.empty() ? "" : ", ") + std::string(buf);
+        if (nc_inq_varname(ncid, id, buf) == NC_NOERR)
+          have += (have.empty() ? "" : ", ") + std::string(buf);
       }
       fail("no variable '" + name + "' (it has: " + (have.empty() ? "none" : have) + ")");
     }
@@ -147,9 +148,9 @@ void GridFlow::open_variables(const std::vector<std::string> &names)
 
     const std::string units = text_attribute(v.id, "units");
     if (units.empty()) fail("variable '" + name + "' has no units (a velocity in m s-1)");
-    if (!one_of(units, {"m s-1", "m/s", "m s^-1", "m s**-1", "m.s-1", "meter second-1",
-                        "meters second-1", "metre second-1", "metres second-1", "meter/second",
-                        "meters/second"}))
+    if (!one_of(units,
+                {"m s-1", "m/s", "m s^-1", "m s**-1", "m.s-1", "meter second-1", "meters second-1",
+                 "metre second-1", "metres second-1", "meter/second", "meters/second"}))
       fail("variable '" + name + "' has units '" + units + "': expected a velocity in m s-1");
     nc_get_att_double(ncid, v.id, "scale_factor", &v.scale);
     nc_get_att_double(ncid, v.id, "add_offset", &v.offset);
@@ -237,8 +238,8 @@ GridFlow::Axis GridFlow::read_axis(int dimid, const std::string &of)
     a.scale = 0.0;
   } else {
     const char *which = (opt.kind == PROFILE) ? "a vertical axis in m (or km)"
-        : xslot ? "the x axis in m (or km), or longitude in degrees_east"
-                : "the y axis in m (or km), or latitude in degrees_north";
+                        : xslot ? "the x axis in m (or km), or longitude in degrees_east"
+                                : "the y axis in m (or km), or latitude in degrees_north";
     fail("dimension '" + a.name + "' of variable '" + of + "' has units '" + units +
          "': expected " + which + "; the dimensions must be ordered " +
          (opt.kind == PLAN ? "(time, y, x) or (time, lat, lon)" : "(time, z)"));
@@ -252,10 +253,11 @@ GridFlow::Axis GridFlow::read_axis(int dimid, const std::string &of)
   }
   size_t n;
   check(nc_inq_dimlen(ncid, dimid, &n), "axis '" + a.name + "'");
-  if (n < 2) fail("axis '" + a.name + "' has " + std::to_string(n) + " point(s): a grid needs 2 or more");
+  if (n < 2)
+    fail("axis '" + a.name + "' has " + std::to_string(n) + " point(s): a grid needs 2 or more");
   std::vector<double> c(n);
   check(nc_get_var_double(ncid, id, c.data()), "axis '" + a.name + "'");
-  a.n = (int) n;
+  a.n = (int)n;
   a.start = c[0];
   a.step = (c[n - 1] - c[0]) / (n - 1);
   if (!(a.step > 0.0)) fail("axis '" + a.name + "' does not increase");
@@ -276,23 +278,22 @@ void GridFlow::load(int first)
   const int nrec = (times.size() > 1) ? 2 : 1;
   for (int r = 0; r < nrec; r++)
     for (size_t k = 0; k < var.size(); k++) {
-      size_t start[3] = {(size_t) (first + r), 0, 0}, count[3] = {1, 1, 1};
+      size_t start[3] = {(size_t)(first + r), 0, 0}, count[3] = {1, 1, 1};
       for (size_t d = 0; d < axis.size(); d++) count[1 + d] = axis[d].n;
       double *out = &rec[(r * var.size() + k) * points];
       check(nc_get_vara_double(ncid, var[k].id, start, count, out),
             "reading record " + std::to_string(first + r) + " of '" + var[k].name + "'");
       for (size_t p = 0; p < points; p++)
         out[p] = (var[k].has_fill && out[p] == var[k].fill)
-            ? std::numeric_limits<double>::quiet_NaN()
-            : out[p] * var[k].scale + var[k].offset;
+                     ? std::numeric_limits<double>::quiet_NaN()
+                     : out[p] * var[k].scale + var[k].offset;
     }
   loaded = first;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int nlocal,
-                      double **out)
+void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int nlocal, double **out)
 {
   // the two records around the file time, and the weight of the second
   const double tf = t + opt.time_offset;
@@ -304,8 +305,8 @@ void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int n
       fail("the simulation time " + std::to_string(t) + " s (file time " + std::to_string(tf) +
            " s) lies outside its time axis, " + std::to_string(times.front()) + " to " +
            std::to_string(times.back()) + " s");
-    first = (int) (std::upper_bound(times.begin(), times.end(), tf) - times.begin()) - 1;
-    first = std::max(0, std::min(first, (int) times.size() - 2));
+    first = (int)(std::upper_bound(times.begin(), times.end(), tf) - times.begin()) - 1;
+    first = std::max(0, std::min(first, (int)times.size() - 2));
     w = std::max(0.0, std::min(1.0, (tf - times[first]) / (times[first + 1] - times[first])));
   }
   if (first != loaded) load(first);
@@ -319,7 +320,7 @@ void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int n
   }
   auto index = [](const Axis &a, double c, int &i0) {
     const double f = (c - a.start) / a.step;
-    i0 = std::max(0, std::min((int) std::floor(f), a.n - 2));
+    i0 = std::max(0, std::min((int)std::floor(f), a.n - 2));
     return f;
   };
   const double tol = 1e-9;
@@ -335,9 +336,9 @@ void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int n
       const double fx = index(axis[1], cx, ix), fy = index(axis[0], cy, iy);
       if (fx < -tol || fx > axis[1].n - 1 + tol || fy < -tol || fy > axis[0].n - 1 + tol) {
         const Axis &ax = axis[1], &ay = axis[0];
-        error->one(FLERR, who + ": file " + file + ": atom at (" + std::to_string(x[i][0]) +
-                              ", " + std::to_string(x[i][1]) + ") m lies outside the grid ('" +
-                              ax.name + "' " + std::to_string(ax.start) + " to " +
+        error->one(FLERR, who + ": file " + file + ": atom at (" + std::to_string(x[i][0]) + ", " +
+                              std::to_string(x[i][1]) + ") m lies outside the grid ('" + ax.name +
+                              "' " + std::to_string(ax.start) + " to " +
                               std::to_string(ax.start + (ax.n - 1) * ax.step) + ", '" + ay.name +
                               "' " + std::to_string(ay.start) + " to " +
                               std::to_string(ay.start + (ay.n - 1) * ay.step) +
@@ -345,7 +346,7 @@ void GridFlow::sample(double t, double **x, const int *mask, int groupbit, int n
       }
       const double wx = std::max(0.0, std::min(1.0, fx - ix));
       const double wy = std::max(0.0, std::min(1.0, fy - iy));
-      const size_t p = (size_t) iy * axis[1].n + ix;
+      const size_t p = (size_t)iy * axis[1].n + ix;
       corner[0] = p;
       corner[1] = p + 1;
       corner[2] = p + axis[1].n;

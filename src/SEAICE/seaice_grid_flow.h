@@ -24,10 +24,10 @@ namespace Seaice {
     enum Kind { PLAN, PROFILE };
     struct Options {
       Kind kind = PLAN;
-      int vert = 1;                 // PROFILE: the vertical axis of the atoms' coordinates
-      double sea_level = 0.0;       // PROFILE: heights are above it, depths below it (m)
-      double time_offset = 0.0;     // file time (s after its reference) at simulation time 0
-      bool has_origin = false;      // lon/lat grids: the simulation's (0,0) lies at
+      int vert = 1;                     // PROFILE: the vertical axis of the atoms' coordinates
+      double sea_level = 0.0;           // PROFILE: heights are above it, depths below it (m)
+      double time_offset = 0.0;         // file time (s after its reference) at simulation time 0
+      bool has_origin = false;          // lon/lat grids: the simulation's (0,0) lies at
       double lon0 = 0.0, lat0 = 0.0;    // longitude lon0, latitude lat0 (degrees)
     };
 
@@ -39,7 +39,7 @@ namespace Seaice {
     GridFlow(const GridFlow &) = delete;
     GridFlow &operator=(const GridFlow &) = delete;
 
-    int components() const { return (int) var.size(); }
+    int components() const { return (int)var.size(); }
     // out[k][i] = component k at the atoms i < nlocal of groupbit at simulation time t (s)
     void sample(double t, double **x, const int *mask, int groupbit, int nlocal, double **out);
     double memory_usage() const;
