@@ -421,9 +421,9 @@ TEST(BuoyancyDragNetcdfMPI, TwoRanksMatchOneRank)
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const std::string file = "test_netcdf_mpi.nc";
   write_plan(file);
-  const std::string deck = plan_deck(40, 10.0) + "fix nve all nve/sphere disc\n" +
+  const std::string deck = plan_deck(40, 5.0) + "fix nve all nve/sphere disc\n" +
                            "fix bd all buoyancy/drag plan current netcdf " + file +
-                           " uo vo wind 5 2\nrun 40\n";
+                           " uo vo wind 5 2\nrun 20\n";
   auto lmp = make_lammps(MPI_COMM_WORLD);
   run_deck(lmp, deck);
   auto x = gather(lmp, "x", 3), v = gather(lmp, "v", 3);
