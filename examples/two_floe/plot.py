@@ -24,6 +24,7 @@ where the first broke, the edges' work (J/m) and the share of it each mechanism 
 (work_share_*, seaice.analysis.ledger_budget).
 """
 import json
+import math
 import os
 import sys
 
@@ -33,7 +34,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 
 MIN_DROP = 100.0        # peak / median post-failure stress
-EDGE_CLEARANCE = 1.0    # m: the first broken bond lies at least this far from the outer edges
 LEDGER_TOL = 0.02       # the ledger's total within this fraction of the edges' work
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
 # refreezing (in.refreeze, run in refreeze/): the same peak within 5%, and a post-failure level
@@ -42,6 +42,120 @@ LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 6
 # level over timesteps is 147-427 Pa)
 REFREEZE_PEAK = 0.05
 REFREEZE_LEVEL = 2.0
+FAILURE_NEAR = 1.0     # m: a first break this close to the floe-floe contact (or an outer
+                       # edge) is "at the contact" ("at the edge"), else "inside"
+
+
+RHO_W, RHO_I, G = 1025.0, 917.0, 9.81
+TB_OVER_T = 7.3  # loading time to the peak over the thin floe's heave period: 6.6% above
+# the quasi-static peak (rate_qs.csv: 0.0125 m/s at h = 0.5 m, E = 1e8 Pa; README "Rate")
+
+
+def buckling_force(E, h, rho_w=RHO_W, g=G):
+    """Floating-plate buckling force per metre, 2 sqrt(k D) with k = rho_w g, D = E h^3 / 12"""
+    return math.sqrt(rho_w * g * E * h ** 3 / 3.0)
+
+
+def strength_force(sigma_t, h, alpha):
+    """Eccentric compression of the thin floe's end: the contact's resultant alpha h above
+    its mid-plane, failure when the tension at the face, -P/h + 6 P alpha h / h^2, reaches
+    sigma_t: P = sigma_t h / (6 alpha - 1) (alpha > 1/6, outside the kern)"""
+    return sigma_t * h / (6.0 * alpha - 1.0)
+
+
+def heave_period(h, rho_i=RHO_I, rho_w=RHO_W, g=G):
+    """Heave period 2 pi sqrt(rho_i h / (rho_w g)) of a floating floe of thickness h (s)"""
+    return 2.0 * math.pi * math.sqrt(rho_i * h / (rho_w * g))
+
+
+def quasi_static_speed(E, sigma_t, h, length, tb_over_t=TB_OVER_T):
+    """The speed that loads two floes of `length` to their expected peak (the smaller of the
+    buckling force and 2 sigma_t h, the strength branch at alpha = 1/4) in tb_over_t heave
+    periods; the peak shortening is 0.735 stress x total length / E (rate_qs.csv: 0.118 m at
+    399 kPa, 40 m, E = 1e8 Pa).  The floes' lengths (`length`) are both floes'.  Returns (v, expected peak shortening)."""
+    stress = min(buckling_force(E, h), 2.0 * sigma_t * h) / h
+    s_peak = 0.735 * stress * 2.0 * length / E
+    return s_peak / (tb_over_t * heave_period(h)), s_peak
+
+
+def write_grids():
+    """regime.toml (E x sigma_t/E at h = 0.5 m) and branches.toml (h_min on each branch), every
+    case at its quasi_static_speed, 3 rows, ending a quarter of the peak shortening after
+    failure"""
+    head = ('deck = "in.two_floe"\njobs = 2\nanalyze = "/usr/bin/python3 ../../plot.py --json"\n'
+            '[vars]\nseaice = "seaice"\nrows = 3\ndtfrac = 0.4\n')
+
+    def case(E, st, h, length):
+        v, s_peak = quasi_static_speed(E, st, h, length)
+        return (f"[[case]]\nE = {E:.6g}\nsigma_t = {st:.6g}\ntau_c = {2 * st:.6g}\n"
+                f"h_thin = {h:g}\nlength = {length:g}\nv = {v:.4g}\nstop = {0.25 * s_peak:.3g}\n")
+
+    with open("regime.toml", "w") as f:
+        f.write("# The regime map: peak stress over E and sigma_t / E at h_min = 0.5 m (20 m floes),\n"
+                "# each case at plot.quasi_static_speed (written by plot.py --grids)\n" + head)
+        for E in (3e7, 1e8, 3e8, 1e9):
+            for ratio in (3e-4, 1e-3, 3e-3, 1e-2):
+                f.write(case(E, ratio * E, 0.5, 20.0))
+    with open("branches.toml", "w") as f:
+        f.write("# Thickness exponents on each branch: E = 1e8 Pa, sigma_t / E = 1e-2 (buckling) and\n"
+                "# 3e-4 (strength), floes 6 flexural lengths long (at least 20 m), each case at\n"
+                "# plot.quasi_static_speed (written by plot.py --grids)\n" + head)
+        for ratio in (1e-2, 3e-4):
+            for h in (0.25, 0.5, 1.0, 2.0):
+                flex = (1e8 * h ** 3 / (12 * RHO_W * G)) ** 0.25
+                f.write(case(1e8, ratio * 1e8, h, max(20.0, round(6 * flex, 1))))
+    print("wrote regime.toml and branches.toml")
+
+
+def rate_limit(csv, key="peak"):
+    """The quasi-static limit of `key` from a rate sweep: Richardson extrapolation to v -> 0 on
+    the three slowest speeds (seaice.analysis.richardson).  Returns (dict, table)."""
+    t = lammpsio.read_csv(csv)
+    ok = t["status"] == "ok"
+    order = np.argsort(t["v"][ok])
+    v, f = t["v"][ok][order], t[key][ok][order]
+    return analysis.richardson(v[:3], f[:3]), (v, f)
+
+
+def print_rate(csv):
+    """The rate table: each speed's peak against the extrapolated quasi-static peak"""
+    r, (v, f) = rate_limit(csv)
+    t = lammpsio.read_csv(csv)
+    ok = t["status"] == "ok"
+    print(f"{os.path.basename(csv)}: quasi-static peak {r['f0'] / 1e3:.1f} kPa +- "
+          f"{r['err'] / 1e3:.1f} (Richardson on the three slowest, order {r['p']:.3f})")
+    print("| v (m/s) | peak (kPa) | above the limit | failure strain | first break | post-failure "
+          "level (Pa) | CPU (s) |")
+    print("|---|---|---|---|---|---|---|")
+    for i in np.argsort(t["v"][ok]):
+        row = {k: t[k][ok][i] for k in t}
+        print(f"| {row['v']:g} | {row['peak'] / 1e3:.1f} | {row['peak'] / r['f0'] - 1:+.1%} | "
+              f"{row['strain_peak']:.5f} | {row.get('first_break_at', '-')} | "
+              f"{row['level']:.0f} | {row['cpu_s']:.0f} |")
+    return r
+
+
+def resolution_limit(csv, rate_order):
+    """Peaks of a resolution sweep at two speeds v < 2v per row count, each pair extrapolated
+    to v -> 0 with the rate sweep's order p (P0 = P(v) - (P(2v) - P(v)) / (2^p - 1)), then to
+    d -> 0 by Richardson over the three finest.  Returns (rows, d, {v: peaks}, P0s, dict)."""
+    t = lammpsio.read_csv(csv)
+    ok = (t["status"] == "ok") & (t["dtfrac"] == np.max(t["dtfrac"]))  # not the dt check
+    rows = np.array(sorted(set(t["rows"][ok])))
+    speeds = sorted(set(t["v"][ok]))
+    peaks = {v: np.array([_one(t, ok & (t["rows"] == n) & (t["v"] == v), "peak") for n in rows])
+             for v in speeds}
+    d = 0.5 / (1 + (rows - 1) * math.sqrt(3) / 2)
+    v1, v2 = speeds[0], speeds[1]
+    p0 = peaks[v1] - (peaks[v2] - peaks[v1]) / ((v2 / v1) ** rate_order - 1.0)
+    fine = np.isfinite(p0)
+    idx = np.flatnonzero(fine)[-3:]
+    return rows, d, peaks, p0, analysis.richardson(d[idx], p0[idx])
+
+
+def _one(t, sel, key):
+    vals = t[key][sel]
+    return float(vals[0]) if len(vals) else math.nan
 
 
 def broken_bonds(path):
@@ -70,10 +184,18 @@ def figures(run="."):
     fig["strain_peak"] = fig["x_peak"] / (right - left)
     fig["K_implied"] = fig["force_peak"] / scene["hmin"] ** 1.5
     fig["nbroken"] = len(brk)
+    fig["nbroken_at_peak"] = float(t["v_nbroken"][int(np.argmax(stress))])
     if brk:
         x0 = brk[0][1]
         fig["first_break_x"] = x0
-        fig["first_break_edge_distance"] = min(x0 - left, right - sh[-1] - x0)
+        s_break = sh[int(np.argmax(t["v_nbroken"] > 0))]  # the driven edge moved in by this
+        fig["first_break_edge_distance"] = min(x0 - left, right - s_break - x0)
+        if n == 2:
+            fig["first_break_contact_distance"] = abs(x0 - scene["xhi1"])
+        near = {"contact": fig.get("first_break_contact_distance", math.inf),
+                "edge": fig["first_break_edge_distance"]}
+        place = min(near, key=near.get)
+        fig["first_break_at"] = place if near[place] < FAILURE_NEAR else "inside"
     # elastic rise: linear in shortening between 20% and 60% of the peak (before the peak)
     fig["rise_slope"], fig["rise_r2"] = analysis.elastic_rise(sh, stress)
     # where the edges' work went (ledger.txt: compute seaice/energy with fix seaice/work)
@@ -119,9 +241,9 @@ def check(fig, run="."):
               f"total within {fig.get('ledger_closure', float('nan')):.2g} of the work "
               f"{fig.get('work', float('nan')):.4g} J/m < {LEDGER_TOL}" if "work" in fig
               else "no ledger.txt (skipped)"),
-             ("first break away from the edges",
-              fig.get("first_break_edge_distance", -1.0) >= EDGE_CLEARANCE,
-              f"{fig.get('first_break_edge_distance', float('nan')):.3g} m >= {EDGE_CLEARANCE} m")]
+             ("the peak is reached with every bond intact (the buckle's, not a bond's)",
+              fig["nbroken_at_peak"] == 0, f"{fig['nbroken_at_peak']:.0f} broken at the peak; "
+              f"first break {fig.get('first_break_at', '-')}")]
     for name, good, detail in tests:
         print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
         ok = ok and good
@@ -210,6 +332,9 @@ def plot_errors(pairs):
 
 
 def main():
+    if "--grids" in sys.argv:
+        write_grids()
+        return
     if "--errors" in sys.argv:
         rest = sys.argv[sys.argv.index("--errors") + 1:]
         plot_errors(list(zip(rest[::2], rest[1::2])))

@@ -37,7 +37,8 @@ def _cmd_build_floes(a):
     else:
         scene = build.side_floes(floes, diameter=a.diameter, rows=a.rows, rho_ice=a.rho_ice,
                                  rho_water=a.rho_water, poly=a.poly, seed=a.seed, box=box,
-                                 ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type)
+                                 ylim=_numbers(a.ylim, 2, "--ylim"), single_type=a.single_type,
+                                 ends=a.ends)
     return _write_scene(scene, a)
 
 
@@ -272,6 +273,10 @@ def _parser():
                         "--ylim the vertical (z) extent")
     f.add_argument("--free-edges", action="store_true",
                    help="with --width: free lateral edges instead of periodic in y")
+    f.add_argument("--ends", choices=("flat", "lattice"), default="flat",
+                   help="side view: flat: every row reaches the floe's end lines (end disks of radius D/4 "
+                        "fill the short rows); lattice: toothed ends, every other row D/2 "
+                        "short (flat)")
     f.add_argument("-o", "--output", required=True, help="data file to write")
     f.add_argument("--include", help="include file to write (default OUTPUT.in)")
     f.set_defaults(func=_cmd_build_floes)

@@ -298,3 +298,39 @@ def first_failure_by_strip(t, x, y, ylo, width, nstrips):
         out[f"{name}_spread"] = float(np.ptp(v)) if len(v) else math.nan
         out[f"{name}_std"] = float(np.std(v)) if len(v) else math.nan
     return out
+
+
+def richardson(h, f, safety=1.25):
+    """Extrapolate f(h) = f0 + C h^p to h -> 0 from three values at h1 < h2 < h3 (any spacing:
+    grid spacings, or speeds for a quasi-static limit).  The order p solves
+    (f3 - f2) / (f2 - f1) = (h3^p - h2^p) / (h2^p - h1^p) (bisection on 0.05 <= p <= 8).
+    Returns a dict: f0, p, C and err, Roache's grid-convergence error band of the finest value
+    safety |f1 - f2| / ((h2/h1)^p - 1) (a 95% band for safety 1.25 when p is observed), and
+    gci = err / |f1|; p is nan (and f0 the finest value, err |f1 - f2|) when the differences
+    change sign (no monotone convergence) or no such p exists."""
+    order = np.argsort(np.asarray(h, float))
+    h = np.asarray(h, float)[order]
+    f = np.asarray(f, float)[order]
+    if len(h) != 3 or h[0] <= 0 or len(set(h)) != 3:
+        raise ValueError("richardson needs three distinct h > 0")
+    d21, d32 = f[1] - f[0], f[2] - f[1]
+    nan = dict(f0=float(f[0]), p=math.nan, C=math.nan, err=abs(float(d21)),
+               gci=abs(float(d21)) / abs(float(f[0])) if f[0] else math.nan)
+    if d21 == 0 or d32 == 0 or (d21 > 0) != (d32 > 0):
+        return nan
+    ratio = d32 / d21
+
+    def g(p):
+        return (h[2] ** p - h[1] ** p) / (h[1] ** p - h[0] ** p) - ratio
+
+    lo, hi = 0.05, 8.0
+    if g(lo) * g(hi) > 0:
+        return nan
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if g(lo) * g(mid) > 0 else (lo, mid)
+    p = 0.5 * (lo + hi)
+    c = d21 / (h[1] ** p - h[0] ** p)
+    err = safety * abs(d21) / ((h[1] / h[0]) ** p - 1.0)
+    return dict(f0=float(f[0] - c * h[0] ** p), p=float(p), C=float(c), err=float(err),
+                gci=float(err / abs(f[0])))

@@ -5,6 +5,15 @@ a floe of n rows and m particles per row has its disk centres on a triangular la
 spacing d; row j sits d sin60 above row j-1 and odd rows are shifted d/2 to the right, so
 its real thickness is h = d + (n-1) d sin60 and its length d + (m-1) d (+ d/2 with 2 rows or
 more).  Every pair of lattice neighbours in a floe is bonded: 3mn - 2m - 2n + 1 bonds.
+
+Ends: the stagger leaves every other row short by d/2 at each end (`ends="lattice"`), so a
+floe's end face is toothed, and which rows of two floes touch first changes with d.  With
+`ends="flat"` (the default) each short row gets an end disk of radius d/4 that fills the gap
+(touching its row neighbour; bonded to it and to the end disks of the rows above and below):
+every row then reaches the same end line, and the end face spans the floe's whole thickness
+at any resolution.  The end disks' bonds are bond type 2 (lattice bonds type 1): their section
+is half the lattice bonds' (a beam bond is as wide as its smaller particle), so a deck gives
+them their own coefficients (examples/two_floe: unbreakable) lest the ends be weak links.
 """
 
 import math
@@ -58,11 +67,13 @@ class Scene:
     """Particles and bonds of a side-view scene, with per-floe figures in `floes` (dicts)."""
 
     def __init__(self, x, y, radius, floe, bonds, floes, diameter, rho_ice, rho_water, box,
-                 types=None):
+                 types=None, bond_types=None):
         self.x, self.y, self.radius = x, y, radius
         self.floe = floe  # 1-based floe index of each particle (its molecule ID)
         self.type = floe if types is None else types
         self.bonds = bonds  # (nbonds, 2) 0-based particle indices
+        # bond type 1: lattice bonds; 2: the bonds of flat_ends' end disks
+        self.bond_types = np.ones(len(bonds), int) if bond_types is None else bond_types
         self.floes = floes
         self.diameter, self.rho_ice, self.rho_water = diameter, rho_ice, rho_water
         self.box = box  # xlo, xhi, ylo, yhi
@@ -85,7 +96,7 @@ class Scene:
         out = [f"LAMMPS data file: {len(self.floes)} side-view SEAICE floe(s), diameter "
                f"{self.diameter:g} m, rho_ice {self.rho_ice:g} kg/m^3 (seaice build floes)", "",
                f"{len(self.x)} atoms", f"{len(self.bonds)} bonds", f"{ntypes} atom types",
-               "1 bond types", "",
+               f"{self.bond_types.max(initial=1)} bond types", "",
                f"{xlo:.10g} {xhi:.10g} xlo xhi", f"{ylo:.10g} {yhi:.10g} ylo yhi",
                "-0.5 0.5 zlo zhi", "", "Masses", ""]
         out += [f"{t} 1.0" for t in range(1, ntypes + 1)]
@@ -95,7 +106,8 @@ class Scene:
                        f"{2 * self.radius[i]:.15g} {self.rho_ice:.15g} {self.floe[i]}")
         if len(self.bonds):
             out += ["", "Bonds", ""]
-            out += [f"{k + 1} 1 {a + 1} {b + 1}" for k, (a, b) in enumerate(self.bonds)]
+            out += [f"{k + 1} {t} {a + 1} {b + 1}"
+                    for k, ((a, b), t) in enumerate(zip(self.bonds, self.bond_types))]
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
 
@@ -110,6 +122,7 @@ class Scene:
         for side in ("left", "right"):
             out += _group_lines(f"edge_{side}", self.edge(side) + 1)
         out.append(f"variable nfloes equal {len(self.floes)}")
+        out.append(f"variable nbondtypes equal {self.bond_types.max(initial=1)}")
         out.append(f"variable diameter equal {self.diameter:.15g}")
         out.append(f"variable rho_ice equal {self.rho_ice:.15g}")
         out.append(f"variable rho_water equal {self.rho_water:.15g}")
@@ -163,6 +176,29 @@ def hex_floe(n, m, d):
     return x, y, np.concatenate(pairs).reshape(-1, 2)
 
 
+def flat_ends(x, y, r, pairs, n, m, d):
+    """Fill the short rows of an n x m hex_floe (radii r) with end disks of radius
+    d/4 flush with the floe's end lines (the left end of odd rows, the right end of even rows),
+    each bonded to its row neighbour and to the end disks of the rows above and below.
+    Returns the new (x, y, r, pairs); the added disks follow the lattice's n m sites.  With
+    polydisperse radii the rows end flush only on average."""
+    if n < 2:
+        return x, y, r, pairs
+    idx = np.arange(n * m).reshape(n, m)
+    nx, ny, new = [], [], []
+    k = n * m
+    for j in range(n):
+        col = 0 if j % 2 else m - 1  # the row's end site on its short side
+        side = -1.0 if j % 2 else 1.0
+        nx.append(x[idx[j, col]] + side * 0.75 * d)
+        ny.append(y[idx[j, col]])
+        new.append([k, idx[j, col]])
+        new += [[k, idx[jj, col]] for jj in (j - 1, j + 1) if 0 <= jj < n]
+        k += 1
+    return (np.concatenate([x, nx]), np.concatenate([y, ny]),
+            np.concatenate([r, np.full(n, d / 4)]), np.concatenate([pairs, np.array(new)]))
+
+
 def _check_floes(floes, diameter, rows, poly, thickness):
     """Check a builder's floes (x0, length, h), diameter or rows and poly; return the diameter
     (from `rows` across the thinnest floe, with `thickness`(rows, 1.0) its thickness in d)."""
@@ -189,20 +225,24 @@ def _check_floes(floes, diameter, rows, poly, thickness):
 
 
 def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0, poly=0.0,
-               seed=None, box=None, ylim=(-10.0, 10.0), single_type=False):
+               seed=None, box=None, ylim=(-10.0, 10.0), single_type=False, ends="flat"):
     """Build a scene of floes given as (x0, length, h) tuples (m): left end, length, thickness.
     x0 may be a string '+G': the floe starts G beyond the right end of the floe before it.
 
     Give `diameter` d (m), or `rows`: the number of rows across the thinnest floe, which sets
     d = hmin / (1 + (rows-1) sin60).  Each floe's rows follow from d and its h
     (rows_for_thickness).  `poly` p > 0 draws radii uniformly in [r(1-p), r(1+p)] on the same
-    lattice sites.  Each floe floats at its own equilibrium (floating_offset).  `box`
+    lattice sites.  `ends`: "flat" (every row reaches the floe's end lines, the default) or
+    "lattice" (toothed ends; see the module's docstring).  Each floe floats at its own
+    equilibrium (floating_offset).  `box`
     (xlo, xhi, ylo, yhi) defaults to 2 d beyond the floes in x and `ylim`, widened to 4 d
     beyond the particles, in y.
     """
     d = _check_floes(floes, diameter, rows, poly, thickness_of_rows)
+    if ends not in ("flat", "lattice"):
+        raise ValueError(f"ends must be 'flat' or 'lattice', got '{ends}'")
     rng = np.random.default_rng(seed)
-    xs, ys, rs, fl, bonds, info = [], [], [], [], [], []
+    xs, ys, rs, fl, bonds, btypes, info = [], [], [], [], [], [], []
     count = 0
     for k, (x0, length, h) in enumerate(floes, start=1):
         n = rows_for_thickness(h, d)
@@ -212,17 +252,21 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
         r = np.full(n * m, d / 2)
         if poly > 0:
             r = rng.uniform(d / 2 * (1 - poly), d / 2 * (1 + poly), n * m)
+        nlattice = len(pairs)
+        if ends == "flat":
+            x, y, r, pairs = flat_ends(x, y, r, pairs, n, m, d)
+        btypes.append(np.where(np.arange(len(pairs)) < nlattice, 1, 2))
         y = y + floating_offset(y, r, rho_ice, rho_water)
         if isinstance(x0, str):
             x0 = info[-1]["xhi"] + float(x0[1:])
         x = x + x0
-        info.append(dict(rows=n, cols=m, h=thickness_of_rows(n, d), particles=n * m,
+        info.append(dict(rows=n, cols=m, h=thickness_of_rows(n, d), particles=len(x),
                          mass=rho_ice * float(np.sum(np.pi * r * r)),
                          draft=float(-np.min(y - r)), freeboard=float(np.max(y + r)),
                          xlo=float(np.min(x - r)), xhi=float(np.max(x + r))))
-        xs.append(x), ys.append(y), rs.append(r), fl.append(np.full(n * m, k))
+        xs.append(x), ys.append(y), rs.append(r), fl.append(np.full(len(x), k))
         bonds.append(pairs + count)
-        count += n * m
+        count += len(x)
     spans = sorted((f["xlo"], f["xhi"], k) for k, f in enumerate(info, start=1))
     for (_, hi, a), (lo, _, b) in zip(spans, spans[1:]):
         if lo < hi:
@@ -237,7 +281,8 @@ def side_floes(floes, diameter=None, rows=None, rho_ice=917.0, rho_water=1025.0,
         raise ValueError(f"particles reach outside the box {box}")
     floe = np.concatenate(fl)
     return Scene(x, y, r, floe, np.concatenate(bonds), info, d, rho_ice, rho_water, box,
-                 types=np.ones_like(floe) if single_type else None)
+                 types=np.ones_like(floe) if single_type else None,
+                 bond_types=np.concatenate(btypes))
 
 
 def read_include(path):

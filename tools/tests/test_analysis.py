@@ -139,6 +139,33 @@ class TestFigures(unittest.TestCase):
             analysis.powerlaw_fit([1, 2], [1, 2])
 
 
+class TestRichardson(unittest.TestCase):
+    def test_exact_power_series_recovered(self):
+        """f = f0 + C h^p on uneven spacings: f0, p and C come back; the error band is
+        1.25 |f1 - f2| / (r^p - 1) and holds the truth"""
+        for p, c, hs in ((1.7, 3.0, (0.1, 0.2, 0.4)), (0.8, -3.0, (0.4, 0.1, 0.15)),
+                         (2.0, 0.5, (0.057, 0.071, 0.094))):
+            f = [2.0 + c * h ** p for h in hs]
+            r = analysis.richardson(hs, f)
+            self.assertAlmostEqual(r["f0"], 2.0, places=9)
+            self.assertAlmostEqual(r["p"], p, places=9)
+            self.assertAlmostEqual(r["C"], c, places=9)
+            h1, h2 = sorted(hs)[:2]
+            f1, f2 = 2.0 + c * h1 ** p, 2.0 + c * h2 ** p
+            self.assertAlmostEqual(r["err"], 1.25 * abs(f1 - f2) / ((h2 / h1) ** p - 1),
+                                   places=12)
+            self.assertGreaterEqual(r["err"], abs(r["f0"] - f1))
+
+    def test_oscillating_is_not_extrapolated(self):
+        r = analysis.richardson([1, 2, 3], [1.0, 2.0, 1.0])
+        self.assertTrue(math.isnan(r["p"]))
+        self.assertEqual((r["f0"], r["err"]), (1.0, 1.0))
+
+    def test_errors(self):
+        with self.assertRaisesRegex(ValueError, "three distinct"):
+            analysis.richardson([1, 1, 2], [1, 2, 3])
+
+
 class TestCommands(unittest.TestCase):
     def run_main(self, argv):
         out = io.StringIO()

@@ -34,7 +34,7 @@ class TestFloe(unittest.TestCase):
         d = 0.2
         for rows in (1, 2, 3, 7):
             h = d + (rows - 1) * d * SIN60
-            s = build.side_floes([(0.0, 10.0, h * 1.02)], diameter=d)
+            s = build.side_floes([(0.0, 10.0, h * 1.02)], diameter=d, ends="lattice")
             f = s.floes[0]
             self.assertEqual(f["rows"], rows)
             self.assertAlmostEqual(f["h"], h, places=12)
@@ -51,7 +51,7 @@ class TestFloe(unittest.TestCase):
 
     def test_lattice_spacing(self):
         d = 0.3
-        s = build.side_floes([(1.0, 6.0, 1.0)], diameter=d)
+        s = build.side_floes([(1.0, 6.0, 1.0)], diameter=d, ends="lattice")
         a, b = s.bonds.T
         dist = np.hypot(s.x[a] - s.x[b], s.y[a] - s.y[b])
         np.testing.assert_allclose(dist, d, rtol=1e-12)
@@ -70,11 +70,44 @@ class TestFloe(unittest.TestCase):
             self.assertEqual(len({tuple(sorted(p)) for p in pairs}), len(pairs))
 
     def test_no_bonds_between_floes(self):
-        s = build.side_floes([(0, 4, 0.6), (4.3, 4, 0.6), (9, 3, 1.0)], diameter=0.2)
-        self.assertTrue(np.all(s.floe[s.bonds[:, 0]] == s.floe[s.bonds[:, 1]]))
-        total = sum(3 * f["rows"] * f["cols"] - 2 * f["rows"] - 2 * f["cols"] + 1
-                    for f in s.floes)
-        self.assertEqual(len(s.bonds), total)
+        for ends, extra in (("lattice", lambda n: 0), ("flat", lambda n: 3 * n - 2)):
+            s = build.side_floes([(0, 4, 0.6), (4.3, 4, 0.6), (9, 3, 1.0)], diameter=0.2,
+                                 ends=ends)
+            self.assertTrue(np.all(s.floe[s.bonds[:, 0]] == s.floe[s.bonds[:, 1]]))
+            total = sum(3 * f["rows"] * f["cols"] - 2 * f["rows"] - 2 * f["cols"] + 1
+                        + extra(f["rows"]) for f in s.floes)
+            self.assertEqual(len(s.bonds), total)
+
+    def test_flat_ends(self):
+        """every row reaches both end lines; end disks of radius d/4 touch their row neighbour,
+        overlap nothing, and are bonded (type 2) to it and to the rows above and below"""
+        for rows, d in ((2, 0.2), (3, 0.183), (5, 0.112), (8, 0.071)):
+            h = d + (rows - 1) * d * SIN60
+            s = build.side_floes([(0.0, 5.0, h)], diameter=d)
+            f = s.floes[0]
+            self.assertEqual(f["particles"], rows * f["cols"] + rows)
+            rounded = np.round(s.y, 9)
+            for y in np.unique(rounded):
+                row = rounded == y
+                self.assertAlmostEqual(np.min(s.x[row] - s.radius[row]), f["xlo"], places=12)
+                self.assertAlmostEqual(np.max(s.x[row] + s.radius[row]), f["xhi"], places=12)
+            gap = np.hypot(s.x[:, None] - s.x[None, :], s.y[:, None] - s.y[None, :]) \
+                - s.radius[:, None] - s.radius[None, :]
+            np.fill_diagonal(gap, np.inf)
+            self.assertGreater(gap.min(), -1e-12)
+            small = np.flatnonzero(s.radius < 0.3 * d)
+            self.assertEqual(len(small), rows)
+            np.testing.assert_allclose(s.radius[small], d / 4)
+            self.assertTrue(np.all(np.sort(gap[small], axis=1)[:, 0] < 1e-12))  # touching
+            two = s.bonds[s.bond_types == 2]
+            self.assertEqual(len(two), 3 * rows - 2)
+            self.assertTrue(np.all(np.isin(two, small).any(axis=1)))
+            self.assertFalse(np.any(np.isin(s.bonds[s.bond_types == 1], small)))
+            lattice = build.side_floes([(0.0, 5.0, h)], diameter=d, ends="lattice")
+            self.assertTrue(np.all(lattice.bond_types == 1))
+            self.assertTrue(np.all(lattice.radius == d / 2))
+        with self.assertRaisesRegex(ValueError, "ends must be 'flat' or 'lattice'"):
+            build.side_floes([(0, 1, 1)], diameter=0.2, ends="round")
 
     def test_floe_after_previous(self):
         """x0 = '+G' puts a floe's left end G beyond the right end of the floe before it"""
@@ -113,10 +146,10 @@ class TestFloe(unittest.TestCase):
 
     def test_polydispersity(self):
         d, p = 0.2, 0.25
-        s = build.side_floes([(0, 8, 1.0)], diameter=d, poly=p, seed=1)
+        s = build.side_floes([(0, 8, 1.0)], diameter=d, poly=p, seed=1, ends="lattice")
         self.assertTrue(np.all(s.radius >= d / 2 * (1 - p)) and np.all(s.radius <= d / 2 * (1 + p)))
         self.assertGreater(np.ptp(s.radius), d / 2 * p)
-        again = build.side_floes([(0, 8, 1.0)], diameter=d, poly=p, seed=1)
+        again = build.side_floes([(0, 8, 1.0)], diameter=d, poly=p, seed=1, ends="lattice")
         np.testing.assert_array_equal(s.radius, again.radius)
 
     def test_edges(self):
@@ -164,9 +197,10 @@ class TestFiles(unittest.TestCase):
     def test_data_file(self):
         s = self.build_cli()
         text, atoms, bonds = _read_data(self.data)
-        self.assertIn(f"{len(s.x)} atoms\n{len(s.bonds)} bonds\n2 atom types\n1 bond types", text)
+        self.assertIn(f"{len(s.x)} atoms\n{len(s.bonds)} bonds\n2 atom types\n2 bond types", text)
         self.assertEqual(len(atoms), len(s.x))
         self.assertEqual(len(bonds), len(s.bonds))
+        np.testing.assert_array_equal(np.array(bonds, dtype=int)[:, 1], s.bond_types)
         a = np.array(atoms, dtype=float)
         np.testing.assert_allclose(a[:, 2], s.x)
         np.testing.assert_allclose(a[:, 5], 2 * s.radius)
@@ -187,6 +221,7 @@ class TestFiles(unittest.TestCase):
         back = build.read_include(self.data + ".in")
         self.assertEqual(back["h1"], h1)
         self.assertEqual(back["nfloes"], 2)
+        self.assertEqual(back["nbondtypes"], 2)
 
     def test_cli_errors(self):
         err = io.StringIO()
@@ -209,7 +244,7 @@ boundary f f p
 read_data scene.data
 include scene.data.in
 bond_style zero
-bond_coeff 1
+bond_coeff *
 print "NLEFT $(count(edge_left)) NRIGHT $(count(edge_right))"
 print "MASS1 $(mass(floe1)) M1 ${m1}"
 fix g all gravity 9.81 vector 0 -1 0
