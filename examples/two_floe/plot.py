@@ -10,6 +10,14 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  rows), against CPU time
   python3 plot.py --thickness CSV [CSV ...]      thickness.png: peak force against h_min with
                                                  power-law fits (one per CSV and rows)
+  python3 plot.py --rate CSV                     a rate sweep's table and its quasi-static limit
+                                                 (Richardson on the three slowest speeds)
+  python3 plot.py --resolution FAST.csv [...] SLOW.csv RATE.csv
+                                                 resolution.png (Fig. S1): peaks at 0.05 and
+                                                 0.0125 m/s against d, brought to v -> 0 by
+                                                 RATE's ratio, and to d -> 0 (Richardson)
+  python3 plot.py --grids                        writes regime.toml and branches.toml: each
+                                                 case at its quasi_static_speed
 
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
@@ -47,8 +55,9 @@ FAILURE_NEAR = 1.0     # m: a first break this close to the floe-floe contact (o
 
 
 RHO_W, RHO_I, G = 1025.0, 917.0, 9.81
-TB_OVER_T = 7.3  # loading time to the peak over the thin floe's heave period: 6.6% above
-# the quasi-static peak (rate_qs.csv: 0.0125 m/s at h = 0.5 m, E = 1e8 Pa; README "Rate")
+TB_OVER_T = 1.83  # loading time to the peak over the thin floe's heave period of the 0.05 m/s
+# runs at h = 0.5 m, E = 1e8 Pa: their peaks are 1.23x the quasi-static limit (rate_qs.csv),
+# and each branch's rate sweep (rate_qs.csv, rate_strength.csv) corrects them (README)
 
 
 def buckling_force(E, h, rho_w=RHO_W, g=G):
@@ -135,27 +144,75 @@ def print_rate(csv):
     return r
 
 
-def resolution_limit(csv, rate_order):
-    """Peaks of a resolution sweep at two speeds v < 2v per row count, each pair extrapolated
-    to v -> 0 with the rate sweep's order p (P0 = P(v) - (P(2v) - P(v)) / (2^p - 1)), then to
-    d -> 0 by Richardson over the three finest.  Returns (rows, d, {v: peaks}, P0s, dict)."""
+def _by_rows(csv):
+    """{rows: the sweep's row of figures} of the ok cases at the largest dtfrac (not the dt
+    check), from a resolution sweep CSV (one speed)"""
     t = lammpsio.read_csv(csv)
-    ok = (t["status"] == "ok") & (t["dtfrac"] == np.max(t["dtfrac"]))  # not the dt check
-    rows = np.array(sorted(set(t["rows"][ok])))
-    speeds = sorted(set(t["v"][ok]))
-    peaks = {v: np.array([_one(t, ok & (t["rows"] == n) & (t["v"] == v), "peak") for n in rows])
-             for v in speeds}
+    ok = (t["status"] == "ok") & (t["dtfrac"] == np.max(t["dtfrac"]))
+    return {int(n): {k: t[k][ok][i] for k in t} for i, n in enumerate(t["rows"][ok])}
+
+
+def plot_resolution(fast_csvs, slow_csv, rate_csv):
+    """Fig. S1: the peak against the particle size at 0.05 m/s (fast_csvs) and 0.0125 m/s
+    (slow_csv), brought to v -> 0 by the rate sweep's ratio (rate_csv, 3 rows: its
+    extrapolated quasi-static peak over its 0.05 m/s peak), then to d -> 0 by Richardson over
+    the three finest row counts.  resolution.png and a table."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    r, (v, f) = rate_limit(rate_csv)
+    q = r["f0"] / float(f[np.argmin(abs(v - 0.05))])
+    q_err = r["err"] / float(f[np.argmin(abs(v - 0.05))])
+    fast = {}
+    for csv in fast_csvs:
+        fast.update(_by_rows(csv))
+    slow = _by_rows(slow_csv)
+    rows = np.array(sorted(fast))
     d = 0.5 / (1 + (rows - 1) * math.sqrt(3) / 2)
-    v1, v2 = speeds[0], speeds[1]
-    p0 = peaks[v1] - (peaks[v2] - peaks[v1]) / ((v2 / v1) ** rate_order - 1.0)
-    fine = np.isfinite(p0)
-    idx = np.flatnonzero(fine)[-3:]
-    return rows, d, peaks, p0, analysis.richardson(d[idx], p0[idx])
-
-
-def _one(t, sel, key):
-    vals = t[key][sel]
-    return float(vals[0]) if len(vals) else math.nan
+    pf = np.array([fast[n]["peak"] for n in rows])
+    p0 = q * pf
+    rich = analysis.richardson(d[-3:], p0[-3:])
+    print(f"rate ratio quasi-static / 0.05 m/s (3 rows): {q:.4f} +- {q_err:.4f}")
+    print("| rows | d (m) | peak 0.05 m/s (kPa) | peak 0.0125 m/s (kPa) | 0.0125 / 0.05 | v -> 0 "
+          "(kPa) | against the finest | first break (0.05 m/s) | post-failure level (Pa) | "
+          "CPU (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for k, n in enumerate(rows):
+        sl = slow.get(n)
+        ps = f"{sl['peak'] / 1e3:.1f}" if sl else "-"
+        ratio = f"{sl['peak'] / pf[k]:.3f}" if sl else "-"
+        print(f"| {n} | {d[k]:.4f} | {pf[k] / 1e3:.1f} | {ps} | {ratio} | {p0[k] / 1e3:.1f} | "
+              f"{p0[k] / p0[-1] - 1:+.1%} | {fast[n].get('first_break_at', '-')} | "
+              f"{fast[n]['level']:.0f} | {fast[n]['cpu_s']:.0f} |")
+    print(f"Richardson over rows {', '.join(str(n) for n in rows[-3:])}: {rich['f0'] / 1e3:.1f} "
+          f"kPa, order {rich['p']:.2f}, error band of the finest {rich['err'] / 1e3:.1f} kPa "
+          f"({rich['gci']:.1%}); with the rate ratio's {q_err / q:.1%}: "
+          f"{math.hypot(rich['gci'], q_err / q):.1%}")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.plot(d, pf / 1e3, "o-", label="0.05 m/s")
+    ns = [n for n in rows if n in slow]
+    ax.plot([d[list(rows).index(n)] for n in ns], [slow[n]["peak"] / 1e3 for n in ns], "s-",
+            label="0.0125 m/s")
+    ax.plot(d, p0 / 1e3, "k^-", label=f"v -> 0 (x {q:.3f}, rate_qs.csv)")
+    if math.isfinite(rich["p"]):
+        dd = np.linspace(0, d.max(), 50)
+        ax.plot(dd, (rich["f0"] + rich["C"] * dd ** rich["p"]) / 1e3, "k:", lw=0.8,
+                label=f"Richardson: {rich['f0'] / 1e3:.0f} kPa, order {rich['p']:.2f}")
+    ax.errorbar([0 if math.isfinite(rich["p"]) else d[-1]], [rich["f0"] / 1e3], yerr=[math.hypot(rich["err"], q_err * rich["f0"]) / 1e3],
+                fmt="k*", capsize=3)
+    for k, n in enumerate(rows):
+        ax.annotate(f"{n} rows", (d[k], pf[k] / 1e3), fontsize=7, xytext=(3, 3),
+                    textcoords="offset points")
+    ax.set_xlabel("particle diameter d (m), h_min = 0.5 m")
+    ax.set_ylabel("peak stress on the driven edge (kPa)")
+    ax.set_xlim(left=-0.005)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig("resolution.png", dpi=130)
+    print("wrote resolution.png")
+    return rich
 
 
 def broken_bonds(path):
@@ -334,6 +391,14 @@ def plot_errors(pairs):
 def main():
     if "--grids" in sys.argv:
         write_grids()
+        return
+    if "--rate" in sys.argv:
+        for csv in sys.argv[sys.argv.index("--rate") + 1:]:
+            print_rate(csv)
+        return
+    if "--resolution" in sys.argv:
+        rest = sys.argv[sys.argv.index("--resolution") + 1:]
+        plot_resolution(rest[:-2], rest[-2], rest[-1])
         return
     if "--errors" in sys.argv:
         rest = sys.argv[sys.argv.index("--errors") + 1:]
