@@ -20,7 +20,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
-from seaice import analysis, lammpsio  # noqa: E402
+from seaice import analysis, lammpsio, sweep  # noqa: E402
 
 G = 9.81
 TOL = 0.01  # the plan-view record against the closed forms (relative)
@@ -79,11 +79,8 @@ def main():
                   f"{fig['peak']:.5g} against {fig['peak_law']:.5g} Pa"),
                  ("sliding on the lens A_h", fig["post_error"] < TOL,
                   f"{fig['post_error']:.2g} < {TOL}")]
-        ok = True
-        for name, good, detail in tests:
-            print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
-            ok = ok and good
-        sys.exit(0 if ok else 1)
+        sys.exit(0 if all([sweep.say(good, f"{name}: {detail}") for name, good, detail in tests])
+                 else 1)
     import matplotlib
 
     matplotlib.use("Agg")
