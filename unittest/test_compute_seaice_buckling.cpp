@@ -145,12 +145,38 @@ TEST_F(Buckling, EmptyBinsAreInterpolated)
   EXPECT_GT(r.amplitude / 0.1, 0.9);
 }
 
+TEST_F(Buckling, StripsAlongYHaveTheirOwnWaves)
+{
+  // 3d, y in [-2, 2] in 2 strips: a row of 100 particles at y = -1 bent with wavelength 8 m
+  // and amplitude 0.1 m, one at y = +1 with 12.5 m and 0.05 m; the strips' mean and standard
+  // deviation of wavelength and amplitude (each strip's within 1% and 2%, as one sheet's)
+  std::string d = "units si\natom_style sphere\natom_modify map array\nboundary f p f\n"
+                  "region box block -1 101 -2 2 -10 10\ncreate_box 1 box\n";
+  for (int i = 0; i < 100; i++)
+    for (double y : {-1.0, 1.0})
+      d += "create_atoms 1 single " + num(i + 0.5) + " " + num(y) + " 0\n";
+  d += "set group all diameter 0.5\ncompute b all seaice/buckling 100 0 100 strips 2\n"
+       "variable dv atom (y<0)*0.1*sin(2*PI*x/8)+(y>0)*0.05*sin(2*PI*x/12.5)\n"
+       "displace_atoms all move 0 0 v_dv\n";
+  deck(d);
+  auto c = lmp->modify->compute[lmp->modify->find_compute("b")];
+  ASSERT_EQ(c->size_vector, 7);
+  c->compute_vector();
+  EXPECT_NEAR(c->vector[3] / 10.25, 1.0, 0.01);    // mean wavelength (m)
+  EXPECT_NEAR(c->vector[4], 2.25, 0.1);            // its spread over the strips
+  EXPECT_NEAR(c->vector[5] / 0.075, 1.0, 0.02);    // mean amplitude (m)
+  EXPECT_NEAR(c->vector[6] / 0.025, 1.0, 0.05);
+  // the whole window averages both rows: amplitude 0.1 / 2 at 8 m dominates
+  EXPECT_NEAR(c->vector[0] / 8.0, 1.0, 0.01);
+  EXPECT_NEAR(c->vector[1] / 0.05, 1.0, 0.02);
+}
+
 TEST_F(Buckling, Errors)
 {
   deck(sheet(2, 10));
   EXPECT_LMP_ERROR("N = 3: needs at least 4 bins", deck("compute c all seaice/buckling 3 0 10"));
   EXPECT_LMP_ERROR("xlo xhi = 5 5: needs xhi > xlo", deck("compute c all seaice/buckling 8 5 5"));
-  EXPECT_LMP_ERROR("keyword 'zero': must be pad or vertical",
+  EXPECT_LMP_ERROR("keyword 'zero': must be pad, vertical or strips",
                    deck("compute c all seaice/buckling 8 0 10 zero 2"));
   EXPECT_LMP_ERROR("pad 0: must be >= 1", deck("compute c all seaice/buckling 8 0 10 pad 0"));
   EXPECT_LMP_ERROR("vertical 'x': must be y or z",
@@ -160,6 +186,17 @@ TEST_F(Buckling, Errors)
   EXPECT_LMP_ERROR("pad: needs a value", deck("compute c all seaice/buckling 8 0 10 pad"));
   EXPECT_LMP_ERROR("needs N xlo xhi", deck("compute c all seaice/buckling 8 0"));
   EXPECT_LMP_ERROR("fewer than 2 of the 8 bins", deck("compute c all seaice/buckling 8 50 60"));
+  EXPECT_LMP_ERROR("strips: only in 3d", deck("compute c all seaice/buckling 8 0 10 strips 2"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(sheet(3, 10));
+  EXPECT_LMP_ERROR("strips 0: must be >= 1", deck("compute c all seaice/buckling 8 0 10 strips 0"));
+  EXPECT_LMP_ERROR("strips: only in 3d with the vertical z",
+                   deck("compute c all seaice/buckling 8 0 10 vertical y strips 2"));
+  // the sheet lies at y = 0: with 2 strips of [-2, 2] the first holds no atom
+  EXPECT_LMP_ERROR("fewer than 2 of the 8 bins between xlo and xhi hold atoms of group all in "
+                   "strip 1",
+                   deck("compute c all seaice/buckling 8 0 10 strips 2"));
 }
 
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks

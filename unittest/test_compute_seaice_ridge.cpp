@@ -90,6 +90,38 @@ TEST_F(Ridge, SailAndKeelOfPlacedParticles)
   }
 }
 
+TEST_F(Ridge, StripsAlongTheRidgeLine)
+{
+  // 3d, y in [-3, 3] in 3 strips of 2 m: atom 6 moved to y = -2, z = -1 (strip 0: no top
+  // above sea level, bottom 1.5 below), the chains' others at y = 0 (strip 1: 0.5 and 0.5), the
+  // lone particle at y = 2.5, z = 2 (strip 2: top 2.5, no bottom below)
+  deck(scene(3) + "set atom 6 y -2.0\nset atom 6 z -1.0\nset atom 9 y 2.5\n"
+                  "compute r all seaice/ridge strips 3\n");
+  auto c = lmp->modify->compute[lmp->modify->find_compute("r")];
+  ASSERT_EQ(c->size_vector, 9);
+  ASSERT_EQ(c->size_array_rows, 3);
+  c->compute_array();
+  const double ys[3] = {-2, 0, 2}, sail[3] = {0, 0.5, 2.5}, keel[3] = {1.5, 0.5, 0};
+  for (int k = 0; k < 3; k++) {
+    EXPECT_DOUBLE_EQ(c->array[k][0], ys[k]) << k;
+    EXPECT_DOUBLE_EQ(c->array[k][1], sail[k]) << k;
+    EXPECT_DOUBLE_EQ(c->array[k][2], keel[k]) << k;
+  }
+  c->compute_vector();
+  EXPECT_DOUBLE_EQ(c->vector[0], 2.5);    // the whole: highest top, deepest bottom
+  EXPECT_DOUBLE_EQ(c->vector[1], 1.5);
+  EXPECT_EQ(c->vector[2], 3.0);             // the blocks as without strips
+  EXPECT_NEAR(c->vector[5], 1.0, 1e-15);    // mean and standard deviation over the strips
+  EXPECT_NEAR(c->vector[6], std::sqrt((1.0 + 0.25 + 2.25) / 3), 1e-15);
+  EXPECT_NEAR(c->vector[7], 2.0 / 3, 1e-15);
+  EXPECT_NEAR(c->vector[8], std::sqrt((25.0 + 1.0 + 16.0) / 36 / 3), 1e-15);
+  // a particle on the box's upper face belongs to the last strip
+  deck("set atom 9 y 3.0\ncompute r1 all seaice/ridge strips 3\n");
+  auto c1 = lmp->modify->compute[lmp->modify->find_compute("r1")];
+  c1->compute_array();
+  EXPECT_DOUBLE_EQ(c1->array[2][1], 2.5);
+}
+
 TEST_F(Ridge, BreakingABondSplitsABlock)
 {
   // the last bond of the first chain stretched past sigma_t breaks: 4 blocks, the largest 4
@@ -158,6 +190,13 @@ TEST_F(Ridge, Errors)
   EXPECT_LMP_ERROR("vertical z: a 2d run is vertical in y",
                    deck("compute r all seaice/ridge vertical z"));
   EXPECT_LMP_ERROR("Expected floating point", deck("compute r all seaice/ridge level sea"));
+  EXPECT_LMP_ERROR("strips: only in 3d", deck("compute r all seaice/ridge strips 4"));
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(scene(3));
+  EXPECT_LMP_ERROR("strips 0: must be >= 1", deck("compute r all seaice/ridge strips 0"));
+  EXPECT_LMP_ERROR("strips: only in 3d with the vertical z",
+                   deck("compute r all seaice/ridge strips 2 vertical y"));
 }
 
 TEST_F(Ridge, ErrorWithoutRadius)

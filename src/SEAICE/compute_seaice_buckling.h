@@ -31,15 +31,19 @@ class ComputeSeaiceBuckling : public Compute {
 
  private:
   int nbin, pad, nfft, vert;
+  int nstrip;    // strips along y (3d), 0: none
   double xlo, xhi, dx;
-  std::vector<double> reference;    // mean vertical position per bin when made (NaN: empty)
+  double ylo, wy;                   // the strips: the box's y extent when made, in nstrip parts
+  std::vector<double> reference;    // mean vertical position per bin when made (NaN: empty):
+                                    // the whole window's nbin bins, then each strip's
   std::vector<double> profile;      // detrended deflection per bin
-  double values[3];
+  double values[7];
   double **spectrum;    // nfft/2 rows: wavelength, amplitude
   double *in;           // FFTW buffers and plan
   void *out, *plan;
 
   void bin_means(std::vector<double> &);
+  void analyse(const double *, const double *, double *, bool);
   void evaluate();
 };
 

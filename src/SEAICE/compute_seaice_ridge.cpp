@@ -3,8 +3,9 @@
    This software is distributed under the GNU General Public License v2.
 
    compute seaice/ridge: the sail height and keel depth of a side-view
-   ridge and the number and sizes of the blocks it is built of (the pieces
-   of the group connected through intact bonds).
+   ridge (in 3d also per strip along the ridge line) and the number and
+   sizes of the blocks it is built of (the pieces of the group connected
+   through intact bonds).
 ------------------------------------------------------------------------- */
 
 #include "compute_seaice_ridge.h"
@@ -13,10 +14,12 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "memory.h"
 #include "seaice_cite.h"
 #include "update.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numeric>
 #include <string>
@@ -27,19 +30,24 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
-    : Compute(lmp, narg, arg), level(0.0), vert(domain->dimension == 2 ? 1 : 2)
+    : Compute(lmp, narg, arg), level(0.0), vert(domain->dimension == 2 ? 1 : 2), nstrip(0),
+      strip(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    if (key != "level" && key != "vertical")
-      error->all(FLERR,
-                 "Illegal compute seaice/ridge keyword '" + key + "': must be level or vertical");
+    if (key != "level" && key != "vertical" && key != "strips")
+      error->all(FLERR, "Illegal compute seaice/ridge keyword '" + key +
+                            "': must be level, vertical or strips");
     if (iarg + 1 >= narg)
       error->all(FLERR, "Illegal compute seaice/ridge " + key + ": needs a value");
     const std::string val = arg[iarg + 1];
     if (key == "level") {
       level = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else if (key == "strips") {
+      nstrip = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nstrip < 1)
+        error->all(FLERR, "Illegal compute seaice/ridge strips " + val + ": must be >= 1");
     } else {
       vert = Seaice::vertical_axis(lmp, "compute seaice/ridge", val);
     }
@@ -51,11 +59,27 @@ ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
   if (!atom->radius_flag)
     error->all(FLERR, "Compute seaice/ridge requires an atom style with a radius "
                       "(e.g. atom_style hybrid sphere bond)");
+  if (nstrip > 0 && (domain->dimension != 3 || vert != 2))
+    error->all(FLERR, "Illegal compute seaice/ridge strips: only in 3d with the vertical z "
+                      "(strips lie along y)");
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = nstrip ? 9 : 5;
   extvector = 0;
   vector = values;
   for (double &v : values) v = 0.0;
+  if (nstrip) {
+    array_flag = 1;
+    size_array_rows = nstrip;
+    size_array_cols = 3;
+    extarray = 0;
+    memory->create(strip, nstrip, 3, "seaice/ridge:strip");
+    array = strip;
+  }
+}
+
+ComputeSeaiceRidge::~ComputeSeaiceRidge()
+{
+  memory->destroy(strip);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -63,22 +87,59 @@ ComputeSeaiceRidge::ComputeSeaiceRidge(LAMMPS *lmp, int narg, char **arg)
 void ComputeSeaiceRidge::compute_vector()
 {
   invoked_vector = update->ntimestep;
+  heights();
+  blocks(&values[2]);
+}
+
+void ComputeSeaiceRidge::compute_array()
+{
+  invoked_array = update->ntimestep;
+  heights();
+}
+
+/* ----------------------------------------------------------------------
+   sail height and keel depth of the group, and with strips of each strip along y (the box's
+   current y extent in nstrip equal parts) with their mean and standard deviation
+------------------------------------------------------------------------- */
+
+void ComputeSeaiceRidge::heights()
+{
   double **x = atom->x;
   double *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-
-  // [1] highest top above, [2] deepest bottom below the sea level (0 if none)
-  double local[2] = {0.0, 0.0}, all[2];
+  // per strip (the whole group first): [0] highest top above, [1] deepest bottom below the
+  // sea level (0 if none)
+  std::vector<double> local(2 * (nstrip + 1), 0.0), all(2 * (nstrip + 1));
+  const double ylo = domain->boxlo[1], wy = domain->prd[1] / (nstrip ? nstrip : 1);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    local[0] = std::max(local[0], x[i][vert] + radius[i] - level);
-    local[1] = std::max(local[1], level - (x[i][vert] - radius[i]));
+    const double top = x[i][vert] + radius[i] - level, bottom = level - (x[i][vert] - radius[i]);
+    local[0] = std::max(local[0], top);
+    local[1] = std::max(local[1], bottom);
+    if (!nstrip) continue;
+    const int k = 1 + std::min(nstrip - 1, std::max(0, int(std::floor((x[i][1] - ylo) / wy))));
+    local[2 * k] = std::max(local[2 * k], top);
+    local[2 * k + 1] = std::max(local[2 * k + 1], bottom);
   }
-  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local.data(), all.data(), 2 * (nstrip + 1), MPI_DOUBLE, MPI_MAX, world);
   values[0] = all[0];
   values[1] = all[1];
-  blocks(&values[2]);
+  if (!nstrip) return;
+  double sum[2] = {0.0, 0.0}, sum2[2] = {0.0, 0.0};
+  for (int k = 0; k < nstrip; k++) {
+    strip[k][0] = ylo + (k + 0.5) * wy;
+    for (int c = 0; c < 2; c++) {
+      strip[k][1 + c] = all[2 * (k + 1) + c];
+      sum[c] += strip[k][1 + c];
+      sum2[c] += strip[k][1 + c] * strip[k][1 + c];
+    }
+  }
+  for (int c = 0; c < 2; c++) {
+    const double mean = sum[c] / nstrip;
+    values[5 + 2 * c] = mean;
+    values[6 + 2 * c] = sqrt(std::max(0.0, sum2[c] / nstrip - mean * mean));
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -21,13 +21,18 @@ namespace LAMMPS_NS {
 class ComputeSeaiceRidge : public Compute {
  public:
   ComputeSeaiceRidge(class LAMMPS *, int, char **);
+  ~ComputeSeaiceRidge() override;
   void init() override {}
   void compute_vector() override;
+  void compute_array() override;
 
  private:
   double level;    // sea level (m)
   int vert;        // vertical axis: 1 (y) or 2 (z)
-  double values[5];
+  int nstrip;      // strips along y (3d), 0: none
+  double values[9];
+  double **strip;    // per strip: centre y, sail height, keel depth
+  void heights();
   void blocks(double *);
 };
 
