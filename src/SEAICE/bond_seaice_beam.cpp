@@ -6,7 +6,10 @@
    or 3d spheres) in a total, co-rotational form: axial stretch, bending and
    shear of both ends relative to the chord (Timoshenko beam element) and, in
    3d, twist, from the particles' orientations.  Elastic (first fibre) or
-   fully plastic breaking criteria from beam theory.
+   fully plastic breaking criteria from beam theory.  This file holds the
+   style's LAMMPS side (parsing, init, the per-bond constants, the bond list
+   loop, restart); the beam's physics is in seaice_beam.h, the breaking and
+   hand-over of bonds in the state fix (seaice_beam_state.cpp).
 ------------------------------------------------------------------------- */
 
 #include "bond_seaice_beam.h"
@@ -16,13 +19,11 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
-#include "math_const.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "neigh_request.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "seaice_beam.h"
 #include "seaice_beam_state.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
@@ -38,54 +39,10 @@
 #include <vector>
 
 using namespace LAMMPS_NS;
-using MathConst::MY_PI;
+using namespace SeaiceBeam;
 using Ref = FixSeaiceBeamState;
 
 static const char STATE_ID[] = "SEAICE_BEAM_STATE";
-
-namespace {
-// the vector operations on double, or on two bonds at once (v2d, GCC vector extensions)
-template <class T> inline void cross(const T *a, const T *b, T *c)
-{
-  c[0] = a[1] * b[2] - a[2] * b[1];
-  c[1] = a[2] * b[0] - a[0] * b[2];
-  c[2] = a[0] * b[1] - a[1] * b[0];
-}
-template <class T> inline T dot(const T *a, const T *b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-template <class T> inline void rotate(const T *r, const T *v, T *out)    // out = R v
-{
-  for (int k = 0; k < 3; k++) out[k] = r[3 * k] * v[0] + r[3 * k + 1] * v[1] + r[3 * k + 2] * v[2];
-}
-inline void rotate_t(const double *r, const double *v, double *out)    // out = R^T v
-{
-  for (int k = 0; k < 3; k++) out[k] = r[k] * v[0] + r[3 + k] * v[1] + r[6 + k] * v[2];
-}
-inline double vmax(double a, double b)
-{
-  return std::max(a, b);
-}
-inline double vabs(double a)
-{
-  return std::fabs(a);
-}
-#if defined(__GNUC__)
-#define SEAICE_PAIRS 1
-typedef double v2d __attribute__((vector_size(16)));
-inline v2d vmax(v2d a, v2d b)
-{
-  return (a < b) ? b : a;
-}
-inline v2d vabs(v2d a)
-{
-  return (a < 0.0) ? -a : a;
-}
-#else
-#define SEAICE_PAIRS 0
-#endif
-}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -431,238 +388,11 @@ void BondSeaiceBeam::make_reference(int a, int b, double *ref)
   rotate_t(state->rot[b], p, &ref[Ref::SB]);
 }
 
-/* ----------------------------------------------------------------------
-   forces of the beam from a to b: elastic from the total deformation, plus the dampers
-   when damped.  U = 1/2 ka (L-L0)^2 + kb [(4+phi)/2 (|psi_a|^2 + |psi_b|^2)
-   + (2-phi) psi_a.psi_b] + 1/2 ktw tau^2 with psi = e x t (end rotations relative to the
-   chord e) and tau = e.(s_a x s_b) (twist); forces and torques are its exact gradients.
-   One kernel for compute() and single(), specialised for 2d or 3d, with or without the
-   dampers, the loads for the breaking criteria and the energy; the constants of the bond
-   (c1 = kb (4+phi), c2 = kb (2-phi), dampers 2 zeta sqrt(m k)) come from section().
-   2d: the orientations are turns about z, (cos, sin); dir = t_a, t_b in the body frames
-   (x, y).  3d: rotation matrices; dir = t_a, s_a, t_b, s_b.
-------------------------------------------------------------------------- */
-
-namespace {
-template <class T> struct OutT {
-  T fa[3], ta[3], tb[3];
-  T energy, axial, moment2, shear2, twist;    // moment2 = |M|^2, shear2 = |V|^2
-  T dissip;    // ENERGY and DAMP: the power of the dampers (W), sum of c rate^2 over channels
-};
-using Out = OutT<double>;
-
-#if defined(__GNUC__)
-#define SEAICE_INLINE inline __attribute__((always_inline))
-#else
-#define SEAICE_INLINE inline
-#endif
-
-// the 3d beam: d = x_b - x_a, vr = v_b - v_a; T = double, or v2d for two bonds at once
-template <class T, int DAMP, int LOADS, int ENERGY, class K>
-SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, const T *ra,
-                         const T *rb, const T *vr, const T *wa, const T *wb, OutT<T> &o)
-{
-  const T len = li[0], il = li[1];
-  const T e[3] = {d[0] * il, d[1] * il, d[2] * il};
-  T ta[3], tb[3], sa[3], sb[3];
-  rotate(ra, dir, ta);
-  rotate(ra, dir + 3, sa);
-  rotate(rb, dir + 6, tb);
-  rotate(rb, dir + 9, sb);
-  T psia[3], psib[3], sab[3];
-  cross(e, ta, psia);
-  cross(e, tb, psib);
-  cross(sa, sb, sab);
-  const T tau = dot(e, sab);
-  T ga[3], gb[3];
-  for (int c = 0; c < 3; c++) {
-    ga[c] = k.c1 * psia[c] + k.c2 * psib[c];
-    gb[c] = k.c1 * psib[c] + k.c2 * psia[c];
-  }
-  const T stretch = len - k.l0;
-  T axial = k.ka * stretch, twist = k.ktw * tau;
-  if (ENERGY)
-    o.energy = 0.5 * k.ka * stretch * stretch +
-               0.5 * (k.c1 * (dot(psia, psia) + dot(psib, psib)) + 2.0 * k.c2 * dot(psia, psib)) +
-               0.5 * k.ktw * tau * tau;
-  if (LOADS) {
-    o.axial = axial;
-    o.moment2 = vmax(dot(ga, ga), dot(gb, gb));
-    o.twist = vabs(twist);
-  }
-  // twist gradients s_a x (s_b x e) and s_b x (e x s_a), expanded (a x (b x c) = b a.c - c a.b)
-  const T sae = dot(sa, e), sbe = dot(sb, e), sasb = dot(sa, sb);
-  T ua[3], ub[3], w1[3];
-  for (int c = 0; c < 3; c++) {
-    ua[c] = sb[c] * sae - e[c] * sasb;
-    ub[c] = e[c] * sasb - sa[c] * sbe;
-  }
-  const T tae = dot(ta, e), tbe = dot(tb, e);
-  if (DAMP) {
-    const T ldot = dot(vr, e);
-    T edot[3];
-    for (int c = 0; c < 3; c++) edot[c] = (vr[c] - ldot * e[c]) * il;
-    // rates of psi: edot x t + e x (omega x t) = edot x t + omega e.t - t e.omega
-    T w3[3], dpsia[3], dpsib[3];
-    const T wae = dot(wa, e), wbe = dot(wb, e);
-    cross(edot, ta, dpsia);
-    cross(edot, tb, dpsib);
-    for (int c = 0; c < 3; c++) {
-      dpsia[c] += wa[c] * tae - ta[c] * wae;
-      dpsib[c] += wb[c] * tbe - tb[c] * wbe;
-    }
-    T rate_a[3], rate_b[3];    // the rates of psi themselves, for the dampers' power
-    if (ENERGY)
-      for (int c = 0; c < 3; c++) {
-        rate_a[c] = dpsia[c];
-        rate_b[c] = dpsib[c];
-      }
-    // objective rates: less the rigid rotation of the chord (e x edot, and the mean spin
-    // about e), so that a rigidly turning beam is not damped
-    T spin[3];
-    cross(e, edot, spin);
-    const T about = 0.5 * (wae + wbe);
-    for (int c = 0; c < 3; c++) spin[c] += about * e[c];
-    cross(spin, psia, w3);
-    for (int c = 0; c < 3; c++) dpsia[c] -= w3[c];
-    cross(spin, psib, w3);
-    for (int c = 0; c < 3; c++) dpsib[c] -= w3[c];
-    for (int c = 0; c < 3; c++) {
-      ga[c] += k.cbx * dpsia[c];
-      gb[c] += k.cbx * dpsib[c];
-    }
-    axial += k.cax * ldot;
-    const T taudot = dot(edot, sab) + dot(wa, ua) + dot(wb, ub);
-    twist += k.ctx * taudot;
-    // the dampers' generalised forces (c times the objective rates) times the rates of the
-    // deformations they act on: the power they take out of the particles
-    if (ENERGY)
-      o.dissip = k.cax * ldot * ldot + k.ctx * taudot * taudot +
-                 k.cbx * (dot(dpsia, rate_a) + dot(dpsib, rate_b));
-  }
-
-  // gradient: dU/dd = (I - e e^T) G / L + N e, G = t_a x g_a + t_b x g_b + T (s_a x s_b)
-  T ge[3];
-  cross(ta, ga, ge);
-  cross(tb, gb, w1);
-  for (int c = 0; c < 3; c++) ge[c] += w1[c] + twist * sab[c];
-  const T gee = dot(ge, e);
-  T shear2 = {};
-  for (int c = 0; c < 3; c++) {
-    const T perp = (ge[c] - gee * e[c]) * il;
-    shear2 += perp * perp;
-    o.fa[c] = perp + axial * e[c];    // force on a is +dU/dd, on b -dU/dd
-  }
-  if (LOADS) o.shear2 = shear2;
-
-  // torques: -t x (g x e) = e t.g - g t.e, and the twist
-  const T tga = dot(ta, ga), tgb = dot(tb, gb);
-  for (int c = 0; c < 3; c++) {
-    o.ta[c] = e[c] * tga - ga[c] * tae - twist * ua[c];
-    o.tb[c] = e[c] * tgb - gb[c] * tbe - twist * ub[c];
-  }
-}
-
-// the chord length L and 1/L (3d: all of x; 2d: x and y)
-template <int DIM> SEAICE_INLINE void chord(const double *xa, const double *xb, double *li)
-{
-  const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = (DIM == 3) ? xb[2] - xa[2] : 0.0;
-  li[0] = sqrt(dx * dx + dy * dy + dz * dz);
-  li[1] = 1.0 / li[0];
-}
-
-// li = chord<DIM>(xa, xb)
-template <int DIM, int DAMP, int LOADS, int ENERGY, class K>
-SEAICE_INLINE void beam_kernel(const K &k, const double *li, const double *dir, const double *xa,
-                               const double *xb, const double *ra, const double *rb,
-                               const double *va, const double *vb, const double *wa,
-                               const double *wb, Out &o)
-{
-  if (DIM == 2) {
-    const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
-    const double len = li[0], il = li[1];
-    const double ex = dx * il, ey = dy * il;
-    const double tax = ra[0] * dir[0] - ra[1] * dir[1], tay = ra[1] * dir[0] + ra[0] * dir[1];
-    const double tbx = rb[0] * dir[2] - rb[1] * dir[3], tby = rb[1] * dir[2] + rb[0] * dir[3];
-    const double psia = ex * tay - ey * tax, psib = ex * tby - ey * tbx;    // (e x t).z
-    double ga = k.c1 * psia + k.c2 * psib, gb = k.c1 * psib + k.c2 * psia;
-    const double stretch = len - k.l0;
-    double axial = k.ka * stretch;
-    if (ENERGY)
-      o.energy = 0.5 * k.ka * stretch * stretch +
-                 0.5 * (k.c1 * (psia * psia + psib * psib) + 2.0 * k.c2 * psia * psib);
-    if (LOADS) {
-      o.axial = axial;
-      o.moment2 = std::max(ga * ga, gb * gb);
-      o.twist = 0.0;
-    }
-    if (DAMP) {
-      // rates of psi: edot x t + e x (omega x t); the chord's own turn (about z, like psi)
-      // drops out of the objective rate in 2d
-      const double vrx = vb[0] - va[0], vry = vb[1] - va[1];
-      const double ldot = vrx * ex + vry * ey;
-      const double edx = (vrx - ldot * ex) * il, edy = (vry - ldot * ey) * il;
-      const double dpsia = edx * tay - edy * tax + wa[2] * (ex * tax + ey * tay);
-      const double dpsib = edx * tby - edy * tbx + wb[2] * (ex * tbx + ey * tby);
-      ga += k.cbx * dpsia;
-      gb += k.cbx * dpsib;
-      axial += k.cax * ldot;
-      if (ENERGY) o.dissip = k.cax * ldot * ldot + k.cbx * (dpsia * dpsia + dpsib * dpsib);
-    }
-    // gradient: (I - e e^T) G / L + N e with G = t_a x g_a + t_b x g_b (g along z)
-    const double gex = tay * ga + tby * gb, gey = -(tax * ga + tbx * gb);
-    const double gee = gex * ex + gey * ey;
-    const double px = (gex - gee * ex) * il, py = (gey - gee * ey) * il;
-    if (LOADS) o.shear2 = px * px + py * py;
-    o.fa[0] = px + axial * ex;
-    o.fa[1] = py + axial * ey;
-    o.fa[2] = 0.0;
-    // torques -t x (g x e): about z, -g (t.e)
-    o.ta[0] = o.ta[1] = o.tb[0] = o.tb[1] = 0.0;
-    o.ta[2] = -ga * (tax * ex + tay * ey);
-    o.tb[2] = -gb * (tbx * ex + tby * ey);
-    return;
-  }
-
-  const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-  const double vr[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-  beam3<double, DAMP, LOADS, ENERGY>(k, li, dir, d, ra, rb, vr, wa, wb, o);
-}
-
-// the rotation matrix of a turn about z by (cos, sin)
-inline void planar_rot(const double *cs, double *r)
-{
-  r[0] = cs[0];
-  r[1] = -cs[1];
-  r[3] = cs[1];
-  r[4] = cs[0];
-  r[2] = r[5] = r[6] = r[7] = 0.0;
-  r[8] = 1.0;
-}
-}    // namespace
-
 // section and stiffness of the bond between a and b of length l0
 void BondSeaiceBeam::section(int a, int b, int type, double l0, Beam &bm) const
 {
-  const double ra = atom->radius[a], rb = atom->radius[b];
-  const double e_mod = youngs[type], g_mod = e_mod / (2.0 * (1.0 + poisson[type]));
-  // a rectangle 2 rbar x width (2d) or a circle of radius rbar (3d)
-  bm.rbar = lambda[type] * std::min(ra, rb);
-  if (domain->dimension == 2) {
-    bm.area = 2.0 * bm.rbar * width;
-    bm.inertia = 2.0 / 3.0 * width * bm.rbar * bm.rbar * bm.rbar;
-    bm.polar = 0.0;
-    bm.kappa = 5.0 / 6.0;
-  } else {
-    bm.area = MY_PI * bm.rbar * bm.rbar;
-    bm.inertia = 0.25 * MY_PI * bm.rbar * bm.rbar * bm.rbar * bm.rbar;
-    bm.polar = 2.0 * bm.inertia;
-    bm.kappa = 0.9;
-  }
-  bm.ka = e_mod * bm.area / l0;
-  bm.phi = 12.0 * e_mod * bm.inertia / (bm.kappa * g_mod * bm.area * l0 * l0);
-  bm.kb = e_mod * bm.inertia / (l0 * (1.0 + bm.phi));
-  bm.ktw = g_mod * bm.polar / l0;
+  SeaiceBeam::section(atom->radius[a], atom->radius[b], youngs[type], poisson[type], lambda[type],
+                      width, domain->dimension == 2, l0, bm);
 }
 
 // the section (in bm) and the stiffness and, when damped, damper constants (in it) of a bond
@@ -672,8 +402,8 @@ void BondSeaiceBeam::constants(int a, int b, int type, double l0, bool damped, I
   it.l0 = l0;
   section(a, b, type, l0, bm);
   it.ka = bm.ka;
-  it.c1 = bm.kb * (4.0 + bm.phi);
-  it.c2 = bm.kb * (2.0 - bm.phi);
+  it.c1 = SeaiceBeam::bending_c1(bm);
+  it.c2 = SeaiceBeam::bending_c2(bm);
   it.ktw = bm.ktw;
   it.cax = it.cbx = it.ctx = 0.0;
   if (damped && zeta[type] > 0.0) {
@@ -814,11 +544,8 @@ void BondSeaiceBeam::beam(int a, int b, int type, const double *ref, bool damped
 }
 
 /* ----------------------------------------------------------------------
-   breaking criteria (N > 0 in tension, c = rbar the outer fibre) as a utilisation: the
-   largest of the applicable criteria's ratios of load to strength, 1 at failure.  breaks()
-   is utilisation >= 1; it passes decide = true, which only skips the 3d plastic bisection
-   where the interaction curve (above m + n = 1) shows the ratio is below 1 (fmax: a NaN
-   criterion is passed over, as the comparisons of the criteria one by one do)
+   the utilisation of the breaking criterion of a bond of type (SeaiceBeam::utilisation);
+   breaks() is utilisation >= 1 with decide = true
 ------------------------------------------------------------------------- */
 
 double BondSeaiceBeam::utilisation(int type, const Beam &bm) const
@@ -833,42 +560,8 @@ bool BondSeaiceBeam::breaks(int type, const Beam &bm) const
 
 double BondSeaiceBeam::utilisation(int type, const Beam &bm, bool decide) const
 {
-  if (mode[type] == NEVER) return 0.0;
-  const double c = bm.rbar, n = bm.axial, m = bm.moment;
-  const bool dim2 = (domain->dimension == 2);
-
-  // shear: |V|/A (+ |T| c / J in 3d)
-  double tau = bm.shear / bm.area;
-  if (!dim2) tau += bm.twist * c / bm.polar;
-  double util = tau / tau_c[type];
-  if (decide && util >= 1.0) return util;
-
-  if (mode[type] == ELASTIC) {
-    // the first fibre yields in tension, or (with sigma_c) in compression
-    util = std::fmax(util, (n / bm.area + m * c / bm.inertia) / sigma_t[type]);
-    if (sigma_c[type] > 0.0)
-      util = std::fmax(util, (-n / bm.area + m * c / bm.inertia) / sigma_c[type]);
-    return util;
-  }
-
-  // fully plastic section: axial force - bending moment interaction
-  const double sy = (n >= 0.0 || sigma_c[type] <= 0.0) ? sigma_t[type] : sigma_c[type];
-  const double np = sy * bm.area;
-  const double mp = dim2 ? sy * width * c * c : 4.0 / 3.0 * sy * c * c * c;
-  const double nn = (n >= 0.0 || sigma_c[type] > 0.0) ? std::fabs(n) / np : 0.0;
-  const double mm = m / mp;
-  util = std::fmax(util, std::fmax(nn, mm));
-  if (nn >= 1.0 || (decide && mm >= 1.0)) return util;
-  if (dim2) return std::fmax(util, mm + nn * nn);    // rectangle: M/Mp + (N/Np)^2 = 1
-  // circle: n = (2/pi)(phi + sin phi cos phi), m = cos^3 phi; the curve lies above m + n = 1
-  if (decide && mm + nn < 1.0) return util;
-  double lo = 0.0, hi = 0.5 * MY_PI;
-  for (int it = 0; it < 60; it++) {
-    const double mid = 0.5 * (lo + hi);
-    ((2.0 / MY_PI) * (mid + sin(mid) * cos(mid)) < nn ? lo : hi) = mid;
-  }
-  const double cphi = cos(0.5 * (lo + hi));
-  return std::fmax(util, mm / (cphi * cphi * cphi));
+  const SeaiceBeam::Strength s = {mode[type], sigma_t[type], tau_c[type], sigma_c[type]};
+  return SeaiceBeam::utilisation(s, bm, domain->dimension == 2, width, decide);
 }
 
 /* ----------------------------------------------------------------------
@@ -941,79 +634,16 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   state->finish_counts();
   if (!any_breaking) return;
 
-  // this rank's broken bonds: out of the atoms' bond arrays and the bond list
-  double **x = atom->x;
-  tagint *tag = atom->tag;
+  // this rank's broken bonds: out of the bond list here; the state fix takes them out of the
+  // atoms' arrays and the special lists and hands them over to the pair style
   int **bondlist = neighbor->bondlist;
-  const int nlocal = atom->nlocal;
-  std::vector<tagint> broken;
-  std::vector<double> where;
-  std::vector<int> ends;    // ledger: the local (then the other) end of each broken bond
+  std::vector<std::pair<int, int>> broken;
   for (int n : broken_n) {
-    const Item &it = items[n];
-    const int owner = it.owner, partner = it.partner, a = it.a, b = it.b;
-    if (ledger) {
-      ends.push_back(a < nlocal ? a : b);
-      ends.push_back(a < nlocal ? b : a);
-    }
-    broken.push_back(tag[a]);
-    broken.push_back(tag[b]);
-    for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
-    for (int m = 0; m < atom->num_bond[owner]; m++)
-      if (atom->bond_atom[owner][m] == tag[partner]) {
-        state->remove_bond(owner, m);
-        break;
-      }
+    broken.emplace_back(items[n].owner, items[n].partner);
     bondlist[n][2] = 0;
     items[n].a = -1;
   }
-
-  // broken bonds: every rank learns them now, drops them from the special lists of its atoms
-  // and counts them once
-  int nlocal_broken = broken.size() / 2, nall_broken = 0;
-  MPI_Allreduce(&nlocal_broken, &nall_broken, 1, MPI_INT, MPI_SUM, world);
-  if (nall_broken == 0) return;
-  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-  const int mine = broken.size();
-  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<tagint> all(2 * nall_broken);
-  MPI_Allgatherv(broken.data(), mine, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
-                 MPI_LMP_TAGINT, world);
-  tagint **special = atom->special;
-  int **nspecial = atom->nspecial;
-  for (int k = 0; k < nall_broken; k++)
-    for (int side = 0; side < 2; side++) {
-      const int i = atom->map(all[2 * k + side]);
-      const tagint other = all[2 * k + 1 - side];
-      if (i < 0 || i >= nlocal) continue;
-      for (int s = 0; s < nspecial[i][0]; s++)
-        if (special[i][s] == other) {
-          for (int t = s; t < nspecial[i][2] - 1; t++) special[i][t] = special[i][t + 1];
-          nspecial[i][0]--;
-          nspecial[i][1]--;
-          nspecial[i][2]--;
-          break;
-        }
-    }
-  atom->nbonds -= nall_broken;
-  state->nbroken += nall_broken;
-  hand_over(all);
-  state->record_broken(broken, where);
-
-  // ledger: a pair that overlaps as it breaks is now a contact, whose elastic energy the pair
-  // style counts from the next step; the bond's energy less that one is what the break took out
-  Pair *pair = force->pair;
-  if (ledger && pair && pair->single_enable)
-    for (size_t k = 0; k < ends.size(); k += 2) {
-      const int i = ends[k], j = ends[k + 1];
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      const int ti = atom->type[i], tj = atom->type[j];
-      double fforce;
-      if (rsq < pair->cutsq[ti][tj])
-        state->ebreak -= pair->single(i, j, ti, tj, rsq, 1.0, 1.0, fforce);
-    }
+  state->break_bonds(broken, ledger);
 }
 
 /* ----------------------------------------------------------------------
@@ -1216,72 +846,6 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   }
   // a position gone to inf or NaN (the run blew up): stop now, naming the atom
   if (!std::isfinite(length2)) Seaice::check_finite(lmp, "Bond seaice_beam");
-}
-
-/* ----------------------------------------------------------------------
-   hand-over of broken pairs to the pair style, without a neighbor list rebuild where the
-   lists hold bonded pairs: LAMMPS keeps them (marked as 1-2 special neighbors in the top bits
-   of the neighbor index) unless both special_bonds weights of 1-2 pairs are 0, and 29Sep2021
-   keeps them in size (granular) lists whatever the weights.  Their marks are cleared here in
-   every list, as BPM's fix update/special/bonds does, so that they interact with the full
-   weight from the next step on (pair floe_coulomb, which excludes bonded pairs by their
-   special lists, sees the count of broken bonds change).  Where a list left them out, the
-   lists are rebuilt on the next step.
-------------------------------------------------------------------------- */
-
-void BondSeaiceBeam::hand_over(const std::vector<tagint> &all)
-{
-  bool dropped = false;
-  if (neighbor->special_flag[1] == 0) {
-#if SEAICE_LAMMPS_MODERN
-    dropped = neighbor->nlist > 0;
-#else
-    // (the requests of the lists in use are kept as old_requests after Neighbor::init())
-    for (int l = 0; l < neighbor->nlist; l++) {
-      const int r = neighbor->lists[l]->index;
-      if (r < 0 || r >= neighbor->old_nrequest || !neighbor->old_requests[r]->size) dropped = true;
-    }
-#endif
-  }
-  if (dropped) {
-    state->next_reneighbor = update->ntimestep + 1;
-    return;
-  }
-  // marks only where the 1-2 weights are neither both 0 (29Sep2021's granular lists then hold
-  // bonded pairs unmarked) nor both 1
-  if (neighbor->special_flag[1] != 2) return;
-
-  // (tag, partner) both ways, sorted; the atoms (all images) that have a broken pair
-  const int nall = atom->nlocal + atom->nghost;
-  std::vector<std::pair<tagint, tagint>> pairs;
-  for (size_t k = 0; 2 * k < all.size(); k++) {
-    pairs.emplace_back(all[2 * k], all[2 * k + 1]);
-    pairs.emplace_back(all[2 * k + 1], all[2 * k]);
-  }
-  std::sort(pairs.begin(), pairs.end());
-  std::vector<char> mark(nall, 0);
-  for (const auto &p : pairs)
-    for (int i = atom->map(p.first); i >= 0; i = atom->sametag[i])
-      if (i < nall) mark[i] = 1;
-
-  tagint *tag = atom->tag;
-  const int keep = (1 << SBBITS) - 1;    // all bits but the special ones
-  for (int l = 0; l < neighbor->nlist; l++) {
-    NeighList *list = neighbor->lists[l];
-    if (list->copy || !list->firstneigh) continue;    // a copy: its original is done
-    const int n = list->inum + (list->ghost ? list->gnum : 0);
-    for (int ii = 0; ii < n; ii++) {
-      const int i = list->ilist[ii];
-      if (!mark[i]) continue;
-      int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj];
-        if (((j >> SBBITS) & 3) == 0) continue;
-        const auto key = std::make_pair(tag[i], tag[j & NEIGHMASK]);
-        if (std::binary_search(pairs.begin(), pairs.end(), key)) jlist[jj] = j & keep;
-      }
-    }
-  }
 }
 
 /* ---------------------------------------------------------------------- */

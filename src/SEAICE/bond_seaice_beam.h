@@ -13,6 +13,7 @@ BondStyle(seaice_beam,BondSeaiceBeam);
 #define LMP_BOND_SEAICE_BEAM_H
 
 #include "bond.h"
+#include "seaice_beam.h"
 
 #include <vector>
 
@@ -33,21 +34,11 @@ class BondSeaiceBeam : public Bond {
   double single(int, double, int, int, double &) override;
   void *extract(const char *, int &) override;
 
-  enum { NEVER, ELASTIC, PLASTIC };
-
-  // the beam of one bond: section, stiffness and internal forces
-  struct Beam {
-    double rbar, area, inertia, polar, kappa;    // section (m, m^2, m^4, m^4)
-    double ka, kb, phi, ktw;                     // EA/L, EI/(L(1+phi)), 12EI/(kappa G A L^2), GJ/L
-    double fa[3], ta[3], tb[3];                  // force on a, torques on a and b
-    double energy, axial, moment, shear, twist;    // elastic energy; N, max |M|, |V|, |T|
-  };
-
   // the elastic loads (no dampers, as single()) of bond slot m of local atom i and its
   // utilisation; false if the bond has no reference yet or its partner is not present here
-  bool loads(int i, int m, Beam &bm, double &util);
+  bool loads(int i, int m, SeaiceBeam::Beam &bm, double &util);
   // utilisation of the breaking criterion of a bond of this type: 1 at failure, 0 for never
-  double utilisation(int type, const Beam &bm) const;
+  double utilisation(int type, const SeaiceBeam::Beam &bm) const;
   // compute seaice/energy: tally, every step of the coming run, the work of the dampers and
   // the elastic energy of the bonds that break (into the state fix's edamp and ebreak)
   void tally_energy() { ledger = true; }
@@ -95,15 +86,14 @@ class BondSeaiceBeam : public Bond {
   void attach_state();
   void check_stretch();
   void make_reference(int, int, double *);
-  void section(int, int, int, double, Beam &) const;
-  void constants(int, int, int, double, bool, Item &, Beam &);
+  void section(int, int, int, double, SeaiceBeam::Beam &) const;
+  void constants(int, int, int, double, bool, Item &, SeaiceBeam::Beam &);
   void make_item(int, Item &, double *);
   void make_items();
   template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval(std::vector<int> &);
-  void hand_over(const std::vector<tagint> &);
-  void beam(int, int, int, const double *, bool, Beam &);
-  bool breaks(int, const Beam &) const;
-  double utilisation(int, const Beam &, bool) const;
+  void beam(int, int, int, const double *, bool, SeaiceBeam::Beam &);
+  bool breaks(int, const SeaiceBeam::Beam &) const;
+  double utilisation(int, const SeaiceBeam::Beam &, bool) const;
 };
 
 }    // namespace LAMMPS_NS

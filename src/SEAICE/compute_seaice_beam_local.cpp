@@ -85,7 +85,7 @@ void ComputeSeaiceBeamLocal::compute_local()
   tagint *tag = atom->tag;
   const int nlocal = atom->nlocal, nv = which.size();
   std::vector<double> rows;
-  BondSeaiceBeam::Beam bm;
+  SeaiceBeam::Beam bm;
   double util, row[UTIL + 1];
 
   for (int i = 0; i < nlocal; i++) {

@@ -183,21 +183,22 @@ void FixSeaiceTimestep::count_elements()
 
 /* ---------------------------------------------------------------------- */
 
-double FixSeaiceTimestep::beam_omega2(double ka, double kb, double phi, double ktw, double len,
-                                      double ma, double mb, double ia, double ib, bool dim3)
+double FixSeaiceTimestep::beam_omega2(const SeaiceBeam::Beam &bm, double len, double ma, double mb,
+                                      double ia, double ib, bool dim3)
 {
   // axial: two masses on a spring
-  double w2 = ka * (1.0 / ma + 1.0 / mb);
+  double w2 = bm.ka * (1.0 / ma + 1.0 / mb);
   // twist: two rotors on a torsion spring
-  if (dim3) w2 = std::fmax(w2, ktw * (1.0 / ia + 1.0 / ib));
+  if (dim3) w2 = std::fmax(w2, bm.ktw * (1.0 / ia + 1.0 / ib));
   // bending in one plane (3d: two like planes), q = (v_a, theta_a, v_b, theta_b): the end
   // rotations relative to the chord psi = theta - (v_b - v_a)/L = B q, and
-  // U = 1/2 psi^T C psi with C = kb [[4+phi, 2-phi], [2-phi, 4+phi]] (the bond's energy)
+  // U = 1/2 psi^T C psi with C = [[c1, c2], [c2, c1]], the bond's energy form
   Eigen::Matrix<double, 2, 4> bmat;
   bmat << 1.0 / len, 1.0, -1.0 / len, 0.0, 1.0 / len, 0.0, -1.0 / len, 1.0;
+  const double c1 = SeaiceBeam::bending_c1(bm), c2 = SeaiceBeam::bending_c2(bm);
   Eigen::Matrix2d cmat;
-  cmat << 4.0 + phi, 2.0 - phi, 2.0 - phi, 4.0 + phi;
-  const Eigen::Matrix4d kmat = kb * bmat.transpose() * cmat * bmat;
+  cmat << c1, c2, c2, c1;
+  const Eigen::Matrix4d kmat = bmat.transpose() * cmat * bmat;
   // K v = w^2 M v with M = diag(ma, ia, mb, ib): the symmetric M^-1/2 K M^-1/2
   const Eigen::Vector4d s(1.0 / std::sqrt(ma), 1.0 / std::sqrt(ia), 1.0 / std::sqrt(mb),
                           1.0 / std::sqrt(ib));
@@ -221,7 +222,7 @@ Seaice::StepLimit FixSeaiceTimestep::bond_limit()
   int *mask = atom->mask;
   tagint *tag = atom->tag;
   const bool dim3 = (domain->dimension == 3);
-  BondSeaiceBeam::Beam bm;
+  SeaiceBeam::Beam bm;
   double util;
   for (int i = 0; i < atom->nlocal; i++) {
     for (int m = 0; m < atom->num_bond[i]; m++) {
@@ -238,8 +239,8 @@ Seaice::StepLimit FixSeaiceTimestep::bond_limit()
       // each particle's mass and inertia shared out among its elements: the highest element
       // frequency then bounds the assembled system's (Irons' element eigenvalue theorem)
       const double na = nelem[i], nb = nelem[j];
-      const double w2 = beam_omega2(bm.ka, bm.kb, bm.phi, bm.ktw, sqrt(len2), rmass[i] / na,
-                                    rmass[j] / nb, ia / na, ib / nb, dim3);
+      const double w2 =
+          beam_omega2(bm, sqrt(len2), rmass[i] / na, rmass[j] / nb, ia / na, ib / nb, dim3);
       // the dampers, 2 zeta sqrt(m_eff k) with the full masses, damp the element of shared
       // masses by zeta sqrt(m_eff / m_eff,shared) = zeta sqrt((na mb + nb ma)/(ma + mb)); the
       // velocity Verlet limit of a mode of damping ratio z is 2/omega (sqrt(1+z^2) - z)
@@ -305,14 +306,14 @@ void FixSeaiceTimestep::check(bool report)
   }
   const tagint *id = all[which].id;
   const std::string what = std::string(MECHANISM[which]) + " (" +
-      (id[1] ? "atoms " + std::to_string(id[0]) + " " + std::to_string(id[1])
-             : "atom " + std::to_string(id[0])) +
-      ")";
+                           (id[1] ? "atoms " + std::to_string(id[0]) + " " + std::to_string(id[1])
+                                  : "atom " + std::to_string(id[0])) +
+                           ")";
   const std::string msg = "Fix seaice/timestep: on step " + std::to_string(update->ntimestep) +
-      " the timestep " + Seaice::gnum(dt) + " s is " + Seaice::gnum(dt / dtc) +
-      " times the critical timestep " + Seaice::gnum(dtc) + " s of " + what +
-      ", above the safety fraction " + Seaice::gnum(safety) + ": use a timestep <= " +
-      Seaice::gnum(safety * dtc) + " s";
+                          " the timestep " + Seaice::gnum(dt) + " s is " + Seaice::gnum(dt / dtc) +
+                          " times the critical timestep " + Seaice::gnum(dtc) + " s of " + what +
+                          ", above the safety fraction " + Seaice::gnum(safety) +
+                          ": use a timestep <= " + Seaice::gnum(safety * dtc) + " s";
   if (action == ERROR) error->all(FLERR, msg);
   if (!warned && comm->me == 0) error->warning(FLERR, msg);
   warned = true;

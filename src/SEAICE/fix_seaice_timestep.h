@@ -13,6 +13,7 @@ FixStyle(seaice/timestep,FixSeaiceTimestep);
 #define LMP_FIX_SEAICE_TIMESTEP_H
 
 #include "fix.h"
+#include "seaice_beam.h"
 #include "seaice_stability.h"
 
 namespace LAMMPS_NS {
@@ -36,11 +37,12 @@ class FixSeaiceTimestep : public Fix {
 
   enum Mechanism { NONE, BOND, FLOE_COULOMB, RIDGE, BUOYANCY, NMECH };
 
-  // the highest omega^2 of a beam bond's element: axial (2x2), bending in a plane (4x4:
-  // the two transverse displacements and end rotations of the Timoshenko element, Eigen)
-  // and twist (2x2, 3d), against the masses ma, mb and moments of inertia ia, ib
-  static double beam_omega2(double ka, double kb, double phi, double ktw, double len, double ma,
-                            double mb, double ia, double ib, bool dim3);
+  // the highest omega^2 of a beam bond's element of stiffness bm and length len: axial (2x2),
+  // bending in a plane (4x4: the two transverse displacements and end rotations of the
+  // Timoshenko element, Eigen) and twist (2x2, 3d), against the masses ma, mb and moments of
+  // inertia ia, ib
+  static double beam_omega2(const SeaiceBeam::Beam &bm, double len, double ma, double mb, double ia,
+                            double ib, bool dim3);
 
  private:
   double safety;     // warn or stop when dt > safety dt_crit
@@ -49,8 +51,8 @@ class FixSeaiceTimestep : public Fix {
   bool warned;       // a warning since the last check that passed
   bigint checked;    // step of the values
   double values[9];
-  int nmax;          // length of nelem
-  double *nelem;     // elements (intact bonds, contacts) of each local and ghost atom, >= 1
+  int nmax;         // length of nelem
+  double *nelem;    // elements (intact bonds, contacts) of each local and ghost atom, >= 1
 
   enum { WARN, ERROR, QUIET };
   void check(bool report);

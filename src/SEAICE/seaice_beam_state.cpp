@@ -9,13 +9,20 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "memory.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair.h"
 #include "seaice_compat.h"
 #include "update.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -213,6 +220,152 @@ void FixSeaiceBeamState::remove_bond(int i, int m)
   }
   for (int k = 0; k < NREF; k++) ref[i][NREF * last + k] = 0.0;
   atom->num_bond[i]--;
+}
+
+/* ----------------------------------------------------------------------
+   the bonds that broke on this rank (owner and partner of each, as in the bond list; every
+   rank calls it): out of the atoms' bond arrays and, on every rank, out of the special lists,
+   counted once, handed over to the pair style and recorded.  ledger: their elastic energy
+   less that of the contacts they become goes into ebreak
+------------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::break_bonds(const std::vector<std::pair<int, int>> &bonds, bool ledger)
+{
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+  std::vector<tagint> broken;
+  std::vector<double> where;
+  std::vector<int> ends;    // ledger: the local (then the other) end of each broken bond
+  for (const auto &bond : bonds) {
+    const int owner = bond.first, partner = bond.second;
+    const bool swap = tag[owner] > tag[partner];
+    const int a = swap ? partner : owner, b = swap ? owner : partner;
+    if (ledger) {
+      ends.push_back(a < nlocal ? a : b);
+      ends.push_back(a < nlocal ? b : a);
+    }
+    broken.push_back(tag[a]);
+    broken.push_back(tag[b]);
+    for (int k = 0; k < 3; k++) where.push_back(0.5 * (x[a][k] + x[b][k]));
+    for (int m = 0; m < atom->num_bond[owner]; m++)
+      if (atom->bond_atom[owner][m] == tag[partner]) {
+        remove_bond(owner, m);
+        break;
+      }
+  }
+
+  // broken bonds: every rank learns them now, drops them from the special lists of its atoms
+  // and counts them once
+  int nlocal_broken = broken.size() / 2, nall_broken = 0;
+  MPI_Allreduce(&nlocal_broken, &nall_broken, 1, MPI_INT, MPI_SUM, world);
+  if (nall_broken == 0) return;
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  const int mine = broken.size();
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < comm->nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<tagint> all(2 * nall_broken);
+  MPI_Allgatherv(broken.data(), mine, MPI_LMP_TAGINT, all.data(), counts.data(), displs.data(),
+                 MPI_LMP_TAGINT, world);
+  tagint **special = atom->special;
+  int **nspecial = atom->nspecial;
+  for (int k = 0; k < nall_broken; k++)
+    for (int side = 0; side < 2; side++) {
+      const int i = atom->map(all[2 * k + side]);
+      const tagint other = all[2 * k + 1 - side];
+      if (i < 0 || i >= nlocal) continue;
+      for (int s = 0; s < nspecial[i][0]; s++)
+        if (special[i][s] == other) {
+          for (int t = s; t < nspecial[i][2] - 1; t++) special[i][t] = special[i][t + 1];
+          nspecial[i][0]--;
+          nspecial[i][1]--;
+          nspecial[i][2]--;
+          break;
+        }
+    }
+  atom->nbonds -= nall_broken;
+  nbroken += nall_broken;
+  hand_over(all);
+  record_broken(broken, where);
+
+  // ledger: a pair that overlaps as it breaks is now a contact, whose elastic energy the pair
+  // style counts from the next step; the bond's energy less that one is what the break took out
+  Pair *pair = force->pair;
+  if (ledger && pair && pair->single_enable)
+    for (size_t k = 0; k < ends.size(); k += 2) {
+      const int i = ends[k], j = ends[k + 1];
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      const int ti = atom->type[i], tj = atom->type[j];
+      double fforce;
+      if (rsq < pair->cutsq[ti][tj]) ebreak -= pair->single(i, j, ti, tj, rsq, 1.0, 1.0, fforce);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   hand-over of broken pairs to the pair style, without a neighbor list rebuild where the
+   lists hold bonded pairs: LAMMPS keeps them (marked as 1-2 special neighbors in the top bits
+   of the neighbor index) unless both special_bonds weights of 1-2 pairs are 0, and 29Sep2021
+   keeps them in size (granular) lists whatever the weights.  Their marks are cleared here in
+   every list, as BPM's fix update/special/bonds does, so that they interact with the full
+   weight from the next step on (pair floe_coulomb, which excludes bonded pairs by their
+   special lists, sees the count of broken bonds change).  Where a list left them out, the
+   lists are rebuilt on the next step.
+------------------------------------------------------------------------- */
+
+void FixSeaiceBeamState::hand_over(const std::vector<tagint> &all)
+{
+  bool dropped = false;
+  if (neighbor->special_flag[1] == 0) {
+#if SEAICE_LAMMPS_MODERN
+    dropped = neighbor->nlist > 0;
+#else
+    // (the requests of the lists in use are kept as old_requests after Neighbor::init())
+    for (int l = 0; l < neighbor->nlist; l++) {
+      const int r = neighbor->lists[l]->index;
+      if (r < 0 || r >= neighbor->old_nrequest || !neighbor->old_requests[r]->size) dropped = true;
+    }
+#endif
+  }
+  if (dropped) {
+    next_reneighbor = update->ntimestep + 1;
+    return;
+  }
+  // marks only where the 1-2 weights are neither both 0 (29Sep2021's granular lists then hold
+  // bonded pairs unmarked) nor both 1
+  if (neighbor->special_flag[1] != 2) return;
+
+  // (tag, partner) both ways, sorted; the atoms (all images) that have a broken pair
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<std::pair<tagint, tagint>> pairs;
+  for (size_t k = 0; 2 * k < all.size(); k++) {
+    pairs.emplace_back(all[2 * k], all[2 * k + 1]);
+    pairs.emplace_back(all[2 * k + 1], all[2 * k]);
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> mark(nall, 0);
+  for (const auto &p : pairs)
+    for (int i = atom->map(p.first); i >= 0; i = atom->sametag[i])
+      if (i < nall) mark[i] = 1;
+
+  tagint *tag = atom->tag;
+  const int keep = (1 << SBBITS) - 1;    // all bits but the special ones
+  for (int l = 0; l < neighbor->nlist; l++) {
+    NeighList *list = neighbor->lists[l];
+    if (list->copy || !list->firstneigh) continue;    // a copy: its original is done
+    const int n = list->inum + (list->ghost ? list->gnum : 0);
+    for (int ii = 0; ii < n; ii++) {
+      const int i = list->ilist[ii];
+      if (!mark[i]) continue;
+      int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj];
+        if (((j >> SBBITS) & 3) == 0) continue;
+        const auto key = std::make_pair(tag[i], tag[j & NEIGHMASK]);
+        if (std::binary_search(pairs.begin(), pairs.end(), key)) jlist[jj] = j & keep;
+      }
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -22,6 +22,7 @@ FixStyle(SEAICE_BEAM_STATE,FixSeaiceBeamState);
 
 #include "fix.h"
 
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -71,8 +72,10 @@ class FixSeaiceBeamState : public Fix {
   void clear_counts();
   void count(int i) { nbond[i] += 1.0; }
   void finish_counts();
-  // record broken bonds: every rank passes its own (tag pairs and midpoints)
-  void record_broken(const std::vector<tagint> &tags, const std::vector<double> &where);
+  // the bonds that broke on this rank, as (owner, partner) of the bond list (collective):
+  // out of the atoms' bonds and special lists, counted, handed over to the pair style and
+  // recorded; ledger: their energy, less that of the contacts they become, into ebreak
+  void break_bonds(const std::vector<std::pair<int, int>> &bonds, bool ledger);
 
   double **quat;     // orientation of each atom (w, x, y, z)
   double **rot;      // its rotation matrix (row-major), local and ghost atoms (3d)
@@ -91,6 +94,8 @@ class FixSeaiceBeamState : public Fix {
   double **local;                 // their view for dump local
   int nmax_local;
   void refresh_local();
+  void record_broken(const std::vector<tagint> &tags, const std::vector<double> &where);
+  void hand_over(const std::vector<tagint> &);
 };
 
 }    // namespace LAMMPS_NS
