@@ -126,6 +126,22 @@ def read_local(path):
     return np.array(rows, dtype=float).reshape(-1, ncol)
 
 
+def read_local_all(path):
+    """Every entry of every frame of a `dump local` text file, as one 2d array (a fix's store
+    of broken bonds: each bond once, in the frame of the window it broke in)."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: NUMBER OF ENTRIES"):
+                n = int(next(f))
+                head = next(f)
+                while not head.startswith("ITEM: ENTRIES"):
+                    head = next(f)
+                ncol = len(head.split()) - 2
+                rows += [next(f).split() for _ in range(n)]
+    return np.array(rows, dtype=float).reshape(-1, ncol if rows else 0)
+
+
 def write_rows(path, rows):
     """A CSV table of dicts (one row each; the columns: every key, in the order first seen)."""
     keys = list(dict.fromkeys(k for r in rows for k in r))

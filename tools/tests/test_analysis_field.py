@@ -106,6 +106,7 @@ class ReadLocal(unittest.TestCase):
                 f.write("\n".join(rows) + "\n")
         from seaice import lammpsio
         np.testing.assert_array_equal(lammpsio.read_local(f.name), [[3, 4], [5, 6]])
+        np.testing.assert_array_equal(lammpsio.read_local_all(f.name), [[1, 2], [3, 4], [5, 6]])
         import os
         os.unlink(f.name)
 

@@ -1,0 +1,232 @@
+#!/usr/bin/env python3
+"""Two slab floes pushed together in 3d: force per metre of ridge against shortening, broken
+bonds, the first failure of each strip along the ridge line, and snapshots (a top view
+coloured by elevation and cross sections).
+
+  python3 plot.py [RUN_DIR] [--check | --json] [--strips S]
+  python3 plot.py --cost LOG [LOG ...] [-o CSV]   the cost of each run of the logs (CPU ns per
+                                                  bond-step, s per step, memory per rank)
+
+RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump, ledger.txt and
+floes.in.  Without --check: writes two_floe_3d.png (curves and the first failure per strip)
+and two_floe_3d_snapshots.png.  With --check: exits 1 unless the run shows what the
+experiment is about (tolerances below): the thin slab buckles before a bond breaks, the force
+drops by more than 10x after its peak, the first broken bond lies inside the thin slab away
+from the driven edge, and the energy ledger closes with the driven edges' work.  With --json:
+prints the run's figures as JSON (what a sweep records).
+"""
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
+
+MIN_DROP = 10.0         # peak / median post-failure force
+BUCKLE = 0.02           # the thin slab's buckle before the first break, in units of h_min
+EDGE_CLEARANCE = 0.25   # m between the first broken bond and the driven edge
+LEDGER_TOL = 0.02       # the ledger's total within this fraction of the edges' work
+
+
+def broken_bonds(path):
+    """(time, x, y, z) of every broken bond in the dump local file, in the order they broke"""
+    b = lammpsio.read_local_all(path)
+    b = b[:, 2:6] if len(b) else np.zeros((0, 4))
+    return b[np.argsort(b[:, 0], kind="stable")]
+
+
+def box_y(run):
+    """ylo, yhi of the box in the run's snapshots (periodic: the slabs' width)"""
+    with open(os.path.join(run, "snap.dump")) as f:
+        for line in f:
+            if line.startswith("ITEM: BOX BOUNDS"):
+                next(f)
+                lo, hi = (float(v) for v in next(f).split()[:2])
+                return lo, hi
+    raise ValueError(f"{run}/snap.dump: no box bounds")
+
+
+def figures(run=".", strips=None):
+    t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
+    sh, force = t["v_shortening"], t["v_force"]
+    fig = analysis.ridging(sh, force)
+    fig["force_peak"] = fig.pop("peak")
+    scene = build.read_include(os.path.join(run, "floes.in"))
+    fig["hmin"], fig["width"] = scene["hmin"], scene["slab_width"]
+    fig["stress_peak"] = fig["force_peak"] / scene["hmin"]
+    brk = broken_bonds(os.path.join(run, "broken.dump"))
+    fig["nbroken"] = len(brk)
+    if len(brk):
+        t0, x0 = brk[0][0], brk[0][1]
+        fig["first_break_t"], fig["first_break_x"] = t0, x0
+        # the driven edge when the first bond broke (it moved left by the shortening)
+        at = np.interp(t0, t["v_time"], sh)
+        fig["first_break_edge_distance"] = scene["xhi2"] - at - x0
+        fig["first_break_in_thin"] = bool(x0 > scene["xlo2"] - scene["diameter"])
+        # the thin slab's buckle (amplitude of its dominant wave) just before the first break
+        before = t["v_time"] <= t0
+        fig["buckle_before_break"] = float(t["c_buckle[2]"][before][-1]) if before.any() else 0.0
+        ylo, yhi = box_y(run)
+        n = strips or max(1, int(round((yhi - ylo) / (4 * scene["diameter"]))))
+        ff = analysis.first_failure_by_strip(brk[:, 0], brk[:, 1], brk[:, 2], ylo, yhi - ylo, n)
+        fig["strips"], fig["strips_broken"] = n, ff["broken"]
+        for k in ("t_spread", "x_spread", "t_std", "x_std"):
+            fig["first_failure_" + k] = ff[k]
+        fig["first_failure"] = {k: [float(v) for v in ff[k]] for k in ("y", "t", "x")}
+    # the ridge at the end of the record: sail height and keel depth of the thin slab's ice
+    fig["sail"], fig["keel"] = float(t["c_ridge[1]"][-1]), float(t["c_ridge[2]"][-1])
+    fig["keel_to_sail"] = fig["keel"] / fig["sail"] if fig["sail"] > 0 else float("nan")
+    ledger = os.path.join(run, "ledger.txt")
+    if os.path.exists(ledger):
+        b = analysis.ledger_budget(lammpsio.read_avetime(ledger))
+        fig["work"], fig["ledger_closure"] = float(b["work"][-1]), b["closure"]
+    return fig, t, brk
+
+
+def check(fig):
+    tests = [
+        ("the thin slab buckles before the first break",
+         fig.get("buckle_before_break", 0.0) >= BUCKLE * fig["hmin"],
+         f"amplitude {fig.get('buckle_before_break', float('nan')):.3g} m >= "
+         f"{BUCKLE} h_min = {BUCKLE * fig['hmin']:.3g} m"),
+        ("post-failure drop", fig["drop_ratio"] > MIN_DROP,
+         f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP} (peak {fig['force_peak']:.4g} N/m, "
+         f"level {fig['level']:.4g} N/m)"),
+        ("the first break is in the thin slab, away from the driven edge",
+         fig.get("first_break_in_thin", False)
+         and fig.get("first_break_edge_distance", -1.0) >= EDGE_CLEARANCE,
+         f"x = {fig.get('first_break_x', float('nan')):.3g} m, "
+         f"{fig.get('first_break_edge_distance', float('nan')):.3g} m from the driven edge "
+         f">= {EDGE_CLEARANCE} m"),
+        ("the energy ledger closes with the edges' work",
+         fig.get("ledger_closure", 1.0) < LEDGER_TOL,
+         f"within {fig.get('ledger_closure', float('nan')):.2g} of the work "
+         f"{fig.get('work', float('nan')):.4g} J < {LEDGER_TOL}"),
+    ]
+    ok = True
+    for name, good, detail in tests:
+        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
+        ok = ok and good
+    return ok
+
+
+def plot(run, fig, t, brk):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    f, ax = plt.subplots(1, 3, figsize=(14, 4))
+    ax[0].plot(t["v_shortening"], t["v_force"] / 1e3, "k-", lw=1)
+    ax[0].set_xlabel("shortening (m)")
+    ax[0].set_ylabel("force on the driven edge (kN per m of ridge)")
+    ax2 = ax[0].twinx()
+    ax2.plot(t["v_shortening"], t["v_nbroken"], "r-", lw=0.8)
+    ax2.set_ylabel("broken bonds", color="r")
+    ax[1].plot(t["v_shortening"], t["c_buckle[2]"], "b-", lw=1, label="amplitude")
+    ax[1].plot(t["v_shortening"], t["c_ridge[1]"], "g-", lw=1, label="sail height")
+    ax[1].plot(t["v_shortening"], t["c_ridge[2]"], "m-", lw=1, label="keel depth")
+    ax[1].set_xlabel("shortening (m)")
+    ax[1].set_ylabel("m")
+    ax[1].legend(fontsize=8)
+    if "first_failure" in fig:
+        ff = fig["first_failure"]
+        sc = ax[2].scatter(ff["y"], ff["x"], c=ff["t"], cmap="viridis")
+        plt.colorbar(sc, ax=ax[2], label="time of the strip's first break (s)")
+        ax[2].set_xlabel("y along the ridge line (m)")
+        ax[2].set_ylabel("x of the strip's first broken bond (m)")
+    f.tight_layout()
+    f.savefig(os.path.join(run, "two_floe_3d.png"), dpi=120)
+
+    frames = snapshot.read_dump(os.path.join(run, "snap.dump"))
+    picks = sorted({0, len(frames) // 2, len(frames) - 1})
+    f, ax = plt.subplots(2, len(picks), figsize=(5 * len(picks), 7), squeeze=False)
+    for c, k in enumerate(picks):
+        step, a = frames[k]
+        order = np.argsort(a["z"])
+        sc = ax[0][c].scatter(a["x"][order], a["y"][order], c=a["z"][order] + a["radius"][order],
+                              s=2, cmap="terrain", vmin=-0.2, vmax=0.6)
+        ax[0][c].set_title(f"step {step}: top view", fontsize=9)
+        ax[0][c].set_xlabel("x (m)")
+        ax[0][c].set_ylabel("y (m)")
+        ax[0][c].set_aspect("equal")
+        ymid = 0.5 * (a["y"].min() + a["y"].max())
+        sel = np.abs(a["y"] - ymid) < a["radius"].max()
+        ax[1][c].scatter(a["x"][sel], a["z"][sel], c=a["f_SEAICE_BEAM_STATE"][sel], s=4,
+                         cmap="viridis", vmin=0, vmax=12)
+        ax[1][c].axhline(0.0, color="m", lw=0.6)
+        ax[1][c].set_title(f"cross section at y = {ymid:.2f} m (colour: intact bonds)",
+                           fontsize=9)
+        ax[1][c].set_xlabel("x (m)")
+        ax[1][c].set_ylabel("z (m)")
+    plt.colorbar(sc, ax=ax[0][-1], label="top of the sphere, z (m)")
+    f.tight_layout()
+    f.savefig(os.path.join(run, "two_floe_3d_snapshots.png"), dpi=110)
+    print(f"wrote {run}/two_floe_3d.png and two_floe_3d_snapshots.png")
+
+
+def cost(log):
+    """The cost of each run of a LAMMPS log: atoms, bonds, ranks, steps, loop wall time, the
+    %CPU LAMMPS reports, Bond time, CPU ns per bond-step (Bond time x %CPU / (steps x bonds)),
+    CPU s per step and the memory per rank (MB, max), one dict per run of more than 0 steps"""
+    rows, bonds, mem = [], None, None
+    with open(log) as f:
+        lines = f.read().splitlines()
+    for k, line in enumerate(lines):
+        w = line.split()
+        if len(w) == 2 and w[1] == "bonds" and bonds is None:
+            bonds = int(w[0])
+        if line.startswith("Per MPI rank memory allocation"):
+            mem = float(line.split("=")[1].split("|")[2].split()[0])
+        if line.startswith("Loop time of") and int(w[8]) > 0:
+            run = dict(atoms=int(w[11]), bonds=bonds, ranks=int(w[5]), steps=int(w[8]),
+                       loop_s=float(w[3]), memory_mb=mem)
+            for later in lines[k + 1:k + 12]:
+                if "% CPU use" in later:
+                    run["cpu_share"] = float(later.split("%")[0]) / 100
+                if later.startswith("Bond "):
+                    run["bond_s"] = float(later.split("|")[2])
+            share = run["cpu_share"] * run["ranks"]
+            run["cpu_ns_per_bond_step"] = run["bond_s"] * share / (run["steps"] * bonds) * 1e9
+            run["cpu_s_per_step"] = run["loop_s"] * share / run["steps"]
+            rows.append(run)
+    return rows
+
+
+def main(argv):
+    if argv and argv[0] == "--cost":
+        out = argv[argv.index("-o") + 1] if "-o" in argv else None
+        rows = []
+        for log in (a for a in argv[1:] if a != "-o" and a != out):
+            rows += [dict(log=log, **r) for r in cost(log)]
+        for r in rows:
+            print(", ".join(f"{k} {v:.4g}" if isinstance(v, float) else f"{k} {v}"
+                            for k, v in r.items()))
+        if out:
+            lammpsio.write_rows(out, rows)
+        return 0
+    strips = None
+    if "--strips" in argv:
+        i = argv.index("--strips")
+        strips = int(argv[i + 1])
+        del argv[i:i + 2]
+    flags = [a for a in argv if a.startswith("--")]
+    args = [a for a in argv if not a.startswith("--")]
+    run = args[0] if args else "."
+    fig, t, brk = figures(run, strips)
+    if "--json" in flags:
+        print(json.dumps(fig))
+        return 0
+    for k, v in fig.items():
+        if not isinstance(v, dict):
+            print(f"{k} = {v:.6g}" if isinstance(v, float) else f"{k} = {v}")
+    if "--check" in flags:
+        return 0 if check(fig) else 1
+    plot(run, fig, t, brk)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
