@@ -194,8 +194,10 @@ include slab.data.in
 bond_style zero
 bond_coeff 1 {s.diameter}
 compute bl all bond/local dist
-compute dmax all reduce max c_bl
-compute dmin all reduce min c_bl
+variable local index ""
+if "${{plugin}} == yes" then "variable local delete" "variable local string 'inputs local'"
+compute dmax all reduce max c_bl ${{local}}
+compute dmin all reduce min c_bl ${{local}}
 thermo_style custom step c_dmin c_dmax
 thermo_modify format float %.15g
 print "MASS1 $(mass(floe1)) M1 $(v_m1*v_slab_width)"
@@ -223,6 +225,8 @@ print "FZ1 $(fcm(floe1,z)) FZ2 $(fcm(floe2,z))"
         2 pi sqrt(M / (rho_w g A_w)), A_w the spheres' waterplane area (no drag: undamped).
         One rigid body without rotation (a slab periodic in y cannot roll; as a free rigid
         body it rolls at 0.09 rad/s and its period is 2% off)"""
+        if os.environ.get("SEAICE_PLUGIN"):
+            self.skipTest("fix rigid/nve: the 4Feb2025 build has no RIGID package")
         s = self.build_cli()
         sel = s.floe == 1
         k = slab.heave_stiffness(s.z[sel], s.radius[sel], s.rho_water)
