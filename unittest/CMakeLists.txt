@@ -50,6 +50,8 @@ if(SEAICE_HAVE_NETCDF)    # the test writes its files with libnetcdf
   target_link_libraries(test_fix_buoyancy_drag_netcdf PRIVATE PkgConfig::NETCDF)
   target_compile_definitions(test_fix_buoyancy_drag_netcdf PRIVATE SEAICE_NETCDF)
 endif()
+seaice_test(test_ridge_redistribute)
+seaice_test(test_fix_seaice_wall)
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)

@@ -4,6 +4,7 @@
 ------------------------------------------------------------------------- */
 
 #include "seaice_test.h"
+#include "seaice_test_fields.h"
 
 #include "force.h"
 #include "pair.h"
@@ -675,21 +676,11 @@ TEST(RidgeMPI, TwoRanksMatchOneRank)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
   // floes of varying size and thickness squeezed together: many fail, some stay intact
-  std::string d = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
-                  "comm_modify vel yes\nneighbor 2.0 bin\n"
-                  "region box block 0 190 0 95 -0.5 0.5\ncreate_box 1 box\n"
-                  "fix th all property/atom d_thickness\n";
-  for (int i = 0; i < 20; i++)
-    for (int j = 0; j < 10; j++)
-      d += "create_atoms 1 single " + num(9.5 * (i + 0.5)) + " " + num(9.5 * (j + 0.5)) + " 0\n";
-  d += "variable dd atom 9.6+0.6*sin(7.3*id)\nset group all diameter v_dd\n"
-       "variable h atom 0.6+0.4*(0.5+0.5*sin(3.3*id))\nset group all d_thickness v_h\n"
-       "variable m atom 916*PI*(0.5*v_dd)^2*v_h\nset group all mass v_m\n"
-       "variable vx atom 0.5*sin(3.1*id)\nvariable vy atom 0.5*cos(2.3*id)\n"
-       "velocity all set v_vx v_vy 0\n"
-       "pair_style ridge heat yes\npair_coeff * * 2e7 0.185 0.4 1285e3 0.1\n"
-       "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[3] c_rp[5]\n"
-       "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.002\nrun 1000\n";
+  const std::string d =
+      squeezed_floes() +
+      "pair_style ridge heat yes\npair_coeff * * 2e7 0.185 0.4 1285e3 0.1\n"
+      "compute rp all pair ridge\nthermo_style custom step c_rp[1] c_rp[2] c_rp[3] c_rp[5]\n"
+      "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 0.002\nrun 1000\n";
 
   auto lmp = make_lammps(MPI_COMM_WORLD);
   run_deck(lmp, d);

@@ -2,15 +2,18 @@
 """Simple shear of a floe field over K_Ic (Fig. S4): shear and normal stress on the moving row
 against shear strain, the fraction of failed contacts, and the orientation of the failed and
 the intact contacts of the last state (orientation tensor Q = <n n>: its major axis angle from
-+x and its anisotropy lambda1 - lambda2).  The top row moves along +x, so the shear's
-compression axis lies at -45 degrees (135) and its extension axis at +45.
++x and its anisotropy lambda1 - lambda2); the coarse-grained deformation over the steady part
+(seaice.localisation: the share of the ice area carrying half of it, the bands' angle and
+width on 100, 200 and 400 m cells) beside the heat, and the sizes of the shear-stress drops.
+The top wall moves along +x, so the shear's compression axis lies at -45 degrees (135) and
+its extension axis at +45.
 
   python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, final_NAME.dump, pairs_NAME.dump,
 flags_NAME.dump, field.data.in of in.shear) or a folder of run folders (a sweep's kic.runs).
-K_Ic is read from NAME = k<K_Ic> or from the folder name kic=<K_Ic>.  Without --check: writes
-shear_stress.png, snapshots.png and the figures as CSV (--csv, default shear.csv) into the
+K_Ic is read from NAME = k<K_Ic>[_plane][_redist] or from the folder name kic=<K_Ic>.  Without
+--check: writes shear_stress.png, snapshots.png, localisation.png, drops.png and the figures as CSV (--csv, default shear.csv) into the
 current folder.  With --json: the figures of the one run in DIR.  With --check: exits 1 unless
 the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
 failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
@@ -28,12 +31,13 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
+from seaice import analysis, build, lammpsio, localisation, plot, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging shear stress, at least
 ANGLE_TOL = 30.0        # degrees from the compression axis (-45)
 MIN_ANISOTROPY = 0.05   # measured on the short variants: 0.078 (K_Ic = 0), 0.156 (1.285e6)
 STEADY = 0.5            # the steady part of the record: the last half of the shear strain
+WINDOW = 0.02           # of shear strain: the displacements of the deformation field
 
 
 def figures(kic, folder, name):
@@ -50,26 +54,57 @@ def figures(kic, folder, name):
         lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (lx, None))
     i, j, dx, dy, flag = con
     steady = gamma >= STEADY * gamma[-1]
-    fig = dict(kic=kic, floes=len(final["x"]), gamma_end=float(gamma[-1]),
+    tags = name.split("_")[1:]
+    sizes = analysis.stress_drop_sizes(tau[gamma > 0.02], 0.1)
+    fig = dict(kic=kic, wall="plane" if "plane" in tags else "rows",
+               redistribute=int("redist" in tags), floes=len(final["x"]),
+               gamma_end=float(gamma[-1]),
                tau_steady=float(np.median(tau[steady])), tau_peak=float(tau.max()),
                sigma_steady=float(np.median(sigma[steady])),
                failed_fraction_steady=float(np.nanmedian(ffail[steady])),
                contacts_end=int(ncont[-1]), failures=int(t["c_rp[5]"][-1]),
-               drops=len(analysis.stress_drops(tau[gamma > 0.02], 0.1)))
+               drops=len(sizes),
+               drop_pa_median=float(np.median(sizes[:, 1])) if len(sizes) else 0.0,
+               drop_pa_max=float(sizes[:, 1].max()) if len(sizes) else 0.0)
     for what, sel in (("failed", flag == 1), ("intact", flag == 0)):
         _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
         fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,
                     f"{what}_anisotropy": aniso})
-    rec = dict(gamma=gamma, tau=tau, sigma=sigma, ffail=ffail, lx=lx)
+    rec = dict(gamma=gamma, tau=tau, sigma=sigma, ffail=ffail, lx=lx, drops=sizes, last=None)
+    snap = os.path.join(folder, f"snap_{name}.dump")
+    if os.path.exists(snap):
+        frames = snapshot.read_dump(snap)
+        steps = np.array([k for k, _ in frames], dtype=float)
+        figs, rec["last"] = localisation.run_figures(
+            frames, np.interp(steps, t["TimeStep"], gamma), (lx, None), STEADY * gamma[-1],
+            WINDOW)
+        fig.update(figs)
     return fig, rec, final, heat, con
+
+
+def kind(fig):
+    """The kind of a run: its walls and whether it redistributes."""
+    return fig["wall"] + (" redistribute" if fig["redistribute"] else "")
+
+
+def label(fig):
+    return snapshot.kic_label(fig["kic"]) + ("" if kind(fig) == "rows" else f", {kind(fig)}")
 
 
 def check(runs):
     ok = True
+    for k in sorted({kind(r[0]) for r in runs}):
+        ok &= check_kind([r for r in runs if kind(r[0]) == k])
+    print("check:", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+def check_kind(runs):
+    ok = True
     zero = [r for r in runs if r[0]["kic"] == 0]
     ridged = [r for r in runs if r[0]["kic"] > 0]
     for fig, *_ in runs:
-        print(f"K_Ic {fig['kic']:.4g}: gamma {fig['gamma_end']:.3f}, shear stress (steady) "
+        print(f"{kind(fig)}: K_Ic {fig['kic']:.4g}: gamma {fig['gamma_end']:.3f}, shear stress (steady) "
               f"{fig['tau_steady']:.4g} Pa, normal {fig['sigma_steady']:.4g} Pa, failed fraction "
               f"{fig['failed_fraction_steady']:.3f}, failed contacts' axis "
               f"{fig['failed_angle']:.1f} deg (anisotropy {fig['failed_anisotropy']:.3f}), "
@@ -88,8 +123,11 @@ def check(runs):
             ok &= sweep.say(fz["tau_steady"] > STRESS_RATIO * fr["tau_steady"],
                        f"shear stress {fz['tau_steady']:.4g} Pa without ridging > "
                        f"{STRESS_RATIO:g} x {fr['tau_steady']:.4g} Pa with K_Ic = {fr['kic']:.4g}")
-    print("check:", "passed" if ok else "FAILED")
-    return 0 if ok else 1
+    for fig, *_ in ridged:
+        ok &= sweep.say(fig["tau_steady"] > 0,
+                        f"{label(fig)}: the moving wall shears the field "
+                        f"({fig['tau_steady']:.4g} Pa)")
+    return ok
 
 
 def plots(runs, prefix=""):
@@ -98,9 +136,9 @@ def plots(runs, prefix=""):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    label = [snapshot.kic_label(f["kic"]) for f, *_ in runs]
+    labels = [label(f) for f, *_ in runs]
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(14, 4))
-    for (f, r, *_), lab in zip(runs, label):
+    for (f, r, *_), lab in zip(runs, labels):
         a1.plot(r["gamma"], np.maximum(r["tau"], 1.0), lw=0.8, label=lab)
         a2.plot(r["gamma"], r["sigma"], lw=0.8, label=lab)
         a3.plot(r["gamma"], r["ffail"], lw=0.8, label=lab)
@@ -119,8 +157,29 @@ def plots(runs, prefix=""):
     snapshot.plan_view_panels(prefix + "snapshots.png", [
         (final, heat, con, (0, r["lx"]), None, f"{lab}, shear strain {f['gamma_end']:.2f}; "
          f"failed contacts' axis {f['failed_angle']:.0f} deg")
-        for (f, r, final, heat, con), lab in zip(runs, label)])
-    return [prefix + n for n in ("shear_stress.png", "snapshots.png")]
+        for (f, r, final, heat, con), lab in zip(runs, labels)])
+    written = ["shear_stress.png", "snapshots.png"]
+    loc = [(f, r, final, heat, con, lab) for (f, r, final, heat, con), lab in zip(runs, labels)
+           if r["last"] is not None]
+    if loc:
+        snapshot.strain_panels(prefix + "localisation.png", [
+            (final, heat, con, None, r["last"][0],
+             (0.0, float(np.min(final["y"] - final["radius"]))),
+             f"{lab}, shear strain {f['gamma_end']:.2f}: half the deformation on "
+             f"{f['loc_half']:.2f} of the ice, bands {f['loc_angle']:.0f} deg, "
+             f"{f['loc_width']:.0f} m")
+            for f, r, final, heat, con, lab in loc])
+        written.append("localisation.png")
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for (f, r, *_), lab in zip(runs, labels):
+        plot.exceedance(ax, r["drops"][:, 1], lab)
+    ax.set_xlabel("shear-stress drop (Pa)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(prefix + "drops.png", dpi=130)
+    plt.close(fig)
+    written.append("drops.png")
+    return [prefix + n for n in written]
 
 
 def main(argv):

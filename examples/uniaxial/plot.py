@@ -1,21 +1,28 @@
 #!/usr/bin/env python3
 """Uniaxial compression of a floe field over K_Ic (Fig. 4 and S3): stress on the moving wall,
-fraction of failed contacts and overlap (ridged) area against strain, stress drops, and the
-last state's floes coloured by their frictional heat with their contacts, intact or failed.
+fraction of failed contacts and overlap (ridged) area against strain, stress drops and their
+sizes, the last state's floes coloured by their frictional heat with their contacts, intact or
+failed, beside the coarse-grained deformation (seaice.localisation: the share of the ice area
+carrying half of it, the bands' angle and width on 100, 200 and 400 m cells); with
+redistribute yes the thickness distribution g(h), the ridged area fraction and the mean
+thickness against the volume balance.
 
   python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, snap_NAME.dump, final_NAME.dump,
 pairs_NAME.dump, flags_NAME.dump, field.data.in of in.uniaxial) or a folder of run folders (a
-sweep's kic.runs).  K_Ic is read from NAME = k<K_Ic> or from the folder name kic=<K_Ic>.
-Without --check: writes stress_strain.png, failed_overlap.png, snapshots.png (named P*.png
-with --prefix P) and the figures of every run as CSV (--csv, default uniaxial.csv) into the
-current folder.  With --json: the
+sweep's kic.runs).  K_Ic is read from NAME = k<K_Ic>[_plane][_redist] (the tags: plane
+walls, redistribute yes) or from the folder name kic=<K_Ic>.  Without --check: writes
+stress_strain.png, failed_overlap.png, snapshots.png, localisation.png, drops.png and, with
+redistributing runs, thickness.png (named P*.png with --prefix P) and the figures of every run
+as CSV (--csv, default uniaxial.csv) into the current folder.  With --json: the
 figures of the one run in DIR (a sweep's analyze step).  With --check: exits 1 unless the
 runs show what the experiment is about (the short variants: in.uniaxial*, -var short 1):
 no failure without ridging, failures with it; the stress without ridging above STRESS_RATIO
 times the stress of every run with it at the same strain; the fraction of failed contacts
-falling with K_Ic.  Runs that are not there yet are left out of the comparisons.
+falling with K_Ic (these within each kind of run: walls, redistribution); with redistribute
+yes the ice volume kept to the dump's precision (VOLUME_TOL), the overlap below that of the
+same run without, thicker ice.  Runs that are not there yet are left out of the comparisons.
 """
 import os
 import sys
@@ -23,12 +30,14 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
-from seaice import analysis, build, lammpsio, snapshot, sweep  # noqa: E402
+from seaice import analysis, build, lammpsio, localisation, plot, snapshot, sweep  # noqa: E402
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging stress at the same strain, at least
 DROP = 0.1              # a stress drop: a fall of at least 10% of the stress where it starts
 JAMMED = 0.15           # strain from which drops are counted (K_Ic = 0 jams at about 0.12)
 STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
+VOLUME_TOL = 1e-8       # relative change of the ice volume with redistribute (dumps: 10 digits)
+WINDOW = 0.02           # of strain: the displacements of the deformation field
 
 
 def figures(kic, folder, name):
@@ -51,7 +60,10 @@ def figures(kic, folder, name):
         lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (None, ly))
     loaded = strain >= JAMMED  # stress drops: counted once the field carries load
     drops = analysis.stress_drops(stress[loaded], DROP)
-    fig = dict(kic=kic, floes=len(final["x"]), strain_end=float(strain[-1]),
+    tags = name.split("_")[1:]
+    fig = dict(kic=kic, wall="plane" if "plane" in tags else "rows",
+               redistribute=int("redist" in tags), floes=len(final["x"]),
+               strain_end=float(strain[-1]),
                stress_peak=float(stress.max()), strain_peak=float(strain[np.argmax(stress)]),
                stress_end=float(stress[-1]))
     for e in STRAINS:
@@ -66,17 +78,68 @@ def figures(kic, folder, name):
                heat_top10=analysis.top_share(heat, 0.1),
                heat_failed_share=float(final["c_q[2]"].sum() / heat.sum()) if heat.sum() else 0.0,
                contacts_unflagged=int(np.isnan(con[4]).sum()))
+    sizes = analysis.stress_drop_sizes(stress[loaded], DROP)
+    fig.update(drop_pa_median=float(np.median(sizes[:, 1])) if len(sizes) else 0.0,
+               drop_pa_max=float(sizes[:, 1].max()) if len(sizes) else 0.0)
     rec = dict(strain=strain, stress=stress, ffail=ffail, snap_strain=snap_strain,
-               overlap=overlap, ly=ly)
+               overlap=overlap, ly=ly, drops=sizes, last=None, thick=None)
+    if "xu" in frames[0][1]:  # snapshots with unwrapped positions: the deformation field
+        figs, rec["last"] = localisation.run_figures(frames, snap_strain, (None, ly), JAMMED,
+                                                     WINDOW)
+        fig.update(figs)
+    if "d_thickness" in frames[0][1]:
+        extent = [float(np.ptp(np.concatenate([f["x"] - f["radius"], f["x"] + f["radius"]])))
+                  for _, f in frames]
+        th = localisation.thickness_record(frames, np.array(extent) * ly)
+        rec["thick"], rec["frames"] = th, frames
+        fig.update(volume_change=float(np.max(np.abs(th["volume"] / th["volume"][0] - 1))),
+                   mean_h_end=float(th["mean_h"][-1]), balance_h_end=float(th["balance_h"][-1]),
+                   ridged_end=float(th["ridged"][-1]))
+        for e in STRAINS:
+            if e <= strain[-1] + 1e-9:
+                fig[f"ridged_{e:g}"] = float(np.interp(e, snap_strain, th["ridged"]))
+                fig[f"mean_h_{e:g}"] = float(np.interp(e, snap_strain, th["mean_h"]))
     return fig, rec, final, heat, con
+
+
+def kind(fig):
+    """The kind of a run: its walls and whether it redistributes."""
+    return fig["wall"] + (" redistribute" if fig["redistribute"] else "")
+
+
+def label(fig):
+    return snapshot.kic_label(fig["kic"]) + ("" if kind(fig) == "rows" else f", {kind(fig)}")
 
 
 def check(runs):
     ok = True
+    for k in sorted({kind(r[0]) for r in runs}):
+        ok &= check_kind([r for r in runs if kind(r[0]) == k])
+    for fig, *_ in runs:
+        if not fig["redistribute"]:
+            continue
+        ok &= sweep.say(fig["volume_change"] < VOLUME_TOL,
+                        f"{label(fig)}: ice volume kept to {fig['volume_change']:.2g} "
+                        f"(< {VOLUME_TOL:g})")
+        ok &= sweep.say(fig["mean_h_end"] > 1.0 + 1e-6 and fig["ridged_end"] > 0,
+                        f"{label(fig)}: thicker ice, mean {fig['mean_h_end']:.4f} m, ridged "
+                        f"area fraction {fig['ridged_end']:.3f}")
+        for other, *_ in runs:
+            if (other["kic"] == fig["kic"] and other["wall"] == fig["wall"]
+                    and not other["redistribute"]):
+                ok &= sweep.say(fig["overlap_end"] < other["overlap_end"],
+                                f"{label(fig)}: overlap {fig['overlap_end']:.4f} below "
+                                f"{other['overlap_end']:.4f} without redistribution")
+    print("check:", "passed" if ok else "FAILED")
+    return 0 if ok else 1
+
+
+def check_kind(runs):
+    ok = True
     zero = [r for r in runs if r[0]["kic"] == 0]
     ridged = sorted((r for r in runs if r[0]["kic"] > 0), key=lambda r: r[0]["kic"])
     for fig, rec, *_ in runs:
-        print(f"K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, stress "
+        print(f"{kind(fig)}: K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, stress "
               f"{fig['stress_end']:.4g}"
               f" Pa (peak {fig['stress_peak']:.4g}), failed fraction "
               f"{fig['failed_fraction_end']:.3f} of {fig['contacts_end']} contacts, failures "
@@ -97,8 +160,7 @@ def check(runs):
         ok &= sweep.say(fa["failed_fraction_end"] > fb["failed_fraction_end"],
                    f"failed fraction {fa['failed_fraction_end']:.3f} (K_Ic {fa['kic']:.4g}) > "
                    f"{fb['failed_fraction_end']:.3f} (K_Ic {fb['kic']:.4g})")
-    print("check:", "passed" if ok else "FAILED")
-    return 0 if ok else 1
+    return ok
 
 
 def plots(runs, prefix=""):
@@ -107,9 +169,9 @@ def plots(runs, prefix=""):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    label = [snapshot.kic_label(f["kic"]) for f, *_ in runs]
+    labels = [label(f) for f, *_ in runs]
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for (f, r, *_), lab in zip(runs, label):
+    for (f, r, *_), lab in zip(runs, labels):
         ax.plot(r["strain"], np.maximum(r["stress"], 1e-1), lw=0.8, label=lab)
     ax.set_yscale("log")
     ax.set_xlabel("strain (-)")
@@ -120,7 +182,7 @@ def plots(runs, prefix=""):
     plt.close(fig)
 
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-    for (f, r, *_), lab in zip(runs, label):
+    for (f, r, *_), lab in zip(runs, labels):
         a1.plot(r["strain"], r["ffail"], lw=0.8, label=lab)
         a2.plot(r["snap_strain"], r["overlap"], "o-", ms=2, lw=0.8, label=lab)
     a1.set_xlabel("strain (-)")
@@ -134,8 +196,67 @@ def plots(runs, prefix=""):
 
     snapshot.plan_view_panels(prefix + "snapshots.png", [
         (final, heat, con, None, (0, r["ly"]), f"{lab}, strain {f['strain_end']:.2f}")
-        for (f, r, final, heat, con), lab in zip(runs, label)])
-    return [prefix + n for n in ("stress_strain.png", "failed_overlap.png", "snapshots.png")]
+        for (f, r, final, heat, con), lab in zip(runs, labels)])
+    written = ["stress_strain.png", "failed_overlap.png", "snapshots.png"]
+
+    loc = [(f, r, final, heat, con, lab) for (f, r, final, heat, con), lab in zip(runs, labels)
+           if r["last"] is not None]
+    if loc:
+        snapshot.strain_panels(prefix + "localisation.png", [
+            (final, heat, con, (0, r["ly"]), r["last"][0],
+             (float(np.min(final["x"] - final["radius"])), 0.0),
+             f"{lab}, strain {f['strain_end']:.2f}: half the deformation on "
+             f"{f['loc_half']:.2f} of the ice, bands {f['loc_angle']:.0f} deg, "
+             f"{f['loc_width']:.0f} m")
+            for f, r, final, heat, con, lab in loc])
+        written.append("localisation.png")
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    for (f, r, *_), lab in zip(runs, labels):
+        d = r["drops"]
+        plot.exceedance(a1, d[:, 1], lab)
+        plot.exceedance(a2, d[:, 1] / d[:, 0], lab)
+    a1.set_xlabel("stress drop (Pa)")
+    a2.set_xlabel("stress drop / stress before it (-)")
+    a1.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(prefix + "drops.png", dpi=130)
+    plt.close(fig)
+    written.append("drops.png")
+
+    red = [(f, r, lab) for (f, r, *_), lab in zip(runs, labels) if f["redistribute"]]
+    if red:
+        fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(15, 4.2))
+        for f, r, lab in red:
+            th, frames = r["thick"], r["frames"]
+            hmax = max(float(fr["d_thickness"].max()) for _, fr in frames)
+            edges = np.linspace(1.0, max(hmax, 1.1), 25)
+            for e in (0.15, 0.3, 0.45):
+                if e <= f["strain_end"] + 1e-9:
+                    k = int(np.argmin(np.abs(r["snap_strain"] - e)))
+                    fr = frames[k][1]
+                    g = localisation.thickness_distribution(fr["d_thickness"], fr["radius"],
+                                                            edges)
+                    a1.step(edges[:-1], np.maximum(g, 1e-4), where="post", lw=0.8,
+                            label=f"{lab}, strain {r['snap_strain'][k]:.2f}")
+            a2.plot(r["snap_strain"], th["mean_h"], lw=0.9, label=f"{lab}: V / A of the floes")
+            a2.plot(r["snap_strain"], th["balance_h"], "--", lw=0.9,
+                    label=f"{lab}: V_0 / box area")
+            a3.plot(r["snap_strain"], th["ridged"], lw=0.9, label=lab)
+        a1.set_yscale("log")
+        a1.set_xlabel("floe thickness h (m)")
+        a1.set_ylabel("g(h), area weighted (1/m)")
+        a2.set_xlabel("strain (-)")
+        a2.set_ylabel("mean thickness (m)")
+        a3.set_xlabel("strain (-)")
+        a3.set_ylabel("ridged area fraction (-)")
+        for ax in (a1, a2, a3):
+            ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(prefix + "thickness.png", dpi=130)
+        plt.close(fig)
+        written.append("thickness.png")
+    return [prefix + n for n in written]
 
 
 def main(argv):

@@ -43,38 +43,43 @@ using MathConst::MY_PI;
 static constexpr int NHISTORY = 4;
 
 struct PairRidge::Pairwise {
-  double f[3];         // force on i (N)
-  double tor;          // torque on i is -r_i tor, on j -r_j tor (z component)
-  double energy;       // elastic energy (J)
-  double qintact;      // dissipated before failure: friction and damping (J)
-  double qfailed;      // dissipated by post-failure sliding and released at failure (J)
-  double released;     // of qfailed, the elastic energy released at failure (J)
-  double area;         // horizontal overlap area A_h (m^2), after failure
-  double ft, limit;    // the force that the Coulomb limit caps and that limit (N)
+  double f[3];              // force on i (N)
+  double tor;               // torque on i is -r_i tor, on j -r_j tor (z component)
+  double energy;            // elastic energy (J)
+  double qintact;           // dissipated before failure: friction and damping (J)
+  double qfailed;           // dissipated by post-failure sliding and released at failure (J)
+  double released;          // of qfailed, the elastic energy released at failure (J)
+  double area;              // horizontal overlap area A_h (m^2), after failure
+  double ft, limit;         // the force that the Coulomb limit caps and that limit (N)
+  double gain_i, gain_j;    // redistribute: the overlap area i and j give up this step (m^2)
   bool failed, just_failed, sliding;
 };
 
 /* ---------------------------------------------------------------------- */
 
 PairRidge::PairRidge(LAMMPS *lmp)
-    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 6, "SEAICE_RIDGE_HEAT",
+    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 7, "SEAICE_RIDGE_HEAT",
                         "ridge_heat_intact", "ridge_heat_failed"),
       thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81), persist(0),
-      toughness(nullptr), nmax(0), hall(nullptr)
+      toughness(nullptr), nmax(0), hall(nullptr), redistribute(0), gained(nullptr),
+      reverse_area(false)
 {
   Seaice::require_si(lmp, "Pair ridge");
-  comm_forward = 1;    // the thickness
+  comm_forward = 2;    // the thickness (and the radius, with redistribute)
   coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
-  counters = {0, 1, 4, 5};    // the dissipated and released energies, the failures so far
+  // the dissipated and released energies, the failures so far, the area redistributed
+  counters = {0, 1, 4, 5, 6};
 }
 
 PairRidge::~PairRidge()
 {
   memory->destroy(hall);
+  memory->destroy(gained);
 }
 
 /* ----------------------------------------------------------------------
    pair_style ridge [thickness name] [rho_water v] [g v] [persist yes|no] [heat yes|no]
+                    [redistribute yes|no]
 ------------------------------------------------------------------------- */
 
 void PairRidge::settings(int narg, char **arg)
@@ -110,6 +115,8 @@ void PairRidge::settings(int narg, char **arg)
       persist = yesno(iarg);
     } else if (strcmp(arg[iarg], "heat") == 0) {
       heat = yesno(iarg);
+    } else if (strcmp(arg[iarg], "redistribute") == 0) {
+      redistribute = yesno(iarg);
     } else
       error->all(FLERR, "Illegal pair_style ridge keyword '" + std::string(arg[iarg]) + "'");
     iarg += 2;
@@ -246,7 +253,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
   p.failed = std::fabs(shear[3]) > 0.5;
   p.just_failed = false;
   p.qintact = p.qfailed = p.released = 0.0;
-  p.area = 0.0;
+  p.area = p.gain_i = p.gain_j = 0.0;
 
   // interface normal stress of two overriding floes: (rho_w - rho_i) g (h_i + h_j), with the
   // pair's mean ice density from the floes' masses and volumes
@@ -254,6 +261,20 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
     p.area = overlap_area(radi, radj, g.r);
     const double rho_i = (mi + mj) / (MY_PI * (radi * radi * hi + radj * radj * hj));
     return mu * std::fabs((rho_w - rho_i) * gravity * (hi + hj)) * p.area;
+  };
+  // redistribute: the lens area A_h that the floes' approach added since the last step (the
+  // lens at the last step's distance, kept in shear[2], with the radii of now; on the failure
+  // step and when a persisting pair touches again, the whole lens), given up by the thinner
+  // floe, half by each when they are equally thick.  Call after residual_strength().
+  auto gain = [&]() {
+    if (!redistribute || !update) return;
+    const double dprev = std::fabs(shear[2]);
+    const double da = p.area - (dprev > 0.0 ? overlap_area(radi, radj, dprev) : 0.0);
+    shear[2] = g.r;
+    if (!(da > 0.0)) return;
+    const double wi = (hi < hj) ? 1.0 : (hi > hj ? 0.0 : 0.5);
+    p.gain_i = wi * da;
+    p.gain_j = da - p.gain_i;
   };
 
   if (!p.failed) {
@@ -287,6 +308,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
         for (int k = 0; k < 2; k++) shear[k] = -p.f[k] / c.kt;
         shear[2] = 0.0;
       }
+      gain();
       if (tally) p.qfailed = p.released = out.energy - e2;
       p.energy = e2;
       p.sliding = true;
@@ -296,6 +318,7 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
     // post-failure: Coulomb sliding of the overlap; the slip follows the relative velocity of
     // the contact point, in full (Granular.jl adds its tangential part twice)
     const double cap = residual_strength();
+    gain();
     const double u[2] = {g.vtr[0] + g.del[0] * g.vnnr * g.rsqinv,
                          g.vtr[1] + g.del[1] * g.vnnr * g.rsqinv};
     const double old2 = shear[0] * shear[0] + shear[1] * shear[1];
@@ -338,7 +361,9 @@ void PairRidge::refresh_thickness()
     nmax = atom->nmax;
     memory->destroy(hall);
     memory->create(hall, nmax, "pair:hall");
+    memory->destroy(gained);
   }
+  if (redistribute && !gained) memory->create(gained, nmax, "pair:gained");
   double *h = atom->dvector[ithickness];
   for (int i = 0; i < atom->nlocal; i++) hall[i] = h[i];
   SeaiceCompat::forward_comm(comm, this);
@@ -398,6 +423,8 @@ template <int EVFLAG> void PairRidge::eval()
   const int newton_pair = force->newton_pair;
   const bool tally_heat = heat && update_history;
   if (tally_heat) heat_tally.begin(lmp);
+  const bool redistribute_now = redistribute && update_history;
+  if (redistribute_now) std::fill(gained, gained + nlocal + atom->nghost, 0.0);
 
   const int inum = list->inum;
   int *ilist = list->ilist;
@@ -448,6 +475,10 @@ template <int EVFLAG> void PairRidge::eval()
       if (tally_heat) {
         heat_tally.add(i, j, 0, p.qintact);
         heat_tally.add(i, j, 1, p.qfailed);
+      }
+      if (redistribute_now) {
+        gained[i] += p.gain_i;
+        if (jown) gained[j] += p.gain_j;
       }
       if (EVFLAG)
         ev_tally_xyz(i, j, nlocal, newton_pair, p.energy, 0.0, p.f[0], p.f[1], 0.0, bg[k].del[0],
@@ -515,6 +546,38 @@ template <int EVFLAG> void PairRidge::eval()
   pvector[4] += nevents;
   pvector[5] += qr;
   if (tally_heat) heat_tally.finish(lmp, this);
+  if (redistribute_now) redistribute_areas();
+}
+
+/* ----------------------------------------------------------------------
+   redistribute: each floe gives up the area it gained (the ghosts' shares to their owners)
+   for thickness at constant volume, r^2 h, so that the sum of pi r^2 h is kept to round-off
+   (h from the rounded new radius); the mass stays, the moment of inertia m r^2 / 2 follows the
+   radius.  At most half a floe's area goes in one step (a larger gain is cut there and
+   counted as it went).  Then the new radii and thicknesses to the ghosts.
+------------------------------------------------------------------------- */
+
+void PairRidge::redistribute_areas()
+{
+  if (force->newton_pair) {
+    reverse_area = true;
+    SeaiceCompat::reverse_comm(comm, this);
+    reverse_area = false;
+  }
+  double *radius = atom->radius, *h = atom->dvector[ithickness];
+  double area = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(gained[i] > 0.0)) continue;
+    const double r2 = radius[i] * radius[i];
+    const double a = std::min(gained[i], 0.5 * MY_PI * r2);
+    const double rnew = sqrt(r2 - a / MY_PI);
+    h[i] *= r2 / (rnew * rnew);
+    hall[i] = h[i];
+    radius[i] = rnew;
+    area += a;
+  }
+  pvector[6] += area;
+  SeaiceCompat::forward_comm(comm, this);
 }
 
 /* ----------------------------------------------------------------------
@@ -560,13 +623,43 @@ double PairRidge::single(int i, int j, int itype, int jtype, double rsq, double 
 
 int PairRidge::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
-  for (int k = 0; k < n; k++) buf[k] = hall[list_[k]];
-  return n;
+  if (!redistribute) {
+    for (int k = 0; k < n; k++) buf[k] = hall[list_[k]];
+    return n;
+  }
+  for (int k = 0; k < n; k++) {
+    buf[2 * k] = hall[list_[k]];
+    buf[2 * k + 1] = atom->radius[list_[k]];
+  }
+  return 2 * n;
 }
 
 void PairRidge::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; k++) hall[first + k] = buf[k];
+  if (!redistribute) {
+    for (int k = 0; k < n; k++) hall[first + k] = buf[k];
+    return;
+  }
+  for (int k = 0; k < n; k++) {
+    hall[first + k] = buf[2 * k];
+    atom->radius[first + k] = buf[2 * k + 1];
+  }
+}
+
+int PairRidge::pack_reverse_comm(int n, int first, double *buf)
+{
+  if (!reverse_area) return PairSeaiceContact::pack_reverse_comm(n, first, buf);
+  for (int k = 0; k < n; k++) buf[k] = gained[first + k];
+  return n;
+}
+
+void PairRidge::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  if (!reverse_area) {
+    PairSeaiceContact::unpack_reverse_comm(n, list_, buf);
+    return;
+  }
+  for (int k = 0; k < n; k++) gained[list_[k]] += buf[k];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -580,6 +673,7 @@ void PairRidge::write_restart_settings(FILE *fp)
   fwrite(&gravity, sizeof(double), 1, fp);
   fwrite(&persist, sizeof(int), 1, fp);
   fwrite(&heat, sizeof(int), 1, fp);
+  fwrite(&redistribute, sizeof(int), 1, fp);
 }
 
 void PairRidge::read_restart_settings(FILE *fp)
@@ -594,17 +688,19 @@ void PairRidge::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &gravity, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &persist, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &redistribute, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(name.data(), n, MPI_CHAR, 0, world);
   MPI_Bcast(&rho_w, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&gravity, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&persist, 1, MPI_INT, 0, world);
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
+  MPI_Bcast(&redistribute, 1, MPI_INT, 0, world);
   thickness_name = name.data();
   beyond_contact = persist;
 }
 
 double PairRidge::memory_usage()
 {
-  return PairSeaiceContact::memory_usage() + nmax * sizeof(double);
+  return PairSeaiceContact::memory_usage() + (redistribute ? 2 : 1) * nmax * sizeof(double);
 }

@@ -33,6 +33,8 @@ class PairRidge : public PairSeaiceContact {
   double single(int, int, int, int, double, double, double, double &) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
   // area of the intersection of two disks of radii ri, rj whose centres are d apart
@@ -46,6 +48,13 @@ class PairRidge : public PairSeaiceContact {
   double **toughness;
   int nmax;
   double *hall;    // thickness of local and ghost atoms (forward comm at reneighboring)
+
+  // redistribute yes: the overlap area a failed pair gains each step leaves the thinner floe's
+  // area for its thickness (each floe keeps its volume and mass)
+  int redistribute;
+  double *gained;       // area each local and ghost floe gives up this step (m^2)
+  bool reverse_area;    // reverse comm carries gained, not the heat tally
+  void redistribute_areas();
 
   void scan(const std::function<void(const Touch &)> &visit) override;
 

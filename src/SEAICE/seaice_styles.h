@@ -21,6 +21,7 @@
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
 #include "fix_seaice_timestep.h"
+#include "fix_seaice_wall.h"
 #include "fix_seaice_work.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
@@ -50,6 +51,8 @@
     "energy ledger: kinetic, elastic, potential and dissipated energy per mechanism")              \
   X(fix, "seaice/work", FixSeaiceWork,                                                             \
     "work done on the scene by atoms whose motion is prescribed (fix move), for the ledger")       \
+  X(fix, "seaice/wall", FixSeaiceWall,                                                             \
+    "moving plane wall for plan-view floe fields: elastic, frictionless or with Coulomb friction") \
   X(command, "seaice_state", SeaiceState,                                                          \
     "write or read the seaice_beam state that data files lack (orientations, bond references)")
 

@@ -150,10 +150,10 @@ def overlap_fraction(x, y, r, period=(None, None)):
     return float(np.sum(lens_area(np.hypot(dx, dy), r[i], r[j])) / np.sum(np.pi * r * r))
 
 
-def stress_drops(y, min_drop=0.1):
+def stress_drop_sizes(y, min_drop=0.1):
     """Stress drops of a record y: every run of consecutive decreasing samples whose fall is at
-    least min_drop times the value where it starts.  Returns an array of relative drop sizes
-    (fall / start value), in the order they happen."""
+    least min_drop times the value where it starts.  Returns an array of rows (start value,
+    fall), in the order they happen."""
     y = np.asarray(y, float)
     out, k = [], 0
     while k < len(y) - 1:
@@ -162,11 +162,17 @@ def stress_drops(y, min_drop=0.1):
             while m < len(y) - 1 and y[m + 1] < y[m]:
                 m += 1
             if y[k] > 0 and (y[k] - y[m]) >= min_drop * y[k]:
-                out.append((y[k] - y[m]) / y[k])
+                out.append((y[k], y[k] - y[m]))
             k = m
         else:
             k += 1
-    return np.array(out)
+    return np.array(out, float).reshape(-1, 2)
+
+
+def stress_drops(y, min_drop=0.1):
+    """The relative sizes (fall / start value) of the stress_drop_sizes of y."""
+    d = stress_drop_sizes(y, min_drop)
+    return d[:, 1] / d[:, 0]
 
 
 def top_share(values, fraction=0.1):

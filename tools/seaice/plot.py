@@ -92,3 +92,15 @@ def runtime(tables, output, y, labels, names=None, ylabel=None, title=None):
     fig.savefig(output, dpi=150)
     plt.close(fig)
     return out
+
+
+def exceedance(ax, values, label):
+    """The share of `values` at least as large as each of them (log-log steps) on ax, labelled
+    with their count: the distribution of stress-drop sizes.  Nothing for no values."""
+    v = np.sort(np.asarray(values, float))
+    if len(v):
+        ax.step(v, 1.0 - np.arange(len(v)) / len(v), where="post", lw=0.8,
+                label=f"{label} ({len(v)})")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_ylabel("share of the drops at least this large")

@@ -410,7 +410,8 @@ def find_runs(dirs, stem="stress_", param="kic"):
     """(value, folder, name) of every run in `dirs`, sorted: a run is a file STEM<name>.dat in
     a folder of dirs or, where a folder has none, in its sub-folders (a sweep's GRID.runs).
     The value of `param` comes from the name, written p<value> by the deck (its first letter
-    then the number: k1.285e6), or from the folder's name PARAM=<value> (a sweep's case)."""
+    then the number: k1.285e6, optionally followed by tags _<tag>: k1.285e6_plane), or from the
+    folder's name PARAM=<value> (a sweep's case)."""
     import glob
     import re
     out = []
@@ -419,7 +420,7 @@ def find_runs(dirs, stem="stress_", param="kic"):
                      or glob.glob(os.path.join(d, "*", stem + "*.dat"))):
             folder = os.path.dirname(path)
             name = os.path.basename(path)[len(stem):-len(".dat")]
-            m = re.fullmatch(re.escape(param[0]) + r"([-+.e0-9]+)", name) or re.search(
+            m = re.fullmatch(re.escape(param[0]) + r"([-+.e0-9]+)(?:_[A-Za-z_]+)?", name) or re.search(
                 re.escape(param) + r"=([-+.e0-9]+)", os.path.basename(os.path.abspath(folder)))
             if not m:
                 raise ValueError(f"{path}: no {param} in the name {param[0]}<value> or the "

@@ -1,0 +1,240 @@
+/* ----------------------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+
+   fix seaice/wall: a moving plane wall for plan-view floe fields.  The
+   floe i of radius r_i and thickness h_i overlaps the wall by
+   delta = r_i - s (x_i - x_w) (s = +1 for a wall closing the low side);
+   the wall pushes it along s with k_n delta - gamma_n v_n, k_n = E h_i,
+   never pulling.  With friction, the contact point's slip along the wall
+   meets -min(mu F_n, gamma_t |slip|) (gamma_t = sqrt(k_n m_i)).  The wall
+   moves at a constant velocity, or, pushed by a constant force, as a mass.
+------------------------------------------------------------------------- */
+
+#include "fix_seaice_wall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "seaice_cite.h"
+#include "seaice_thickness.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   fix ID group seaice/wall face position E keyword value ...
+   face = xlo | xhi | ylo | yhi; keywords: vel v, slide v, zeta z, mu m, force F, mass M,
+   thickness name
+------------------------------------------------------------------------- */
+
+FixSeaiceWall::FixSeaiceWall(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), axis(0), side(1.0), pos(0.0), pos_step(0), vnormal(0.0), vslide(0.0),
+      youngs(0.0), zeta(0.0), mu(0.0), push(0.0), wall_mass(0.0), thickness_name("thickness"),
+      ithickness(-1), local{0.0, 0.0, 0.0, 0.0}, power_old(0.0), work(0.0), all{0.0, 0.0, 0.0, 0.0},
+      all_step(-1)
+{
+  Seaice::cite(lmp);
+  Seaice::require_si(lmp, "Fix seaice/wall");
+  if (domain->dimension != 2)
+    error->all(FLERR, "Fix seaice/wall is a plan-view style: it requires dimension 2");
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Fix seaice/wall requires an atom style with radius, rmass, omega and "
+                      "torque (e.g. atom_style sphere)");
+  if (narg < 6)
+    error->all(FLERR, "Illegal fix seaice/wall: needs face (xlo, xhi, ylo or yhi), position and E");
+  const std::string face = arg[3];
+  if (face == "xlo" || face == "xhi")
+    axis = 0;
+  else if (face == "ylo" || face == "yhi")
+    axis = 1;
+  else
+    error->all(FLERR, "Illegal fix seaice/wall face '" + face + "': must be xlo, xhi, ylo or yhi");
+  side = (face[1] == 'l') ? 1.0 : -1.0;
+  pos = utils::numeric(FLERR, arg[4], false, lmp);
+  youngs = utils::numeric(FLERR, arg[5], false, lmp);
+  if (!(youngs > 0.0))
+    error->all(FLERR, "Illegal fix seaice/wall Young's modulus E = " + std::string(arg[5]) +
+                          ": must be > 0 (Pa)");
+  for (int iarg = 6; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "Illegal fix seaice/wall: " + key + " needs a value");
+    if (key == "thickness") {
+      thickness_name = Seaice::thickness_name(lmp, "Fix seaice/wall", arg[iarg + 1]);
+      continue;
+    }
+    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (key == "vel")
+      vnormal = v;
+    else if (key == "slide")
+      vslide = v;
+    else if (key == "zeta" || key == "mu") {
+      if (v < 0.0)
+        error->all(FLERR,
+                   "Illegal fix seaice/wall " + key + " " + arg[iarg + 1] + ": must be >= 0");
+      (key == "zeta" ? zeta : mu) = v;
+    } else if (key == "force" || key == "mass") {
+      if (!(v > 0.0))
+        error->all(FLERR, "Illegal fix seaice/wall " + key + " " + arg[iarg + 1] + ": must be > 0");
+      (key == "force" ? push : wall_mass) = v;
+    } else
+      error->all(FLERR, "Illegal fix seaice/wall keyword '" + key +
+                            "': must be vel, slide, zeta, mu, force, mass or thickness");
+  }
+  pos_step = update->ntimestep;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 0;
+  restart_global = 1;
+  dynamic_group_allow = 1;
+}
+
+int FixSeaiceWall::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixSeaiceWall::init()
+{
+  ithickness = Seaice::find_thickness(lmp, "Fix seaice/wall", thickness_name);
+  // a pushed wall without a mass weighs as much as the floes of its group (Granular.jl's)
+  if (push > 0.0 && !(wall_mass > 0.0)) {
+    wall_mass = group->mass(igroup);
+    if (!(wall_mass > 0.0))
+      error->all(FLERR, "Fix seaice/wall force: the group has no mass; give the wall a mass");
+  }
+}
+
+void FixSeaiceWall::setup(int /*vflag*/)
+{
+  post_force(0);
+  power_old = local[3];
+}
+
+/* ----------------------------------------------------------------------
+   the position at this step: moved by v dt per step since the last
+------------------------------------------------------------------------- */
+
+void FixSeaiceWall::advance()
+{
+  const bigint n = update->ntimestep - pos_step;
+  pos += vnormal * update->dt * static_cast<double>(n);
+  pos_step = update->ntimestep;
+}
+
+void FixSeaiceWall::post_force(int /*vflag*/)
+{
+  advance();
+  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega,
+         **torque = atom->torque;
+  const double *radius = atom->radius, *rmass = atom->rmass, *h = atom->dvector[ithickness];
+  const int *mask = atom->mask;
+  const int t = 1 - axis;    // the axis along the wall
+  double fnsum = 0.0, ftsum = 0.0, count = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double delta = radius[i] - side * (x[i][axis] - pos);
+    if (!(delta > 0.0)) continue;
+    const double kn = youngs * h[i];
+    const double vn = side * (v[i][axis] - vnormal);    // the floe's speed away from the wall
+    double fn = kn * delta;
+    if (zeta > 0.0) fn -= 2.0 * zeta * sqrt(kn * rmass[i]) * vn;
+    if (!(fn > 0.0)) fn = 0.0;
+    f[i][axis] += side * fn;
+    fnsum += fn;
+    count += 1.0;
+    if (mu > 0.0) {
+      // the contact point lies at -side r along the axis; in the direction t = side e_other
+      // (x: +y for xlo), its velocity is v_t - r omega_z, the wall's side * vslide
+      const double tsign = (axis == 0) ? side : -side;
+      const double slip = tsign * (v[i][t] - vslide) - radius[i] * omega[i][2];
+      const double ft =
+          -std::copysign(std::min(mu * fn, sqrt(kn * rmass[i]) * std::fabs(slip)), slip);
+      f[i][t] += tsign * ft;
+      torque[i][2] -= radius[i] * ft;
+      ftsum += tsign * ft;
+    }
+  }
+  // the ice on the wall: minus the forces on the floes; the wall's power is the floes' force
+  // times the wall's velocity
+  local[0] = fnsum;
+  local[1] = -ftsum;
+  local[2] = count;
+  local[3] = side * fnsum * vnormal + ftsum * vslide;
+  if (!update->setupflag) {
+    work += 0.5 * (power_old + local[3]) * update->dt;
+    power_old = local[3];
+  }
+  all_step = -1;    // the sums of all ranks are made again when asked
+  // a pushed wall: its velocity from the push less the ice's normal force (the position of
+  // the next step then moves with it: symplectic Euler)
+  if (push > 0.0 && !update->setupflag) {
+    double fice;
+    MPI_Allreduce(&fnsum, &fice, 1, MPI_DOUBLE, MPI_SUM, world);
+    vnormal += side * (push - fice) / wall_mass * update->dt;
+  }
+}
+
+void FixSeaiceWall::reduce()
+{
+  if (all_step == update->ntimestep) return;
+  double mine[4] = {local[0], local[1], local[2], work};
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  all_step = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   scalar: the normal force of the ice on the wall (N); vector: (1) that force, (2) the
+   tangential force of the ice on the wall along +x or +y (N), (3) the wall's position (m),
+   (4) the floes touching it, (5) the work the wall has done on the ice (J), (6) the wall's
+   velocity along its axis (m/s)
+------------------------------------------------------------------------- */
+
+double FixSeaiceWall::compute_scalar()
+{
+  reduce();
+  return all[0];
+}
+
+double FixSeaiceWall::compute_vector(int n)
+{
+  reduce();
+  if (n == 2) return pos;
+  if (n == 3) return all[2];
+  if (n == 4) return all[3];
+  if (n == 5) return vnormal;
+  return all[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSeaiceWall::write_restart(FILE *fp)
+{
+  double w;
+  MPI_Allreduce(&work, &w, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    const double v[4] = {pos, static_cast<double>(pos_step), w, vnormal};
+    int size = sizeof(v);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(v, sizeof(double), 4, fp);
+  }
+}
+
+void FixSeaiceWall::restart(char *buf)
+{
+  double v[4];
+  memcpy(v, buf, sizeof(v));
+  pos = v[0];
+  vnormal = v[3];
+  pos_step = static_cast<bigint>(v[1]);
+  work = (comm->me == 0) ? v[2] : 0.0;    // the sum of all ranks, counted once
+}

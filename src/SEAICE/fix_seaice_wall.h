@@ -1,0 +1,60 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SEAICE package for LAMMPS: sea-ice floes and pressure ridges.
+   This software is distributed under the GNU General Public License v2.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(seaice/wall,FixSeaiceWall);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SEAICE_WALL_H
+#define LMP_FIX_SEAICE_WALL_H
+
+#include "fix.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// a plane wall x = const or y = const that closes one side of a plan-view floe field and
+// moves at constant velocity: elastic normal spring k_n = E h_i per floe (Granular.jl's
+// frictionless linear wall), an optional dashpot, optional Coulomb friction regularised by a
+// tangential dashpot (to drive shear); or pushed by a constant force instead of moving at a
+// constant velocity (Granular.jl's normal-stress wall)
+class FixSeaiceWall : public Fix {
+ public:
+  FixSeaiceWall(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  int axis;                  // 0: x, 1: y
+  double side;               // +1: the wall closes the low side (pushes towards +axis), -1: high
+  double pos;                // the wall's position now (m)
+  bigint pos_step;           // the step pos belongs to
+  double vnormal, vslide;    // the wall's velocity along its axis and along the other (m/s)
+  double youngs, zeta, mu;
+  double push, wall_mass;    // force keyword: the wall pushed towards the field (N), its mass
+  std::string thickness_name;
+  int ithickness;
+  double local[4];           // this rank's: normal force on the wall, tangential force, contacts,
+                             // the power the wall puts in (N, N, -, W)
+  double power_old, work;    // work: the wall's work on the ice so far, trapezoidal (J)
+  double all[4];
+  bigint all_step;
+  void advance();
+  void reduce();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
