@@ -9,7 +9,7 @@
 #include "force.h"
 #include "pair.h"
 #ifndef SEAICE_PLUGIN_PATH
-#include "seaice_pair_common.h"
+#include "pair_seaice_contact.h"
 #endif
 
 #include <cmath>

@@ -9,7 +9,7 @@
    fully plastic breaking criteria from beam theory.  This file holds the
    style's LAMMPS side (parsing, init, the per-bond constants, the bond list
    loop, restart); the beam's physics is in seaice_beam.h, the breaking and
-   hand-over of bonds in the state fix (seaice_beam_state.cpp).
+   hand-over of bonds in the state fix (fix_seaice_beam_state.cpp).
 ------------------------------------------------------------------------- */
 
 #include "bond_seaice_beam.h"
@@ -18,13 +18,13 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_seaice_beam_state.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "pair.h"
 #include "seaice_beam.h"
-#include "seaice_beam_state.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_stability.h"
@@ -41,8 +41,6 @@
 using namespace LAMMPS_NS;
 using namespace SeaiceBeam;
 using Ref = FixSeaiceBeamState;
-
-static const char STATE_ID[] = "SEAICE_BEAM_STATE";
 
 /* ---------------------------------------------------------------------- */
 
@@ -200,7 +198,7 @@ void BondSeaiceBeam::init_style()
                               " also acts on bonded pairs; pair_style floe_coulomb does not");
 
   if (state_before_restart_data) {    // made again: LAMMPS hands it the restart file's state
-    modify->delete_fix(STATE_ID);
+    modify->delete_fix(FixSeaiceBeamState::ID);
     state_before_restart_data = false;
   }
   attach_state();
@@ -328,15 +326,15 @@ void BondSeaiceBeam::check_stretch()
 
 void BondSeaiceBeam::attach_state()
 {
-  const int ifix = modify->find_fix(STATE_ID);
-  if (ifix < 0)
-    state = (FixSeaiceBeamState *)modify->add_fix(std::string(STATE_ID) + " all " + STATE_ID);
-  else if (strcmp(modify->fix[ifix]->style, STATE_ID) != 0)
-    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + STATE_ID +
+  const char *id = FixSeaiceBeamState::ID;
+  state = FixSeaiceBeamState::find(modify);
+  if (state) return;
+  const int ifix = modify->find_fix(id);
+  if (ifix >= 0)
+    error->all(FLERR, std::string("Bond seaice_beam: fix ID ") + id +
                           " is reserved for the bond style's internal state; the fix of style " +
                           modify->fix[ifix]->style + " with that ID must be renamed");
-  else
-    state = (FixSeaiceBeamState *)modify->fix[ifix];
+  state = (FixSeaiceBeamState *)modify->add_fix(std::string(id) + " all " + id);
 }
 
 double BondSeaiceBeam::equilibrium_distance(int type)
@@ -911,7 +909,7 @@ void BondSeaiceBeam::read_restart(FILE *fp)
   for (int i = 1; i <= n; i++) setflag[i] = 1;
   // read_restart reads the styles before the fixes' and the atoms' data: a state fix made
   // now gets none of them, so it is made again at the first init (until then it counts 0)
-  if (modify->find_fix(STATE_ID) < 0) {
+  if (!FixSeaiceBeamState::find(modify)) {
     attach_state();
     state_before_restart_data = true;
   }

@@ -14,10 +14,10 @@
 #include "bond_seaice_beam.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_seaice_beam_state.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "seaice_beam_state.h"
 #include "update.h"
 
 #include <cmath>
@@ -69,8 +69,7 @@ void ComputeSeaiceBeamLocal::init()
                                   "not ") +
                           (force->bond ? force->bond_style : "none"));
   beam = static_cast<BondSeaiceBeam *>(force->bond);
-  const int ifix = modify->find_fix("SEAICE_BEAM_STATE");
-  state = (ifix >= 0) ? static_cast<FixSeaiceBeamState *>(modify->fix[ifix]) : nullptr;
+  state = FixSeaiceBeamState::find(modify);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -18,11 +18,11 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_buoyancy_drag.h"
+#include "fix_seaice_beam_state.h"
 #include "fix_seaice_work.h"
 #include "force.h"
 #include "modify.h"
 #include "pair.h"
-#include "seaice_beam_state.h"
 #include "seaice_stability.h"
 #include "update.h"
 
@@ -71,8 +71,7 @@ void ComputeSeaiceEnergy::init()
   state = nullptr;
   if (bond) {
     bond->tally_energy();
-    for (int n = 0; n < modify->nfix && !state; n++)
-      state = dynamic_cast<FixSeaiceBeamState *>(modify->fix[n]);
+    state = FixSeaiceBeamState::find(modify);
   }
 }
 

@@ -22,8 +22,8 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_seaice_contact.h"
 #include "seaice_compat.h"
-#include "seaice_pair_common.h"
 #include "update.h"
 
 #include <Eigen/Eigenvalues>

@@ -23,8 +23,8 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair_seaice_contact.h"
 #include "seaice_compat.h"
-#include "seaice_pair_common.h"
 #include "update.h"
 
 #include <algorithm>

@@ -24,9 +24,9 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "pair_seaice_contact.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
-#include "seaice_pair_common.h"
 #include "seaice_thickness.h"
 #include "update.h"
 

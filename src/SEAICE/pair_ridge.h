@@ -12,8 +12,8 @@ PairStyle(ridge,PairRidge);
 #ifndef LMP_PAIR_RIDGE_H
 #define LMP_PAIR_RIDGE_H
 
+#include "pair_seaice_contact.h"
 #include "seaice_contact.h"
-#include "seaice_pair_common.h"
 
 #include <string>
 

@@ -9,9 +9,9 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_seaice_beam_state.h"
 #include "force.h"
 #include "modify.h"
-#include "seaice_beam_state.h"
 #include "update.h"
 
 #include <cmath>
@@ -41,11 +41,10 @@ void SeaiceState::command(int narg, char **arg)
                       "'seaice_state read FILE'");
   if (!domain->box_exist)
     error->all(FLERR, "Seaice_state command before the simulation box is defined");
-  const int ifix = modify->find_fix("SEAICE_BEAM_STATE");
-  if (!force->bond || strcmp(force->bond_style, "seaice_beam") != 0 || ifix < 0)
+  state = FixSeaiceBeamState::find(modify);
+  if (!force->bond || strcmp(force->bond_style, "seaice_beam") != 0 || !state)
     error->all(FLERR, "Seaice_state requires bond_style seaice_beam with its coefficients set "
                       "(bond_coeff, or the Bond Coeffs of read_data)");
-  state = static_cast<FixSeaiceBeamState *>(modify->fix[ifix]);
   state->fit_bond_slots();
   file = arg[1];
   if (strcmp(arg[0], "write") == 0)

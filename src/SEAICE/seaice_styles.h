@@ -20,12 +20,12 @@
 #include "compute_seaice_energy.h"
 #include "compute_seaice_ridge.h"
 #include "fix_buoyancy_drag.h"
+#include "fix_seaice_beam_state.h"
 #include "fix_seaice_timestep.h"
 #include "fix_seaice_wall.h"
 #include "fix_seaice_work.h"
 #include "pair_floe_coulomb.h"
 #include "pair_ridge.h"
-#include "seaice_beam_state.h"
 #include "seaice_state.h"
 
 #define SEAICE_STYLES(X)                                                                           \

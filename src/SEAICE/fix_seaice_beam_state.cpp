@@ -3,7 +3,7 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-#include "seaice_beam_state.h"
+#include "fix_seaice_beam_state.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -11,6 +11,7 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -71,6 +72,13 @@ FixSeaiceBeamState::~FixSeaiceBeamState()
   memory->destroy(ref);
   memory->destroy(nbond);
   memory->destroy(local);
+}
+
+FixSeaiceBeamState *FixSeaiceBeamState::find(Modify *modify)
+{
+  const int ifix = modify->find_fix(ID);
+  if (ifix < 0 || strcmp(modify->fix[ifix]->style, ID) != 0) return nullptr;
+  return static_cast<FixSeaiceBeamState *>(modify->fix[ifix]);
 }
 
 int FixSeaiceBeamState::setmask()

@@ -17,8 +17,8 @@ FixStyle(SEAICE_BEAM_STATE,FixSeaiceBeamState);
 // clang-format on
 #else
 
-#ifndef LMP_SEAICE_BEAM_STATE_H
-#define LMP_SEAICE_BEAM_STATE_H
+#ifndef LMP_FIX_SEAICE_BEAM_STATE_H
+#define LMP_FIX_SEAICE_BEAM_STATE_H
 
 #include "fix.h"
 
@@ -33,6 +33,11 @@ class FixSeaiceBeamState : public Fix {
   // partner tag (0 = not set), L0, then in the body frames of a and b the bond axis t and a
   // perpendicular s, as they were when the bond was made
   enum { TAG = 0, LENGTH = 1, TA = 2, SA = 5, TB = 8, SB = 11, NREF = 14 };
+
+  // its fix ID and style, reserved; the one way to find it: the fix of that ID and style
+  // (nullptr when there is none)
+  static constexpr const char *ID = "SEAICE_BEAM_STATE";
+  static FixSeaiceBeamState *find(class Modify *modify);
 
   FixSeaiceBeamState(class LAMMPS *, int, char **);
   ~FixSeaiceBeamState() override;
