@@ -408,7 +408,7 @@ void BondSeaiceBeam::constants(int a, int b, int type, double l0, bool damped, I
     // dampers on the rates of the same deformations, 2 zeta sqrt(m k) per channel
     const double ma = atom->rmass[a], mb = atom->rmass[b];
     const double ra = atom->radius[a], rb = atom->radius[b];
-    const double icoef = (domain->dimension == 2) ? 0.5 : 0.4;
+    const double icoef = Seaice::default_inertia(domain->dimension);
     const double ia = icoef * ma * ra * ra, ib = icoef * mb * rb * rb;
     const double meff = ma * mb / (ma + mb), ieff = ia * ib / (ia + ib), z2 = 2.0 * zeta[type];
     it.cax = z2 * sqrt(meff * it.ka);

@@ -543,7 +543,7 @@ void FixBuoyancyDrag::side_view()
   const double dt = update->dt;
   const double wg = rho_w * gravity;
   const bool translational = (cd > 0.0 || clin > 0.0);
-  const double icoef = (dim == 2) ? 0.5 : 0.4;    // disk / sphere moment of inertia factor
+  const double icoef = Seaice::default_inertia(dim);
   const double vref_area = (dim == 2) ? 2.0 : MY_PI;
   double e1 = 0.0, e2 = 0.0;
   auto tally = [&](double fd, double va, double h) {
