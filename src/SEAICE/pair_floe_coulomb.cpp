@@ -164,7 +164,7 @@ double PairFloeCoulomb::init_one(int i, int j)
     l.dampt = 2.0 * zeta_t[i][j];
   } else {
     l.kfac = (domain->dimension == 2) ? youngs[i][j] * width : 0.5 * MY_PI * youngs[i][j];
-    l.ktfac = 2.0 * (1.0 - nu) / (2.0 - nu);
+    l.ktfac = kt_over_kn(nu);
     l.dampn = 2.0 * zeta_n[i][j];
     l.dampt = 2.0 * zeta_t[i][j] * sqrt(l.ktfac);
   }

@@ -179,7 +179,7 @@ double PairRidge::init_one(int i, int j)
   const double nu = poisson[i][j];
   TypeLaw l;
   l.kfac = youngs[i][j];    // k_n = E h_min
-  l.ktfac = 2.0 * (1.0 - nu) / (2.0 - nu);
+  l.ktfac = kt_over_kn(nu);
   l.dampn = 2.0 * zeta_n[i][j];
   l.dampt = 2.0 * zeta_t[i][j] * sqrt(l.ktfac);
   l.mu = friction[i][j];

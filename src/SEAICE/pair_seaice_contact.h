@@ -122,6 +122,9 @@ class PairSeaiceContact : public Pair {
     double kfac, ktfac, dampn, dampt, mu, kic;
   };
   const TypeLaw &type_law(int itype, int jtype) const { return laws[itype * ntp1 + jtype]; }
+  // k_t / k_n of the linear contacts of both styles: 2(1-nu)/(2-nu), the ratio of Mindlin's
+  // tangential to Hertz's normal (tangent) stiffness of two like spheres
+  static double kt_over_kn(double nu) { return 2.0 * (1.0 - nu) / (2.0 - nu); }
 
   const char *style;
   std::string history_id;
