@@ -238,9 +238,8 @@ SEAICE_INLINE void PairRidge::interact(int i, int j, const TypeLaw &l, Seaice::C
                               g);
 
   Seaice::ContactLaw c;
-  c.kn = l.kfac * hmin;    // E A / R with A = R h_min (Granular.jl)
+  law(l, hi, hj, c.kn, c.kt);
   c.en = c.kn;
-  c.kt = c.kn * l.ktfac;
   c.mu = mu;
   const double mi = atom->rmass[i], mj = atom->rmass[j];
   if (l.dampn > 0.0 || l.dampt > 0.0) {
@@ -401,10 +400,10 @@ void PairRidge::scan(const std::function<void(const Touch &)> &visit)
       const double rsq = dx * dx + dy * dy, radsum = radius[i] + radius[j];
       if (rsq >= radsum * radsum) continue;
       const TypeLaw &l = type_law(type[i], type[j]);
-      const double kn = l.kfac * std::min(hall[i], hall[j]);
-      const double kt = (l.mu > 0.0) ? kn * l.ktfac : 0.0;
+      double kn, kt;
+      law(l, hall[i], hall[j], kn, kt);
       const bool failed = std::fabs(allhist[NHISTORY * jj + 3]) > 0.5;
-      visit({i, j, failed ? 0.0 : kn, kt, rmass[i], rmass[j],
+      visit({i, j, failed ? 0.0 : kn, (l.mu > 0.0) ? kt : 0.0, rmass[i], rmass[j],
              (radsum - sqrt(rsq)) / std::min(radius[i], radius[j])});
     }
   }
@@ -511,8 +510,8 @@ template <int EVFLAG> void PairRidge::eval()
         if (update_history) {
           const double s2 = hist[0] * hist[0] + hist[1] * hist[1];
           if (s2 > 0.0) {
-            const TypeLaw &l = type_law(itype, type[j]);
-            const double kt = l.kfac * std::min(hall[i], hall[j]) * l.ktfac;
+            double kn, kt;
+            law(type_law(itype, type[j]), hall[i], hall[j], kn, kt);
             const double q = 0.5 * kt * s2, share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
             (failed ? qf : qi) += share * q;
             if (tally_heat) heat_tally.add(i, j, failed ? 1 : 0, q);

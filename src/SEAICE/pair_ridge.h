@@ -15,6 +15,7 @@ PairStyle(ridge,PairRidge);
 #include "pair_seaice_contact.h"
 #include "seaice_contact.h"
 
+#include <algorithm>
 #include <string>
 
 namespace LAMMPS_NS {
@@ -58,6 +59,13 @@ class PairRidge : public PairSeaiceContact {
 
   void scan(const std::function<void(const Touch &)> &visit) override;
 
+  // the stiffness of a contact of law l between floes of thicknesses hi, hj: k_n = E h_min
+  // (E A / R with A = R h_min, Granular.jl), k_t = k_n k_t/k_n
+  static void law(const TypeLaw &l, double hi, double hj, double &kn, double &kt)
+  {
+    kn = l.kfac * std::min(hi, hj);
+    kt = kn * l.ktfac;
+  }
   void refresh_thickness();
   template <int EVFLAG> void eval();
   struct Pairwise;
