@@ -48,7 +48,9 @@ int main(int argc, char **argv)
     }
     return 1e3 * best;
   };
-  auto compute = [&](const char *id) { return lmp->modify->compute[lmp->modify->find_compute(id)]; };
+  auto compute = [&](const char *id) {
+    return lmp->modify->compute[lmp->modify->find_compute(id)];
+  };
   Compute *bl = compute("bl"), *ridge = compute("r"), *buck = compute("b");
   const double t_bl = time([&] { bl->compute_local(); });
   const double t_ridge = time([&] { ridge->compute_vector(); });

@@ -20,6 +20,7 @@ DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libe
       python3-sphinx                 # the manual as HTML (doc/, tools/test.sh)
       ffmpeg                         # seaice movie
       python3-venv python3-pip python3-wheel   # pip install ./tools in a venv (tested)
+      clang-format                   # the C++ sources' style (tools/test.sh)
       )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }

@@ -4,7 +4,8 @@
 #   2. LAMMPS 4Feb2025 built from Debian trixie's source (styles from seaiceplugin.so), in
 #      build-current/.  When that source cannot be fetched, this target alone is SKIPPED
 #      (said loudly); every other failure fails the suite.
-# Installs what it needs first (tools/setup.sh).  Exit code 0 only when all that ran passed.
+# Checks the C++ sources' format (clang-format) first.  Installs what it needs first
+# (tools/setup.sh).  Exit code 0 only when all that ran passed.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -23,6 +24,20 @@ run_target() { # target builddir
 }
 
 status=0
+
+# the C++ sources in the repository's clang-format style (.clang-format, LAMMPS's)
+format_check() {
+  local files bad
+  files=$(find src unittest bench -name '*.cpp' -o -name '*.h' | sort)
+  bad=$(for f in $files; do clang-format --dry-run -Werror "$f" > /dev/null 2>&1 || echo "$f"; done)
+  if [ -n "$bad" ]; then
+    echo "SEAICE test: not in the clang-format style (run clang-format -i on them):" $bad >&2
+    return 1
+  fi
+  echo "=== SEAICE: clang-format: $(echo "$files" | wc -w) files in style ==="
+}
+format_check || status=1
+
 run_target debian build || status=1
 
 # the manual as HTML (doc/*.rst), warnings as errors: open build/doc/html/index.html

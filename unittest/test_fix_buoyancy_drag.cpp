@@ -459,8 +459,8 @@ TEST_F(BuoyancyDrag, InfinitePerAtomCurrentIsAnError)
 TEST_F(BuoyancyDrag, InfiniteForceStopsTheRun)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable big equal exp(1000)\n"
-                                  "fix push all addforce v_big 0 0\n"
-                                  "fix bd all buoyancy/drag side\n");
+                                 "fix push all addforce v_big 0 0\n"
+                                 "fix bd all buoyancy/drag side\n");
   EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite force on step 0: the run has "
                    "blown up",
                    deck("run 10"));
@@ -469,21 +469,19 @@ TEST_F(BuoyancyDrag, InfiniteForceStopsTheRun)
 TEST_F(BuoyancyDrag, NaNVelocityStopsTheRun)
 {
   deck(side2d(0.0, 1.0, 500.0) + "variable nan equal exp(1000)-exp(1000)\n"
-                                  "fix bd all buoyancy/drag side\n"
-                                  "run 0\n"
-                                  "velocity all set v_nan 0 0\n");
-  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0",
-                   deck("run 10"));
+                                 "fix bd all buoyancy/drag side\n"
+                                 "run 0\n"
+                                 "velocity all set v_nan 0 0\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0", deck("run 10"));
 }
 
 TEST_F(BuoyancyDrag, NaNVelocityStopsAPlanViewRun)
 {
   deck(plan2d(10.0, 1.0, 3e5) + "variable nan equal exp(1000)-exp(1000)\n"
-                                 "fix bd all buoyancy/drag plan wind 10 0\n"
-                                 "run 0\n"
-                                 "velocity all set 0 v_nan 0\n");
-  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0",
-                   deck("run 10"));
+                                "fix bd all buoyancy/drag plan wind 10 0\n"
+                                "run 0\n"
+                                "velocity all set 0 v_nan 0\n");
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 has a non-finite velocity on step 0", deck("run 10"));
 }
 
 TEST_F(BuoyancyDrag, TwoFixesOnTheSameAtomsWarn)

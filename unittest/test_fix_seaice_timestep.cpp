@@ -31,8 +31,7 @@ std::string bonded_pair(int dim, double r, double e, double nu, int n = 2, doubl
                   : "boundary f f f\nregion box block -2 3 -10 10 -10 10\n";
   d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n"
        "create_atoms 1 single 0 0 0\ncreate_atoms 1 single 1 0 0\n" +
-       std::string(n == 3 ? "create_atoms 1 single 2 0 0\n" : "") +
-       "set group all diameter " +
+       std::string(n == 3 ? "create_atoms 1 single 2 0 0\n" : "") + "set group all diameter " +
        num(2 * r) + "\n";
   d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
   d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
@@ -67,7 +66,7 @@ std::string row_of_disks(int n, double m, const std::string &pair)
   std::string s = contact_pair(2, 1.0, 1.9, m, pair);
   for (int k = 2; k < n; k++)
     s += "create_atoms 1 single " + num(1.9 * k) + " 0 0\nset atom " + std::to_string(k + 1) +
-        " diameter 2 mass " + num(m) + " d_thickness 0.5\n";
+         " diameter 2 mass " + num(m) + " d_thickness 0.5\n";
   return s;
 }
 
@@ -130,8 +129,8 @@ double beam_omega2(int dim, double r, double e, double nu, double m)
   const double ka = e * a / len, phi = 12 * e * i / (kappa * g * a * len * len);
   const double kb = e * i / (len * (1 + phi)), ktw = g * j / len;
   const double irot = (dim == 2 ? 0.5 : 0.4) * m * r * r;
-  double w2 = std::max({2 * ka / m, 6 * kb * (4 / (m * len * len) + 1 / irot),
-                        2 * kb * (1 + phi) / irot});
+  double w2 =
+      std::max({2 * ka / m, 6 * kb * (4 / (m * len * len) + 1 / irot), 2 * kb * (1 + phi) / irot});
   if (dim == 3) w2 = std::max(w2, 2 * ktw / irot);
   return w2;
 }
@@ -177,8 +176,8 @@ TEST_F(Timestep, DampingLowersTheLimitOfVelocityVerlet)
   deck(bonded_pair(2, 0.5, 1e9, 0.3, 2, zeta));
   deck("fix ts all seaice/timestep 0\nrun 0\n");
   const double m = eval("mass[1]");
-  const double expect = 2.0 / std::sqrt(beam_omega2(2, 0.5, 1e9, 0.3, m)) *
-      (std::sqrt(1 + zeta * zeta) - zeta);
+  const double expect =
+      2.0 / std::sqrt(beam_omega2(2, 0.5, 1e9, 0.3, m)) * (std::sqrt(1 + zeta * zeta) - zeta);
   EXPECT_NEAR(eval("f_ts[6]") / expect, 1.0, 1e-9);
 }
 
@@ -273,8 +272,7 @@ TEST_F(Timestep, BuoyancyIsTheWaterLineSpring)
   const double m = 800.0, u = 0.3;
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\nboundary f f p\n"
        "region box block -5 5 -5 5 -0.5 0.5\ncreate_box 1 box\ncreate_atoms 1 single 0 " +
-       num(u) +
-       " 0\nset atom 1 diameter 2\nset atom 1 mass " + num(m) +
+       num(u) + " 0\nset atom 1 diameter 2\nset atom 1 mass " + num(m) +
        "\nfix bd all buoyancy/drag side lin_drag 10\ntimestep 1e-3\n"
        "fix ts all seaice/timestep 0\nrun 0\n");
   const double k = 1000.0 * 9.81 * 2 * std::sqrt(1 - u * u);
