@@ -780,13 +780,25 @@ TEST_F(Beam, ErrorUserFixWithTheStateID)
   EXPECT_LMP_ERROR("fix ID SEAICE_BEAM_STATE is reserved.*nve.*must be renamed", deck(d));
 }
 
+TEST_F(Beam, ErrorUnfixOfTheStateFix)
+{
+  // the references and orientations go with it (thermo then said "Could not find thermo
+  // custom fix ID")
+  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never") +
+       "thermo_style custom step f_SEAICE_BEAM_STATE\nrun 0\nunfix SEAICE_BEAM_STATE\n");
+  EXPECT_LMP_ERROR(
+      "Bond seaice_beam: its internal fix SEAICE_BEAM_STATE was deleted \\(unfix\\?\\)",
+      deck("run 0"));
+}
+
 TEST_F(Beam, ErrorOnABondedParticleOfRadiusZero)
 {
   // a point particle in a bond (its section, 0, divides): an error naming it, not NaN
   deck(chain(2, 3, "1e9 0.3 1.0 0.1 never"));
   deck("set atom 2 diameter 0.0\nset atom 2 mass 1.0\nfix nve all nve\n");
-  EXPECT_LMP_ERROR("Bond seaice_beam: atom 2 of bond [12]-[23] has radius 0 and mass 1: a "
-                   "beam bond needs particles of radius > 0",
+  // (pair floe_coulomb's setup check, before the bond's, names it the same way)
+  EXPECT_LMP_ERROR("(Bond seaice_beam|Pair floe_coulomb): atom 2 (of bond [12]-[23] )?has radius "
+                   "0 and mass 1: a (beam bond|contact) needs particles of radius > 0",
                    deck("run 10"));
 }
 

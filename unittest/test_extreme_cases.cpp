@@ -226,9 +226,9 @@ std::string case_deck(const Case &c, LAMMPS_NS::LAMMPS *lmp, double &dt, int &st
   char buf[4096];
   size_t n;
   while ((n = fread(buf, 1, sizeof(buf), scr)) > 0) text.append(buf, n);
-  // fix seaice/timestep's warning, or a pair style's own at setup
+  // fix seaice/timestep's warning, or a style's own at setup
   const bool warned = text.find("above the safety fraction") != std::string::npos ||
-                      text.find("exceeds the critical timestep") != std::string::npos;
+                      text.find("times the critical timestep 2/omega") != std::string::npos;
   const bool overlap = text.find("times the smaller radius") != std::string::npos;
   if (c.result == STOPS) why += " ran on although it should have stopped;";
   if (warned != (c.warn == WARNS))
@@ -271,6 +271,110 @@ TEST_F(NonFinite, BondAndContactStylesStopTheRun)
   lmp = make_lammps(MPI_COMM_WORLD);
   deck(contact_pair(1.0, 1.0, 0.01, 0.0, true) + nan);
   EXPECT_LMP_ERROR("Pair ridge: atom 1 has a non-finite force on step 0", deck("run 2"));
+}
+
+// ---------------------------------------------------------------- the styles' own checks
+
+// without fix seaice/timestep: each style warns at setup from its own estimate of the stiffest
+// element it can meet, and stops a blow-up that stays finite with an error that names the
+// ratio of the timestep to that estimate (fix seaice/timestep gives the exact limits here)
+class DefaultChecks : public Fixture {
+ protected:
+  // the deck's critical timestep as fix seaice/timestep has it (then unfixed)
+  double dt_crit()
+  {
+    deck("fix dtc all seaice/timestep 0 action none\ntimestep 1e-12\nrun 0\n");
+    const double dtc = eval("f_dtc[1]");
+    deck("unfix dtc\n");
+    return dtc;
+  }
+  const std::string integrate = "fix nve all nve/sphere disc\nfix 2d all enforce2d\n";
+};
+
+TEST_F(DefaultChecks, BondAtItsCriticalTimestepWarns)
+{
+  // a single bond: the style's estimate is the exact one
+  deck(bonded_pair(1e8, "never") + integrate);
+  const double dtc = dt_crit();
+  std::string out = screen_of("timestep " + num(0.9 * dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("critical timestep")));
+  out = screen_of("timestep " + num(dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Bond seaice_beam: timestep " + num(dtc) +
+                                        " s is 1 times the critical timestep"));
+  EXPECT_THAT(out, ::testing::HasSubstr("stiffest bond (atoms 1 2)"));
+  EXPECT_THAT(out, ::testing::HasSubstr("use a timestep below " + num(0.5 * dtc)));
+}
+
+TEST_F(DefaultChecks, BondBlowUpStopsNamingTheRatio)
+{
+  // above the limit the bond's oscillation grows until an atom moves more than half its
+  // radius in a step (or the bond doubles its length): the package's error, not Lost atoms
+  for (double f : {1.1, 2.0}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(bonded_pair(1e8, "never") + integrate);
+    const double dtc = dt_crit();
+    deck("timestep " + num(f * dtc) + "\n");
+    EXPECT_LMP_ERROR("Bond seaice_beam: .* on step [0-9]+: the run has blown up; the timestep .* s "
+                     "is " +
+                         num(f) +
+                         " times the critical timestep .* s of the stiffest bond of "
+                         "Bond seaice_beam \\(atoms 1 2\\)",
+                     deck("run 100000\n"));
+  }
+}
+
+TEST_F(DefaultChecks, NegativeTimestepIsAnError)
+{
+  deck(bonded_pair(1e8, "never") + integrate);
+  EXPECT_LMP_ERROR("Bond seaice_beam: the timestep -1e-05 s is negative",
+                   deck("timestep -1e-5\nrun 10\n"));
+}
+
+TEST_F(DefaultChecks, ContactsNotTouchingAtSetupWarn)
+{
+  // two disks 0.1 m apart, approaching head-on at 1 m/s: the contact they will make is
+  // estimated from their types, sizes and masses (k_n = E w, k_t / k_n = 2(1-nu)/(2-nu),
+  // tangential mode 3 k_t (2/m) for disks)
+  const double r = 0.125, m = 917 * PI * r * r, kn = 1e8, kt = kn * 2 * 0.7 / 1.7;
+  const double dtc = 2.0 / std::sqrt(std::max(kn, 3 * kt) * 2 / m);
+  for (double f : {0.5, 1.0, 2.0}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(contact_pair(r, r, -0.1, 1.0, false) + integrate);
+    const std::string out = screen_of("timestep " + num(f * dtc) + "\nrun 0\n");
+    if (f < 1)
+      EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("critical timestep")));
+    else
+      EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Pair floe_coulomb: timestep " + num(f * dtc) +
+                                            " s is " + num(f) + " times the critical timestep"));
+  }
+}
+
+TEST_F(DefaultChecks, RidgeOfRadiusRatio100Warns)
+{
+  // the compression example's dt = 0.02 s against 1 m and 100 m floes (1 m thick) a
+  // micrometre apart: k_n = E h = 2e7 N/m on the small floe's mass
+  deck(contact_pair(1.0, 100.0, -1e-6, 1.0, true) + integrate);
+  const std::string out = screen_of("timestep 0.02\nrun 0\n");
+  EXPECT_THAT(out, ::testing::HasSubstr("WARNING: Pair ridge: timestep 0.02 s is"));
+}
+
+TEST_F(DefaultChecks, BuoyancyWithoutDragStopsNamingTheRatio)
+{
+  // a disk floating without drag at dt = 1 s: the water-line spring 2 r rho_w g on its mass
+  deck(box2d(50, false) +
+       "create_atoms 1 single 0 0 0\nset group all diameter 0.25\n"
+       "set group all density/disc 917\nfix g all gravity 9.81 vector 0 -1 0\n"
+       "fix water all buoyancy/drag side rho_water 1025\n" +
+       integrate);
+  const double m = 917 * PI * 0.125 * 0.125, dtc = 2.0 / std::sqrt(2 * 0.125 * 1025 * 9.81 / m);
+  const std::string out = screen_of("timestep " + num(0.9 * dtc) + "\nrun 0\n");
+  EXPECT_THAT(out, ::testing::Not(::testing::HasSubstr("critical timestep")));
+  EXPECT_LMP_ERROR("Fix buoyancy/drag: atom 1 moves .* on step [0-9]+: the run has blown up; the "
+                   "timestep 1 s is " +
+                       num(1.0 / dtc) + " times the critical timestep",
+                   deck("timestep 1\nrun 100000\n"));
 }
 
 class Extreme : public ::testing::TestWithParam<Case> {};

@@ -660,6 +660,15 @@ TEST_F(Ridge, Errors)
                         "pair_coeff * * 2e7 0.3 0.4 1e6\nrun 0"));
 }
 
+TEST_F(Ridge, ErrorUserFixWithTheHeatID)
+{
+  deck(two_floes(1.9, 0.0, 1.0, 1.0, 0.5, 0.5, "pair_style ridge heat yes\n") +
+       "fix SEAICE_RIDGE_HEAT all nve\n");
+  EXPECT_LMP_ERROR("Pair ridge heat yes: fix ID SEAICE_RIDGE_HEAT is reserved for the per-atom "
+                   "heat vectors.*style nve with that ID must be renamed",
+                   deck("run 0"));
+}
+
 TEST_F(Ridge, ErrorIn3D)
 {
   deck("units si\natom_style sphere\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n"

@@ -19,6 +19,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_seaice_beam_state.h"
+#include "fix_seaice_timestep.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -49,7 +50,8 @@ BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
       any_damped(false), any_breaking(false), ledger(false), width(1.0), window(0), youngs(nullptr),
       poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
       sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr),
-      state_before_restart_data(false), comm_cutoff(0.0), stretch_warned(false)
+      state_before_restart_data(false), comm_cutoff(0.0), stretch_warned(false),
+      step_check("Bond seaice_beam", "bond")
 {
   Seaice::cite(lmp);
 #if SEAICE_LAMMPS_MODERN
@@ -197,6 +199,12 @@ void BondSeaiceBeam::init_style()
     error->warning(FLERR, "Bond seaice_beam: pair style " + std::string(force->pair_style) +
                               " also acts on bonded pairs; pair_style floe_coulomb does not");
 
+  if (state && !state_before_restart_data && !FixSeaiceBeamState::find(modify))
+    error->all(FLERR, std::string("Bond seaice_beam: its internal fix ") + FixSeaiceBeamState::ID +
+                          " was deleted (unfix?): it holds the particles' orientations and the "
+                          "bonds' reference states, which went with it; it must not be unfixed "
+                          "(a new bond_style seaice_beam with its bond_coeff starts the bonds "
+                          "anew from the current positions)");
   if (state_before_restart_data) {    // made again: LAMMPS hands it the restart file's state
     modify->delete_fix(FixSeaiceBeamState::ID);
     state_before_restart_data = false;
@@ -590,6 +598,68 @@ bool BondSeaiceBeam::loads(int i, int m, Beam &bm, double &util)
   return true;
 }
 
+/* ----------------------------------------------------------------------
+   the stiffest bond element with an end in groupbit (every bond of a local atom: the bond
+   style's own section and stiffness, loads(), at its current length), each particle's mass
+   and inertia I = icoef m r^2 divided by share (its elements: bonds and contacts for fix
+   seaice/timestep, bonds for the bond style's own check), of local and ghost atoms
+------------------------------------------------------------------------- */
+
+Seaice::StepLimit BondSeaiceBeam::stable_step(int groupbit, double icoef, const double *share)
+{
+  Seaice::StepLimit limit;
+  if (!atom->num_bond) return limit;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *mask = atom->mask;
+  tagint *tag = atom->tag;
+  const bool dim3 = (domain->dimension == 3);
+  Beam bm;
+  double util;
+  for (int i = 0; i < atom->nlocal; i++) {
+    for (int m = 0; m < atom->num_bond[i]; m++) {
+      if (!loads(i, m, bm, util)) continue;
+      int j = atom->map(atom->bond_atom[i][m]);
+      if (j < 0) continue;
+      j = domain->closest_image(i, j);
+      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
+      double len2 = 0.0;
+      for (int k = 0; k < 3; k++) len2 += (x[j][k] - x[i][k]) * (x[j][k] - x[i][k]);
+      const double ia = icoef * rmass[i] * radius[i] * radius[i];
+      const double ib = icoef * rmass[j] * radius[j] * radius[j];
+      if (!(ia > 0.0) || !(ib > 0.0) || !(len2 > 0.0)) continue;
+      // each particle's mass and inertia shared out among its elements: the highest element
+      // frequency then bounds the assembled system's (Irons' element eigenvalue theorem)
+      const double na = share[i], nb = share[j];
+      const double w2 = FixSeaiceTimestep::beam_omega2(bm, sqrt(len2), rmass[i] / na, rmass[j] / nb,
+                                                       ia / na, ib / nb, dim3);
+      // the dampers, 2 zeta sqrt(m_eff k) with the full masses, damp the element of shared
+      // masses by zeta sqrt(m_eff / m_eff,shared) = zeta sqrt((na mb + nb ma)/(ma + mb)); the
+      // velocity Verlet limit of a mode of damping ratio z is 2/omega (sqrt(1+z^2) - z)
+      const double s = std::fmax((na * rmass[j] + nb * rmass[i]) / (rmass[i] + rmass[j]),
+                                 (na * ib + nb * ia) / (ia + ib));
+      const double z = zeta[atom->bond_type[i][m]] * sqrt(s);
+      const double cut = sqrt(1.0 + z * z) - z;
+      limit.consider(w2 / (cut * cut), tag[i], tag[j]);
+    }
+  }
+  return limit;
+}
+
+/* ----------------------------------------------------------------------
+   at a run's setup: the timestep against the stiffest bond, each particle's mass shared
+   among its intact bonds (as counted by this setup's force evaluation)
+------------------------------------------------------------------------- */
+
+void BondSeaiceBeam::check_setup()
+{
+  state->share_counts();
+  const int nall = atom->nlocal + atom->nghost;
+  std::vector<double> share(nall);
+  for (int i = 0; i < nall; i++) share[i] = std::max(1.0, state->nbond[i]);
+  step_check.setup(lmp, stable_step(1, Seaice::default_inertia(domain->dimension), share.data()));
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondSeaiceBeam::compute(int eflag, int vflag)
@@ -630,6 +700,10 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
       // clang-format on
   }
   state->finish_counts();
+  if (update->setupflag)
+    check_setup();
+  else if (neighbor->ago == 0)
+    step_check.guard_motion(lmp, 1);    // a blow-up that stays finite (see the pair styles)
   if (!any_breaking) return;
 
   // this rank's broken bonds: out of the bond list here; the state fix takes them out of the
@@ -726,8 +800,9 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
     }
   };
 
-  double length2 = 0.0;    // the squared lengths summed: inf or NaN when a position is
-  int pending = -1;        // 3d: a bond waiting for a second one, to compute both at once
+  double length2 = 0.0;     // the squared lengths summed: inf or NaN when a position is
+  double stretch = -1.0;    // L^2 - (2 L0)^2 at most: > 0 when a bond is twice its length
+  int pending = -1;         // 3d: a bond waiting for a second one, to compute both at once
   chords.resize(2 * (size_t)nbondlist);
   double *li0 = chords.data();
   const int BLOCK = 256;
@@ -746,6 +821,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       const double dx = xb[0] - xa[0], dy = xb[1] - xa[1], dz = xb[2] - xa[2];
       li0[2 * n] = dx * dx + dy * dy + dz * dz;
       length2 += li0[2 * n];
+      stretch = std::max(stretch, li0[2 * n] - 4.0 * it.l0 * it.l0);
     }
     for (int n = nblock; n < nend; n++) {    // as chord<3>(), on contiguous data
       const double len = sqrt(li0[2 * n]);
@@ -844,6 +920,16 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   }
   // a position gone to inf or NaN (the run blew up): stop now, naming the atom
   if (!std::isfinite(length2)) Seaice::check_finite(lmp, "Bond seaice_beam");
+  // a blow-up that stays finite: a bond stretched to twice its length and more
+  if (stretch > 0.0 && !update->setupflag)
+    for (int n = 0; n < nbondlist; n++) {
+      const Item &it = items[n];
+      if (it.a < 0 || !(chords[2 * n] > 2.0 * it.l0)) continue;
+      step_check.blown_up(lmp, "bond " + std::to_string(atom->tag[it.a]) + "-" +
+                                   std::to_string(atom->tag[it.b]) + " is " +
+                                   Seaice::gnum(chords[2 * n] / it.l0) + " times its length " +
+                                   Seaice::gnum(it.l0) + " m");
+    }
 }
 
 /* ---------------------------------------------------------------------- */

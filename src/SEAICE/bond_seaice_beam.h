@@ -14,6 +14,7 @@ BondStyle(seaice_beam,BondSeaiceBeam);
 
 #include "bond.h"
 #include "seaice_beam.h"
+#include "seaice_stability.h"
 
 #include <vector>
 
@@ -42,10 +43,12 @@ class BondSeaiceBeam : public Bond {
   // compute seaice/energy: tally, every step of the coming run, the work of the dampers and
   // the elastic energy of the bonds that break (into the state fix's edamp and ebreak)
   void tally_energy() { ledger = true; }
-  // fix seaice/timestep: the damping ratio of bond type t, and the intact bonds of a local
-  // atom as counted at the last force evaluation (0 when not counted yet)
-  double damping(int t) const { return zeta[t]; }
+  // fix seaice/timestep: the intact bonds of a local atom as counted at the last force
+  // evaluation (0 when not counted yet), and the stiffest bond element with an end in
+  // groupbit, the masses and inertias (icoef m r^2) divided by share (local and ghost atoms)
   double bonds_at(int i) const;
+  Seaice::StepLimit stable_step(int groupbit, double icoef, const double *share);
+  const Seaice::StepCheck &timestep_check() const { return step_check; }
 
  private:
   // per-bond constants of the bonds in the neighbor bond list, made when the list is built
@@ -81,10 +84,12 @@ class BondSeaiceBeam : public Bond {
   bool state_before_restart_data;    // made by read_restart, before the file's fix data
   double comm_cutoff;                // the ghost cutoff (init)
   bool stretch_warned;               // a bond grew longer than it in this run
+  Seaice::StepCheck step_check;      // the timestep against the stiffest bond, the guards
 
   void allocate();
   void attach_state();
   void check_stretch();
+  void check_setup();
   void make_reference(int, int, double *);
   void section(int, int, int, double, SeaiceBeam::Beam &) const;
   void constants(int, int, int, double, bool, Item &, SeaiceBeam::Beam &);

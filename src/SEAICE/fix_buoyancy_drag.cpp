@@ -17,6 +17,7 @@
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "seaice_cite.h"
 #include "seaice_grid_flow.h"
 #include "seaice_thickness.h"
@@ -47,7 +48,8 @@ static inline double implicit_drag(double a, double g, double v, double f, doubl
 
 FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), thickness_index(-1), grid_time_offset(0.0), grid_lon0(0.0),
-      grid_lat0(0.0), grid_origin(false), nmax(0), ediss(0.0), epending(0.0), vec_step(-1)
+      grid_lat0(0.0), grid_origin(false), nmax(0),
+      step_check("Fix buoyancy/drag", "water-line spring"), ediss(0.0), epending(0.0), vec_step(-1)
 {
   Seaice::cite(lmp);
   Seaice::require_si(lmp, "Fix buoyancy/drag");
@@ -442,6 +444,14 @@ void FixBuoyancyDrag::setup(int vflag)
     error->all(FLERR, "Fix buoyancy/drag plan: " + std::to_string(all[1]) +
                           " particles have a thickness d_" + thickness_name + " <= 0");
 
+  // the timestep against the stiffest water-line spring any particle can meet: at its widest
+  Seaice::StepLimit widest;
+  if (mode == SIDE)
+    for (int i = 0; i < atom->nlocal; i++)
+      if (mask[i] & groupbit)
+        widest.consider(spring(radius[i], 0.0) / atom->rmass[i], atom->tag[i], 0);
+  step_check.setup(lmp, widest);
+
   // the forces of setup act on the first initial half kick only (v_0 -> v_1/2, the work
   // that post_force counts as its final half kick); nothing is owed from an earlier run
   const double keep = ediss;
@@ -506,6 +516,8 @@ void FixBuoyancyDrag::finish_tally(double e1, double e2)
 
 void FixBuoyancyDrag::post_force(int /*vflag*/)
 {
+  // a blow-up that stays finite (see the pair styles)
+  if (!update->setupflag && neighbor->ago == 0) step_check.guard_motion(lmp, groupbit);
   eval_flow(current, "current");
   eval_flow(wind, "wind");
   for (double &v : fsum) v = 0.0;
@@ -742,16 +754,19 @@ Seaice::StepLimit FixBuoyancyDrag::stable_step(int gbit, double /*icoef*/)
   Seaice::StepLimit limit;
   if (mode != SIDE) return limit;
   double **x = atom->x;
-  const double wg = rho_w * gravity;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & gbit)) continue;
     const double r = atom->radius[i], u = x[i][vert] - sea_level;
     if (std::fabs(u) >= r || !(atom->rmass[i] > 0.0)) continue;
-    const double w2 = r * r - u * u;
-    const double k = wg * ((dim == 2) ? 2.0 * sqrt(w2) : MY_PI * w2);
-    limit.consider(k / atom->rmass[i], atom->tag[i], 0);
+    limit.consider(spring(r, u) / atom->rmass[i], atom->tag[i], 0);
   }
   return limit;
+}
+
+double FixBuoyancyDrag::spring(double r, double u) const
+{
+  const double w2 = r * r - u * u;
+  return rho_w * gravity * ((dim == 2) ? 2.0 * sqrt(w2) : MY_PI * w2);
 }
 
 /* ---------------------------------------------------------------------- */

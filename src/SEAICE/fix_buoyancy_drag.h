@@ -41,6 +41,8 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   // drag is implicit and sets no limit)
   Seaice::StepLimit stable_step(int groupbit, double icoef) override;
   bool has_buoyancy() const { return mode == SIDE; }
+  // its own check of the timestep (at setup) and guard (during the run)
+  const Seaice::StepCheck &timestep_check() const { return step_check; }
 
   // submerged part of a disk (per unit length) or a sphere of radius r whose lowest point lies
   // d below the water line: volume and hydrostatic potential energy / (rho_w g)
@@ -74,6 +76,7 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   double grid_time_offset, grid_lon0, grid_lat0;    // keywords time_offset, origin
   bool grid_origin;
   int nmax;
+  Seaice::StepCheck step_check;    // against the stiffest water-line spring
 
   double ediss;         // energy taken out of the particles by drag on this rank (J)
   double epending;      // work of the last drag force on the coming initial half kick
@@ -88,6 +91,8 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   double flow_at(const Flow &, int, int) const;
   void finish_tally(double, double);
   void check_finite();
+  // the water-line spring of a particle of radius r whose centre is u above the sea level
+  double spring(double r, double u) const;
   void side_view();
   void plan_view();
 };

@@ -33,7 +33,7 @@ using namespace FixConst;
 FixSeaiceBeamState::FixSeaiceBeamState(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), quat(nullptr), rot(nullptr), cs(nullptr), ref(nullptr), nbond(nullptr),
       nbroken(0), edamp(0.0), ebreak(0.0), window(0), maxbond(0), nmax_atom(0), nmax_rot(0),
-      last_update(-1), local(nullptr), nmax_local(0)
+      forward_counts(false), last_update(-1), local(nullptr), nmax_local(0)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix SEAICE_BEAM_STATE command (internal fix)");
   if (!atom->molecular)
@@ -520,7 +520,10 @@ int FixSeaiceBeamState::pack_forward_comm(int n, int *list, double *buf, int /*p
 {
   int m = 0;
   for (int k = 0; k < n; k++)
-    for (int c = 0; c < 4; c++) buf[m++] = quat[list[k]][c];
+    if (forward_counts)
+      buf[m++] = nbond[list[k]];
+    else
+      for (int c = 0; c < 4; c++) buf[m++] = quat[list[k]][c];
   return m;
 }
 
@@ -528,7 +531,10 @@ void FixSeaiceBeamState::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 4; c++) quat[i][c] = buf[m++];
+    if (forward_counts)
+      nbond[i] = buf[m++];
+    else
+      for (int c = 0; c < 4; c++) quat[i][c] = buf[m++];
 }
 
 void FixSeaiceBeamState::clear_counts()
@@ -540,6 +546,13 @@ void FixSeaiceBeamState::clear_counts()
 void FixSeaiceBeamState::finish_counts()
 {
   SeaiceCompat::reverse_comm(comm, this);
+}
+
+void FixSeaiceBeamState::share_counts()
+{
+  forward_counts = true;
+  SeaiceCompat::forward_comm(comm, this);
+  forward_counts = false;
 }
 
 int FixSeaiceBeamState::pack_reverse_comm(int n, int first, double *buf)

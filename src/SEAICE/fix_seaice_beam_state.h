@@ -77,6 +77,8 @@ class FixSeaiceBeamState : public Fix {
   void clear_counts();
   void count(int i) { nbond[i] += 1.0; }
   void finish_counts();
+  // the owners' counts to the ghosts (after finish_counts())
+  void share_counts();
   // the bonds that broke on this rank, as (owner, partner) of the bond list (collective):
   // out of the atoms' bonds and special lists, counted, handed over to the pair style and
   // recorded; ledger: their energy, less that of the contacts they become, into ebreak
@@ -94,6 +96,7 @@ class FixSeaiceBeamState : public Fix {
 
  private:
   int maxbond, nmax_atom, nmax_rot;
+  bool forward_counts;    // forward comm of nbond instead of the orientations
   bigint last_update;
   std::vector<double> records;    // 6 values per bond broken in this window on this rank
   double **local;                 // their view for dump local

@@ -208,53 +208,6 @@ double FixSeaiceTimestep::beam_omega2(const SeaiceBeam::Beam &bm, double len, do
 }
 
 /* ----------------------------------------------------------------------
-   every seaice_beam bond of a local atom with an end in the group, the bond style's own
-   section and stiffness (BondSeaiceBeam::loads), its current length
-------------------------------------------------------------------------- */
-
-Seaice::StepLimit FixSeaiceTimestep::bond_limit()
-{
-  Seaice::StepLimit limit;
-  auto bond = dynamic_cast<BondSeaiceBeam *>(force->bond_match("seaice_beam"));
-  if (!bond || !atom->num_bond) return limit;
-  double **x = atom->x;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  int *mask = atom->mask;
-  tagint *tag = atom->tag;
-  const bool dim3 = (domain->dimension == 3);
-  SeaiceBeam::Beam bm;
-  double util;
-  for (int i = 0; i < atom->nlocal; i++) {
-    for (int m = 0; m < atom->num_bond[i]; m++) {
-      if (!bond->loads(i, m, bm, util)) continue;
-      int j = atom->map(atom->bond_atom[i][m]);
-      if (j < 0) continue;
-      j = domain->closest_image(i, j);
-      if (!(mask[i] & groupbit) && !(mask[j] & groupbit)) continue;
-      double len2 = 0.0;
-      for (int k = 0; k < 3; k++) len2 += (x[j][k] - x[i][k]) * (x[j][k] - x[i][k]);
-      const double ia = icoef * rmass[i] * radius[i] * radius[i];
-      const double ib = icoef * rmass[j] * radius[j] * radius[j];
-      if (!(ia > 0.0) || !(ib > 0.0) || !(len2 > 0.0)) continue;
-      // each particle's mass and inertia shared out among its elements: the highest element
-      // frequency then bounds the assembled system's (Irons' element eigenvalue theorem)
-      const double na = nelem[i], nb = nelem[j];
-      const double w2 =
-          beam_omega2(bm, sqrt(len2), rmass[i] / na, rmass[j] / nb, ia / na, ib / nb, dim3);
-      // the dampers, 2 zeta sqrt(m_eff k) with the full masses, damp the element of shared
-      // masses by zeta sqrt(m_eff / m_eff,shared) = zeta sqrt((na mb + nb ma)/(ma + mb)); the
-      // velocity Verlet limit of a mode of damping ratio z is 2/omega (sqrt(1+z^2) - z)
-      const double share = std::fmax((na * rmass[j] + nb * rmass[i]) / (rmass[i] + rmass[j]),
-                                     (na * ib + nb * ia) / (ia + ib));
-      const double z = bond->damping(atom->bond_type[i][m]) * sqrt(share);
-      const double cut = sqrt(1.0 + z * z) - z;
-      limit.consider(w2 / (cut * cut), tag[i], tag[j]);
-    }
-  }
-  return limit;
-}
-
-/* ----------------------------------------------------------------------
    values: [1] dt_crit (s), [2] dt / dt_crit, [3] the binding mechanism (0 none, 1 bonds,
    2 floe_coulomb, 3 ridge, 4 buoyancy), [4], [5] the atoms that set it, [6]-[9] dt_crit of
    bonds, floe_coulomb, ridge, buoyancy (inf when absent)
@@ -264,7 +217,8 @@ void FixSeaiceTimestep::check(bool report)
 {
   count_elements();
   Seaice::StepLimit local[NMECH];
-  local[BOND] = bond_limit();
+  auto bond = dynamic_cast<BondSeaiceBeam *>(force->bond_match("seaice_beam"));
+  if (bond) local[BOND] = bond->stable_step(groupbit, icoef, nelem);
   for (int m : {FLOE_COULOMB, RIDGE})
     if (auto p = contacts(m)) local[m] = p->stable_step(groupbit, icoef, nelem);
   for (int n = 0; n < modify->nfix; n++) {

@@ -58,7 +58,6 @@ class FixSeaiceTimestep : public Fix {
   void check(bool report);
   class PairSeaiceContact *contacts(int mechanism);
   void count_elements();
-  Seaice::StepLimit bond_limit();
 };
 
 }    // namespace LAMMPS_NS

@@ -49,6 +49,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
 {
   coeff_arrays = {&youngs, &poisson, &friction, &zeta_n, &zeta_t};
   counters = {0, 1};    // the dissipated energies: friction, damping
+  overlap_note = "such contacts eject the particles";
 }
 
 /* ----------------------------------------------------------------------
@@ -310,6 +311,26 @@ void PairFloeCoulomb::scan(const std::function<void(const Touch &)> &visit)
     const double mj = (mask[j] & freeze_group_bit) ? inf : rmass[j];
     visit({i, j, kn, kt, mi, mj, ov / std::min(radius[i], radius[j])});
   }
+}
+
+// the size that a new contact's stiffness grows with: the radius
+double PairFloeCoulomb::size_of(int i) const
+{
+  return atom->radius[i];
+}
+
+// a new contact of a and b, linear (Hertz's stiffness grows from 0 with the overlap)
+bool PairFloeCoulomb::new_contact(const Stand &a, const Stand &b, double &kn, double &kt) const
+{
+  if (domain->dimension == 3 && hertz) return false;
+  Seaice::ContactLaw c;
+  if (domain->dimension == 2)
+    law<2>(a.type, b.type, a.r, b.r, 1.0, 0.0, c);
+  else
+    law<3>(a.type, b.type, a.r, b.r, 1.0, 0.0, c);
+  kn = c.kn;
+  kt = (c.mu > 0.0) ? c.kt : 0.0;
+  return true;
 }
 
 // The neighbor pairs as flat arrays (atoms i, j and the touch flag of fix neigh/history's slot,

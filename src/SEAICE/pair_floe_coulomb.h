@@ -49,6 +49,8 @@ class PairFloeCoulomb : public PairSeaiceContact {
   bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
 
   void scan(const std::function<void(const Touch &)> &visit) override;
+  double size_of(int i) const override;
+  bool new_contact(const Stand &, const Stand &, double &, double &) const override;
   void flatten_pairs();
   void mark_bonded();
 

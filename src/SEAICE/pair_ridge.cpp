@@ -69,6 +69,8 @@ PairRidge::PairRidge(LAMMPS *lmp)
   coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
   // the dissipated and released energies, the failures so far, the area redistributed
   counters = {0, 1, 4, 5, 6};
+  overlap_note = "an intact contact this deep fails at once where K_Ic > 0 (its force is "
+                 "capped) and slides; with K_Ic = 0 it ejects the particles";
 }
 
 PairRidge::~PairRidge()
@@ -407,6 +409,15 @@ void PairRidge::scan(const std::function<void(const Touch &)> &visit)
              (radsum - sqrt(rsq)) / std::min(radius[i], radius[j])});
     }
   }
+}
+
+// a new, intact contact of a and b
+bool PairRidge::new_contact(const Stand &a, const Stand &b, double &kn, double &kt) const
+{
+  const TypeLaw &l = type_law(a.type, b.type);
+  law(l, a.size, b.size, kn, kt);
+  if (!(l.mu > 0.0)) kt = 0.0;
+  return true;
 }
 
 template <int EVFLAG> void PairRidge::eval()

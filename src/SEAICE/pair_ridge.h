@@ -58,6 +58,8 @@ class PairRidge : public PairSeaiceContact {
   void redistribute_areas();
 
   void scan(const std::function<void(const Touch &)> &visit) override;
+  double size_of(int i) const override { return hall[i]; }
+  bool new_contact(const Stand &, const Stand &, double &, double &) const override;
 
   // the stiffness of a contact of law l between floes of thicknesses hi, hj: k_n = E h_min
   // (E A / R with A = R h_min, Granular.jl), k_t = k_n k_t/k_n

@@ -22,6 +22,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -41,8 +42,15 @@ void HeatTally::attach(LAMMPS *lmp, const char *style)
 {
   owner = lmp;
   int flag, cols;
-  if (lmp->atom->find_custom(names[0].c_str(), flag, cols) < 0)
+  if (lmp->atom->find_custom(names[0].c_str(), flag, cols) < 0) {
+    const int ifix = lmp->modify->find_fix(id);
+    if (ifix >= 0)
+      lmp->error->all(FLERR, std::string("Pair ") + style + " heat yes: fix ID " + id +
+                                 " is reserved for the per-atom heat vectors of the pair style; "
+                                 "the fix of style " +
+                                 lmp->modify->fix[ifix]->style + " with that ID must be renamed");
     lmp->modify->add_fix(id + " all property/atom d_" + names[0] + " d_" + names[1] + " ghost no");
+  }
   for (int k = 0; k < 2; k++) {
     index[k] = lmp->atom->find_custom(names[k].c_str(), flag, cols);
     if (index[k] < 0 || flag != 1 || cols != 0)
@@ -100,10 +108,16 @@ void Seaice::reserve_history_fix(LAMMPS *lmp, const std::string &id)
   if (lmp->domain->box_exist) lmp->modify->add_fix(id + "_DUMMY all DUMMY");
 }
 
-FixNeighHistory *Seaice::make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id,
-                                          int nvalues)
+FixNeighHistory *Seaice::make_history_fix(LAMMPS *lmp, Pair *pair, const char *style,
+                                          const std::string &id, int nvalues)
 {
   const std::string args = id + " all NEIGH_HISTORY " + std::to_string(nvalues);
+  const int ifix = lmp->modify->find_fix(id);
+  if (ifix >= 0)
+    lmp->error->all(FLERR, std::string("Pair ") + style + ": fix ID " + id +
+                               " is reserved for the contact history of the pair style; the fix "
+                               "of style " +
+                               lmp->modify->fix[ifix]->style + " with that ID must be renamed");
   Fix *fix;
   if (lmp->modify->find_fix(id + "_DUMMY") >= 0)
     fix = lmp->modify->replace_fix(id + "_DUMMY", args, 1);
@@ -244,7 +258,8 @@ PairSeaiceContact::PairSeaiceContact(LAMMPS *lmp, const char *style_, const char
                                      const char *heat0, const char *heat1)
     : Pair(lmp), style(style_), history_id(history_id_), nhistory(nhistory_), heat(0),
       youngs(nullptr), poisson(nullptr), friction(nullptr), zeta_n(nullptr), zeta_t(nullptr),
-      ntp1(0), maxrad(nullptr), dt(0.0), fix_history(nullptr), heat_tally(heat_fix, heat0, heat1)
+      ntp1(0), maxrad(nullptr), dt(0.0), fix_history(nullptr), heat_tally(heat_fix, heat0, heat1),
+      step_check((std::string("Pair ") + style_).c_str(), "contact"), warned_overlap(false)
 {
   Seaice::cite(lmp);
   single_enable = 1;
@@ -354,7 +369,7 @@ void PairSeaiceContact::init_style()
                              "'comm_modify vel yes'");
   SeaiceCompat::request_size_list(neighbor, this, instance_me, true);
   dt = update->dt;
-  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, history_id, nhistory);
+  if (!fix_history) fix_history = Seaice::make_history_fix(lmp, this, style, history_id, nhistory);
   if (heat) heat_tally.attach(lmp, style);
   Seaice::max_radius_per_type(lmp, maxrad);           // the cutoff
   Seaice::gather_counters(lmp, pvector, counters);    // write_restart initializes first
@@ -363,17 +378,117 @@ void PairSeaiceContact::init_style()
 void PairSeaiceContact::end_of_compute()
 {
   if (update->setupflag) {
-    Seaice::StepLimit limit, overlap;
+    // the timestep against the stiffest contact, touching now or to be made; start overlaps
+    Seaice::StepLimit limit = stiffest_new_contact(), overlap;
     const double icoef = Seaice::default_inertia(domain->dimension);
     scan([&](const Touch &t) {
       const tagint *tag = atom->tag;
       limit.consider(Seaice::contact_omega2(t.kn, t.kt, t.mi, t.mj, icoef), tag[t.i], tag[t.j]);
       overlap.consider(t.overlap, tag[t.i], tag[t.j]);
     });
-    setup_warnings.check(lmp, style, limit, overlap);
-  }
+    step_check.setup(lmp, limit);
+    const Seaice::StepLimit o = Seaice::reduce_max(lmp, overlap);
+    if (o.omega2 > 1.0 && !warned_overlap) {
+      warned_overlap = true;
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       std::string("Pair ") + style + ": atoms " + std::to_string(o.id[0]) + " " +
+                           std::to_string(o.id[1]) + " overlap by " + Seaice::gnum(o.omega2) +
+                           " times the smaller radius at the start of the run: " + overlap_note);
+    }
+  } else if (neighbor->ago == 0)
+    // a blow-up that stays finite: atoms move further in a step (and the lists are built
+    // again on every step) until they are lost
+    step_check.guard_motion(lmp, 1);
   // the cumulative counters onto rank 0 before a restart file is written (rank 0 writes it)
   if (Seaice::restart_step(lmp)) Seaice::gather_counters(lmp, pvector, counters);
+}
+
+/* ----------------------------------------------------------------------
+   the stiffest contact that the types, sizes and masses present can make (at setup; every
+   rank the same): each type's stand-ins (Stand) paired with every other's and with
+   themselves where the type has more atoms.  Checks the atoms' radius and mass on the way.
+------------------------------------------------------------------------- */
+
+Seaice::StepLimit PairSeaiceContact::stiffest_new_contact()
+{
+  const int ntypes = atom->ntypes, nlocal = atom->nlocal;
+  const double *radius = atom->radius, *rmass = atom->rmass;
+  const int *type = atom->type, *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const double inf = std::numeric_limits<double>::infinity();
+  int prescribed = 0;    // the groups whose motion is prescribed
+  for (int n = 0; n < modify->nfix; n++)
+    if (utils::strmatch(modify->fix[n]->style, "^move") ||
+        utils::strmatch(modify->fix[n]->style, "^freeze"))
+      prescribed |= modify->fix[n]->groupbit;
+  std::vector<int> mine(ntypes + 1, 0);    // the types of this style
+  for (int t = 1; t <= ntypes; t++)
+    for (int u = 1; u <= ntypes; u++) mine[t] = mine[t] || setflag[t][u];
+
+  // this rank's stand-ins: [type][lightest, largest, largest per mass]
+  const Stand none = {inf, 0.0, 0.0, 0, 0};
+  std::vector<Stand> local(3 * (ntypes + 1), none);
+  std::vector<double> count(ntypes + 1, 0.0);
+  tagint bad = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const int t = type[i];
+    if (!mine[t]) continue;
+    if (!(radius[i] > 0.0) || !(rmass[i] > 0.0)) {
+      if (bad == 0 || tag[i] < bad) bad = tag[i];
+      continue;
+    }
+    count[t] += 1.0;
+    const Stand s = {(mask[i] & prescribed) ? inf : rmass[i], radius[i], size_of(i), tag[i], t};
+    Stand *best = &local[3 * t];
+    auto before = [](double a, double b, tagint ta, tagint tb) {
+      return a < b || (a == b && ta < tb);
+    };
+    if (best[0].tag == 0 || before(s.m, best[0].m, s.tag, best[0].tag)) best[0] = s;
+    if (best[1].tag == 0 || before(-s.size, -best[1].size, s.tag, best[1].tag)) best[1] = s;
+    if (best[2].tag == 0 || before(-s.size / s.m, -best[2].size / best[2].m, s.tag, best[2].tag))
+      best[2] = s;
+  }
+  // a particle of radius or mass 0: the first of them named (its values, from its rank)
+  tagint first = bad ? bad : MAXTAGINT;
+  MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (first != MAXTAGINT) {
+    double rm[2] = {0.0, 0.0};
+    for (int i = 0; i < nlocal; i++)
+      if (tag[i] == first) rm[0] = radius[i], rm[1] = rmass[i];
+    MPI_Allreduce(MPI_IN_PLACE, rm, 2, MPI_DOUBLE, MPI_SUM, world);
+    error->all(FLERR, std::string("Pair ") + style + ": atom " + std::to_string(first) +
+                          " has radius " + Seaice::gnum(rm[0]) + " and mass " +
+                          Seaice::gnum(rm[1]) +
+                          ": a contact needs particles of radius > 0 and mass > 0");
+  }
+  MPI_Allreduce(MPI_IN_PLACE, count.data(), ntypes + 1, MPI_DOUBLE, MPI_SUM, world);
+  // every rank's, as 5 values each
+  const int nvals = 5 * 3 * (ntypes + 1);
+  std::vector<double> flat(nvals), all((size_t)nvals * comm->nprocs);
+  for (size_t k = 0; k < local.size(); k++) {
+    const Stand &s = local[k];
+    const double v[5] = {s.m, s.r, s.size, (double)s.tag, (double)s.type};
+    for (int c = 0; c < 5; c++) flat[5 * k + c] = v[c];
+  }
+  MPI_Allgather(flat.data(), nvals, MPI_DOUBLE, all.data(), nvals, MPI_DOUBLE, world);
+  std::vector<Stand> stands;
+  for (size_t k = 0; k < all.size(); k += 5)
+    if (all[k + 3] > 0.0)
+      stands.push_back({all[k], all[k + 1], all[k + 2], (tagint)all[k + 3], (int)all[k + 4]});
+
+  // all pairs of them (the same atoms on every rank); rank 0 alone reports the largest
+  Seaice::StepLimit limit;
+  const double icoef = Seaice::default_inertia(domain->dimension);
+  for (size_t a = 0; a < stands.size(); a++)
+    for (size_t b = a; b < stands.size(); b++) {
+      const Stand &sa = stands[a], &sb = stands[b];
+      if (sa.tag == sb.tag && (a != b || count[sa.type] < 2.0)) continue;
+      double kn, kt;
+      if (!new_contact(sa, sb, kn, kt)) return Seaice::StepLimit();
+      limit.consider(Seaice::contact_omega2(kn, kt, sa.m, sb.m, icoef), sa.tag, sb.tag);
+    }
+  return comm->me == 0 ? limit : Seaice::StepLimit();
 }
 
 void PairSeaiceContact::count_contacts(double *count)

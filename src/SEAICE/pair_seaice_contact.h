@@ -55,9 +55,11 @@ namespace Seaice {
 
   // the contact history fix "<id>" (nvalues per contact): its placeholder "<id>_DUMMY" is made
   // by the pair style's constructor (so that the fix keeps that place in the list of fixes),
-  // replaced in the first init_style(), and whichever exists is deleted with the pair style
+  // replaced in the first init_style(), and whichever exists is deleted with the pair style; a
+  // fix of the deck's with that ID is an error naming the style
   void reserve_history_fix(LAMMPS *lmp, const std::string &id);
-  FixNeighHistory *make_history_fix(LAMMPS *lmp, Pair *pair, const std::string &id, int nvalues);
+  FixNeighHistory *make_history_fix(LAMMPS *lmp, Pair *pair, const char *style,
+                                    const std::string &id, int nvalues);
   void delete_history_fix(LAMMPS *lmp, FixNeighHistory *fix, const std::string &id);
 
   // the n history values of the pair (i, j): from i's neighbors, or negated from j's
@@ -109,6 +111,8 @@ class PairSeaiceContact : public Pair {
   // by share (its elements)
   void count_contacts(double *count);
   Seaice::StepLimit stable_step(int groupbit, double icoef, const double *share);
+  // the style's own check of the timestep (at setup) and guard (during the run)
+  const Seaice::StepCheck &timestep_check() const { return step_check; }
 
  protected:
   // style: its name in messages; nhistory: values per contact; nsingle, nextra: the lengths
@@ -138,7 +142,9 @@ class PairSeaiceContact : public Pair {
   double dt;
   class FixNeighHistory *fix_history;
   Seaice::HeatTally heat_tally;
-  Seaice::SetupWarnings setup_warnings;
+  Seaice::StepCheck step_check;
+  std::string overlap_note;    // what a start overlap past the smaller radius does
+  bool warned_overlap;
 
   void allocate();
   // E, nu, mu, zeta_n, zeta_t (and the derived style's extra values) for types I, J (checked)
@@ -159,6 +165,19 @@ class PairSeaiceContact : public Pair {
     double kn, kt, mi, mj, overlap;
   };
   virtual void scan(const std::function<void(const Touch &)> &visit) = 0;
+  // An atom that stands for its type in the setup estimate of the stiffest contact: per type
+  // the lightest, the largest and the largest per mass (size: the radius, or what the style's
+  // stiffness grows with, size_of()); prescribed atoms (fix move, fix freeze) have mass inf
+  struct Stand {
+    double m, r, size;
+    tagint tag;
+    int type;
+  };
+  virtual double size_of(int i) const = 0;
+  // the stiffness of a new contact between a and b (k_t 0 when frictionless); false when it
+  // depends on the overlap (Hertz: then the touching pairs alone are estimated)
+  virtual bool new_contact(const Stand &a, const Stand &b, double &kn, double &kt) const = 0;
+  Seaice::StepLimit stiffest_new_contact();
   Seaice::Coeffs coeff_values() const;
 };
 

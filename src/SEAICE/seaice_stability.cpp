@@ -6,15 +6,20 @@
 #include "seaice_stability.h"
 
 #include "atom.h"
+#include "bond_seaice_beam.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_buoyancy_drag.h"
 #include "force.h"
 #include "lammps.h"
+#include "modify.h"
+#include "pair_seaice_contact.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -50,30 +55,103 @@ double Seaice::inertia_coef(LAMMPS *lmp, const std::string &style, const std::st
   return 0.0;
 }
 
-void SetupWarnings::check(LAMMPS *lmp, const char *style, const StepLimit &limit,
-                          const StepLimit &overlap)
+void StepCheck::setup(LAMMPS *lmp, const StepLimit &limit)
 {
-  const StepLimit w = reduce_max(lmp, limit), o = reduce_max(lmp, overlap);
-  const double dt = lmp->update->dt, dtc = critical_dt(w.omega2);
-  const bool me0 = (lmp->comm->me == 0);
-  if (dt > dtc && dt != warned_dt) {
+  const StepLimit w = reduce_max(lmp, limit);
+  const double dt = lmp->update->dt;
+  if (dt < 0.0)
+    lmp->error->all(FLERR, style + ": the timestep " + gnum(dt) +
+                               " s is negative: its dampers and integrators would run backwards "
+                               "and feed energy in; use a timestep > 0");
+  dtc = critical_dt(w.omega2);
+  id[0] = w.id[0];
+  id[1] = w.id[1];
+  if (dt >= dtc && dt != warned_dt) {
     warned_dt = dt;
-    if (me0)
-      lmp->error->warning(
-          FLERR, std::string("Pair ") + style + ": timestep " + gnum(dt) +
-                     " s exceeds the critical timestep 2/omega = " + gnum(dtc) +
-                     " s of its stiffest contact (atoms " + std::to_string(w.id[0]) + " " +
-                     std::to_string(w.id[1]) + "): the run is unstable; use a timestep below " +
-                     gnum(0.5 * dtc) + " s (fix seaice/timestep checks all mechanisms)");
+    if (lmp->comm->me == 0)
+      lmp->error->warning(FLERR, style + ": timestep " + gnum(dt) + " s is " + gnum(dt / dtc) +
+                                     " times the critical timestep 2/omega = " + gnum(dtc) +
+                                     " s of its stiffest " + element + " (" + atoms() +
+                                     "): at 1 and above the run may blow up; use a timestep "
+                                     "below " +
+                                     gnum(0.5 * dtc) +
+                                     " s (fix seaice/timestep checks all mechanisms together)");
   }
-  if (o.omega2 > 1.0 && !warned_overlap) {
-    warned_overlap = true;
-    if (me0)
-      lmp->error->warning(
-          FLERR, std::string("Pair ") + style + ": atoms " + std::to_string(o.id[0]) + " " +
-                     std::to_string(o.id[1]) + " overlap by " + gnum(o.omega2) +
-                     " times the smaller radius at the start of the run: such contacts eject "
-                     "the particles");
+}
+
+std::string StepCheck::atoms() const
+{
+  return id[1] ? "atoms " + std::to_string(id[0]) + " " + std::to_string(id[1])
+               : "atom " + std::to_string(id[0]);
+}
+
+// the timestep checks of the package's styles in this instance
+static std::vector<const StepCheck *> all_checks(LAMMPS *lmp)
+{
+  std::vector<const StepCheck *> checks;
+  if (auto b = dynamic_cast<BondSeaiceBeam *>(lmp->force->bond_match("seaice_beam")))
+    checks.push_back(&b->timestep_check());
+  for (const char *style : {"floe_coulomb", "ridge"})
+    if (auto p = dynamic_cast<PairSeaiceContact *>(lmp->force->pair_match(style, 1)))
+      checks.push_back(&p->timestep_check());
+  for (int n = 0; n < lmp->modify->nfix; n++)
+    if (auto f = dynamic_cast<FixBuoyancyDrag *>(lmp->modify->fix[n]))
+      checks.push_back(&f->timestep_check());
+  return checks;
+}
+
+std::string StepCheck::diagnosis(LAMMPS *lmp, const StepCheck *self)
+{
+  // the check of the largest dt / dt_crit at setup names the likely cause
+  const double dt = lmp->update->dt;
+  const StepCheck *worst = self;
+  for (const StepCheck *c : all_checks(lmp))
+    if (!worst || dt / c->dtc > dt / worst->dtc) worst = c;
+  if (!worst || !std::isfinite(worst->dtc)) return "";
+  const double ratio = dt / worst->dtc;
+  return "the timestep " + gnum(dt) + " s is " + gnum(ratio) + " times the critical timestep " +
+         gnum(worst->dtc) + " s of the stiffest " + worst->element + " of " + worst->style + " (" +
+         worst->atoms() + ") at the run's setup" +
+         (ratio > 0.5 ? ": use a timestep below " + gnum(0.5 * worst->dtc) + " s"
+                      : ", well below it: a force, a current or a prescribed motion too large? "
+                        "(fix seaice/timestep checks the assembled system)");
+}
+
+void StepCheck::blown_up(LAMMPS *lmp, const std::string &cause) const
+{
+  const std::string why = diagnosis(lmp, this);
+  lmp->error->one(FLERR, style + ": " + cause + " on step " +
+                             std::to_string(lmp->update->ntimestep) + ": the run has blown up" +
+                             (why.empty() ? "" : "; " + why));
+}
+
+void StepCheck::guard_motion(LAMMPS *lmp, int groupbit) const
+{
+  Atom *atom = lmp->atom;
+  double **v = atom->v, **omega = atom->omega;
+  const double *radius = atom->radius;
+  const int *mask = atom->mask;
+  const double dt = lmp->update->dt, dt2 = dt * dt;
+  // squared: v^2 dt^2 > r^2 / 4, omega^2 dt^2 > 1/4, summed without branches
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    const double w2 =
+        omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2];
+    bad += (mask[i] & groupbit) && (4.0 * v2 * dt2 > radius[i] * radius[i] || 4.0 * w2 * dt2 > 1.0);
+  }
+  if (!bad) return;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double d = dt * sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double turn = dt * sqrt(omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
+                                  omega[i][2] * omega[i][2]);
+    if (2.0 * d > radius[i])
+      blown_up(lmp, "atom " + std::to_string(atom->tag[i]) + " moves " + gnum(d / radius[i]) +
+                        " times its radius in one step (speed " + gnum(d / dt) + " m/s)");
+    if (2.0 * turn > 1.0)
+      blown_up(lmp, "atom " + std::to_string(atom->tag[i]) + " turns by " + gnum(turn) +
+                        " rad in one step");
   }
 }
 
@@ -119,9 +197,14 @@ void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)
 
 void Seaice::coincident_error(LAMMPS *lmp, const char *style, int i, int j)
 {
+  const std::string why = StepCheck::diagnosis(lmp, nullptr);
   lmp->error->one(
       FLERR, std::string("Pair ") + style + ": atoms " + std::to_string(lmp->atom->tag[i]) +
                  " and " + std::to_string(lmp->atom->tag[j]) +
                  " are at the same position on step " + std::to_string(lmp->update->ntimestep) +
-                 ": their contact has no direction (remove or move one of them)");
+                 ": their contact has no direction.  Placed there: remove or move "
+                 "one of them; brought there by the run: it has blown up, or a "
+                 "prescribed motion is too fast (fix move without 'units box' moves "
+                 "in lattice units)" +
+                 (why.empty() ? "" : "; " + why));
 }

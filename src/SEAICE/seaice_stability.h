@@ -5,7 +5,7 @@
 
 // The stable timestep of velocity Verlet, dt_crit = 2 / omega_max, per mechanism: what the
 // package's styles report about their stiffest element (fix seaice/timestep gathers them; the
-// contact styles also check their own at setup).  Each source gives the largest omega^2 of its
+// styles also check their own, StepCheck).  Each source gives the largest omega^2 of its
 // elements on this rank and the atoms that set it; reduce_max() takes the largest of all ranks.
 
 #ifndef LMP_SEAICE_STABILITY_H
@@ -89,16 +89,33 @@ namespace Seaice {
     ~StableStepSource() = default;
   };
 
-  // At a run's setup, for a contact pair style: warn (rank 0) when dt exceeds 2/omega of its
-  // stiffest contact (once per timestep value) or when a contact overlaps by more than the
-  // smaller radius (once).  limit and overlap (overlap / min radius) are this rank's.
-  class SetupWarnings {
+  // A style's own check of the timestep, on by default and cheap.  setup(): at each run's
+  // setup, from the style's estimate of the stiffest element it can meet (this rank's limit;
+  // collective), a warning on rank 0 (once per timestep value) when dt exceeds 2/omega; a
+  // negative timestep is an error.  During the run, the style's guards call blown_up() with
+  // what they saw, and guard_motion() stops the run when an atom moved further than half its
+  // radius, or turned by more than half a radian, in one step: both name dt / dt_crit.
+  class StepCheck {
    public:
-    void check(LAMMPS *lmp, const char *style, const StepLimit &limit, const StepLimit &overlap);
+    // style: "Bond seaice_beam"; element: "bond", "contact", "water-line spring"
+    StepCheck(const char *style, const char *element) : style(style), element(element) {}
+    void setup(LAMMPS *lmp, const StepLimit &limit);
+    // this rank saw a blow-up (cause: "bond 3-4 is 2.5 times its length"): error->one
+    void blown_up(LAMMPS *lmp, const std::string &cause) const;
+    // the local atoms in groupbit: their displacement and turn in the last step (v dt, omega dt)
+    void guard_motion(LAMMPS *lmp, int groupbit) const;
+    // what the checks of the package's styles present (and self's) say of the timestep: the
+    // largest dt / dt_crit of the last setup, and a timestep to use ("" when none estimated)
+    static std::string diagnosis(LAMMPS *lmp, const StepCheck *self);
+    // the estimate of the last setup (inf: none) and the atoms that set it
+    double dt_crit() const { return dtc; }
 
    private:
+    std::string style, element;
+    std::string atoms() const;
+    double dtc = std::numeric_limits<double>::infinity();
+    tagint id[2] = {0, 0};
     double warned_dt = -1.0;
-    bool warned_overlap = false;
   };
 
 }    // namespace Seaice
