@@ -140,6 +140,36 @@ if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
                                                  RESOURCE_LOCK example_wind_1)
 endif()
 
+# the restart example (examples/two_floe/README.md): the short variant in two parts, the first
+# on 1 rank, the second read from its restart file on 4 ranks, against the one run on 1 rank
+set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/two_floe_restart)
+set(env "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+if(SEAICE_LAMMPS_ENV)
+  set(env "${env};${SEAICE_LAMMPS_ENV}")
+endif()
+file(COPY ${CMAKE_SOURCE_DIR}/examples/two_floe/in.two_floe DESTINATION ${work})
+add_test(NAME example_two_floe_restart_first
+         COMMAND ${SEAICE_DECK_LMP} -in in.two_floe -log log.first ${SEAICE_DECK_VARS} -var part first
+         WORKING_DIRECTORY ${work})
+add_test(NAME example_two_floe_restart_second_mpi4
+         COMMAND ${SEAICE_MPIRUN} -np 4 ${SEAICE_DECK_LMP} -in in.two_floe -log log.lammps
+                 ${SEAICE_DECK_VARS} -var part second
+         WORKING_DIRECTORY ${work})
+set_tests_properties(example_two_floe_restart_first example_two_floe_restart_second_mpi4
+                     PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" ENVIRONMENT "${env}"
+                                RESOURCE_LOCK example_two_floe_restart)
+set_tests_properties(example_two_floe_restart_first PROPERTIES FIXTURES_SETUP restart_first)
+set_tests_properties(example_two_floe_restart_second_mpi4 PROPERTIES
+                     FIXTURES_REQUIRED restart_first FIXTURES_SETUP restart_second)
+if(SEAICE_PYTHON)
+  add_test(NAME example_two_floe_restart_check
+           COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/two_floe/plot.py --same ../two_floe .
+           WORKING_DIRECTORY ${work})
+  set_tests_properties(example_two_floe_restart_check PROPERTIES
+                       FIXTURES_REQUIRED "restart_second;example_two_floe_in.two_floe"
+                       RESOURCE_LOCK example_two_floe_restart)
+endif()
+
 # the Python tools (tools/seaice): their unit tests, with the floe builder's data file read by
 # this target's LAMMPS (SEAICE_LMP, plus SEAICE_PLUGIN where the styles come from the plugin)
 if(SEAICE_PYTHON)

@@ -24,7 +24,7 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from seaice import analysis, build, lammpsio  # noqa: E402
 
-RHO_W, G = 1025.0, 9.81
+G = 9.81    # the deck's fix gravity
 # --check (the CI run, h = 0.5 m at 0.1 m/s): the peak within this band of the floating-plate
 # stress with the packing's own E_eff, the wavelength within this band of the solution's.  The
 # sweep (README) measured 1.16-1.77 (0.1 m/s) and 1.01-1.27 (0.025 m/s) for the stress, the
@@ -34,27 +34,29 @@ STRESS_BAND = (1.0, 1.7)
 WAVELENGTH_BAND = (0.9, 1.2)
 
 
-def theory(E, h):
-    """(sigma_cr in Pa, Lambda in m) of a floating plate of modulus E and thickness h"""
+def theory(E, h, rho_w=1025.0):
+    """(sigma_cr in Pa, Lambda in m) of a floating plate of modulus E and thickness h on water
+    of density rho_w"""
     D = E * h ** 3 / 12.0
-    return 2.0 * math.sqrt(RHO_W * G * D) / h, 2.0 * math.pi * (D / (RHO_W * G)) ** 0.25
+    return 2.0 * math.sqrt(rho_w * G * D) / h, 2.0 * math.pi * (D / (rho_w * G)) ** 0.25
 
 
-def figures(run=".", E=None):
+def figures(run="."):
     t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
     scene = build.read_include(os.path.join(run, "floes.in"))
     h, length = scene["hmin"], scene["xhi1"] - scene["xlo1"]
-    if E is None:
-        log = open(os.path.join(run, "log.lammps")).read()
-        E = float(log.split("variable        E index ")[1].split()[0]) if "E index" in log else 1e8
+    # the run's own E and rho_w (the deck's defaults may have been changed with -var)
+    p = lammpsio.read_params(os.path.join(run, "params.txt"))
+    E, rho_w = p["E"], p["rho_w"]
     sh, stress, amp, lam = t["v_shortening"], t["v_stress"], t["c_buckle[2]"], t["c_buckle[1]"]
     peak, x_peak = analysis.peak(sh, stress)
     slope, r2 = analysis.elastic_rise(sh / length, stress)
     up = np.flatnonzero(amp > 0.05 * h)
     fig = dict(h=h, length=length, peak=peak, strain_peak=x_peak / length, E_eff=slope,
                rise_r2=r2, wavelength=float(lam[up[0]]) if len(up) else math.nan)
-    fig["sigma_cr"], fig["Lambda"] = theory(E, h)
-    fig["sigma_cr_eff"], fig["Lambda_eff"] = theory(slope, h)
+    fig["E"] = E
+    fig["sigma_cr"], fig["Lambda"] = theory(E, h, rho_w)
+    fig["sigma_cr_eff"], fig["Lambda_eff"] = theory(slope, h, rho_w)
     fig["peak_ratio"] = peak / fig["sigma_cr"]
     fig["peak_ratio_eff"] = peak / fig["sigma_cr_eff"]
     fig["wavelength_ratio"] = fig["wavelength"] / fig["Lambda"]

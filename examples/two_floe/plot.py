@@ -18,6 +18,9 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  RATE's ratio, and to d -> 0 (Richardson)
   python3 plot.py --grids                        writes regime.toml and branches.toml: each
                                                  case at its quasi_static_speed
+  python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
+                                                 rank count, or in parts across a restart,
+                                                 -var part first/second) is REF's
 
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
@@ -42,6 +45,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 
 MIN_DROP = 100.0        # peak / median post-failure stress
+SAME_TOL = 1e-6         # --same: another rank count or a restart, to round-off (of the range)
 LEDGER_TOL = 0.02       # the ledger's total within this fraction of the edges' work
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
 # refreezing (in.refreeze, run in refreeze/): the same peak within 5%, and a post-failure level
@@ -265,7 +269,7 @@ def figures(run="."):
     return fig, t, brk
 
 
-def ridging_law(sh, fig, scene, mu=0.4, g=9.81):
+def ridging_law(sh, fig, scene, mu, g=9.81):
     """The stress pair_style ridge's law gives for this pair, against shortening: elastic at the
     run's own slope up to N_max = K_Ic h_min^1.5 / A (A = h_min x 1 m, K_Ic the run's implied
     value), reached at the run's peak shortening, then Coulomb sliding on the overridden area,
@@ -388,6 +392,25 @@ def plot_errors(pairs):
     print("wrote error_runtime.png")
 
 
+def check_same(ref, run="."):
+    """The run in RUN_DIR against the one in REF (another rank count, or a continuation from a
+    restart file: its record in parts, stress.first.txt then stress.txt): the same stress,
+    shortening and broken bonds on every recorded step, to SAME_TOL."""
+    one = lammpsio.read_avetime(os.path.join(ref, "stress.txt"))
+    parts = [os.path.join(run, n) for n in ("stress.first.txt", "stress.txt")]
+    other = analysis.join_records(*[lammpsio.read_avetime(p) for p in parts if os.path.exists(p)])
+    diff, rows = analysis.record_difference(one, other, ["v_shortening", "v_stress", "v_nbroken"])
+    ok = rows == len(one["TimeStep"])
+    print(f"{'ok  ' if ok else 'FAIL'} the same {rows} recorded steps as {ref} "
+          f"({len(one['TimeStep'])} there)")
+    for name, d in diff.items():
+        good = d <= SAME_TOL
+        print(f"{'ok  ' if good else 'FAIL'} {name}: largest difference {d:.3g} of its range "
+              f"<= {SAME_TOL}")
+        ok = ok and good
+    return ok
+
+
 def main():
     if "--grids" in sys.argv:
         write_grids()
@@ -400,6 +423,9 @@ def main():
         rest = sys.argv[sys.argv.index("--resolution") + 1:]
         plot_resolution(rest[:-2], rest[-2], rest[-1])
         return
+    if "--same" in sys.argv:
+        rest = [a for a in sys.argv[sys.argv.index("--same") + 1:] if not a.startswith("--")]
+        sys.exit(0 if check_same(rest[0], rest[1] if len(rest) > 1 else ".") else 1)
     if "--errors" in sys.argv:
         rest = sys.argv[sys.argv.index("--errors") + 1:]
         plot_errors(list(zip(rest[::2], rest[1::2])))
@@ -426,7 +452,8 @@ def main():
     import matplotlib.pyplot as plt
 
     sh, stress = t["v_shortening"], t["v_stress"]
-    law = ridging_law(sh, fig, build.read_include(os.path.join(run, "floes.in")))
+    law = ridging_law(sh, fig, build.read_include(os.path.join(run, "floes.in")),
+                      lammpsio.read_params(os.path.join(run, "params.txt"))["mu"])
     f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
     a1.plot(sh, law / 1e3, "--", color="tab:green", lw=1, label="ridging law (pair_style ridge)")
     a1.plot(sh, stress / 1e3, "k-", lw=1)

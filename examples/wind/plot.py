@@ -43,16 +43,9 @@ TOLERANCE = 0.02
 DRIFT = 0.01
 
 
-def params(run):
-    """The deck's parameters from params.txt ('name value' pairs on one line)."""
-    with open(os.path.join(run, "params.txt")) as f:
-        words = f.read().split()
-    return {k: float(v) for k, v in zip(words[::2], words[1::2])}
-
-
 def figures(run="."):
     t = lammpsio.read_avetime(os.path.join(run, "wind.txt"))
-    p = params(run)
+    p = lammpsio.read_params(os.path.join(run, "params.txt"))
     time = t["v_t"]
     coast = analysis.steady(time, t["v_fcoast"])
     drag = analysis.steady(time, t["v_fdrag"])

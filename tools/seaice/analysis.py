@@ -340,3 +340,34 @@ def richardson(h, f, safety=1.25):
     err = safety * abs(d21) / ((h[1] / h[0]) ** p - 1.0)
     return dict(f0=float(f[0] - c * h[0] ** p), p=float(p), C=float(c), err=float(err),
                 gci=float(err / abs(f[0])))
+
+def record_difference(ref, other, columns, key="TimeStep"):
+    """How far two records of one scene (lammpsio.read_avetime tables: another rank count, a
+    restart) lie apart: per column, the largest |other - ref| over the rows of the same key
+    (the step) relative to the largest |ref| of that column; and the rows compared.  A record
+    in parts (a run, then its continuation from a restart file) is passed as their tables
+    joined (join_records)."""
+    a, b = np.asarray(ref[key]), np.asarray(other[key])
+    common, ia, ib = np.intersect1d(a, b, return_indices=True)
+    if len(common) == 0:
+        raise ValueError(f"the two records share no {key}")
+    out = {}
+    for c in columns:
+        x, y = np.asarray(ref[c], float)[ia], np.asarray(other[c], float)[ib]
+        scale = np.abs(x).max()
+        out[c] = float(np.abs(y - x).max() / scale) if scale > 0 else float(np.abs(y - x).max())
+    return out, len(common)
+
+
+def join_records(*tables):
+    """Tables of one record in parts (the same columns), as one: the later part's rows win
+    where two parts have the same first column (a restart's setup row)."""
+    names = list(tables[0])
+    rows = {}
+    for t in tables:
+        if list(t) != names:
+            raise ValueError(f"the parts' columns differ: {names} and {list(t)}")
+        for k in range(len(t[names[0]])):
+            rows[float(t[names[0]][k])] = [t[n][k] for n in names]
+    keys = sorted(rows)
+    return {n: np.array([rows[k][j] for k in keys]) for j, n in enumerate(names)}

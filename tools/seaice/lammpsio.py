@@ -4,6 +4,7 @@ Each reader returns a dict {column name: numpy array}, in file order (dicts keep
 """
 
 import csv
+import os
 
 import numpy as np
 

@@ -248,6 +248,22 @@ class TestFirstFailureByStrip(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "nstrips >= 1"):
             analysis.first_failure_by_strip(t, x, y, 2.0, 4.0, 0)
 
+class TestRecordDifference(unittest.TestCase):
+    def test_parts_and_differences(self):
+        one = {"TimeStep": np.array([0, 10, 20, 30]), "v_s": np.array([0.0, 2.0, 4.0, 1.0])}
+        first = {"TimeStep": np.array([0, 10]), "v_s": np.array([0.0, 2.0])}
+        second = {"TimeStep": np.array([10, 20, 30]), "v_s": np.array([2.0, 4.0, 1.0 + 4e-6])}
+        joined = analysis.join_records(first, second)
+        np.testing.assert_array_equal(joined["TimeStep"], [0, 10, 20, 30])
+        diff, n = analysis.record_difference(one, joined, ["v_s"])
+        self.assertEqual(n, 4)
+        self.assertAlmostEqual(diff["v_s"], 1e-6)
+        with self.assertRaisesRegex(ValueError, "share no TimeStep"):
+            analysis.record_difference(one, {"TimeStep": np.array([5]), "v_s": np.array([1.0])},
+                                       ["v_s"])
+        with self.assertRaisesRegex(ValueError, "columns differ"):
+            analysis.join_records(first, {"TimeStep": np.array([1])})
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,0 +1,97 @@
+"""Every example deck takes every one of its documented parameters (its index variables) from
+the command line: each deck is read to the end with all of them given at once (-skiprun: the
+runs are set up, not stepped), numbers as other spellings of their defaults and words as the
+other values their comments document, so that a deck that only works with its defaults fails
+here (two_floe's `-var dt 1e-3` and `-var h_thick 0.8` stopped in an if command)."""
+
+import os
+import pathlib
+import re
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+# set by the harness, as ctest's example runs set them
+HARNESS = {"plugin", "so", "short", "seaice", "examples"}
+
+# the value tried for each variable whose default is a word (or an expression), per deck: the
+# other documented values, numbers where 'auto' stands for one
+WORDS = {
+    "two_floe/in.two_floe": {"h_thick": "0.8", "dt": "4e-5", "crit": "plastic", "edge": "pinned",
+                             "refreeze": "yes", "images": "yes", "ends": "lattice", "part": "first",
+                             "length_thick": "12.0"},
+    "two_floe/in.refreeze": {"refreeze": "no"},
+    "compression/in.compression": {"name": "test"},
+    "compression/in.compression_noridge": {"name": "test"},
+    "elastic_sheet/in.elastic_sheet": {"crit": "plastic"},
+    "shear/in.shear": {"name": "test"},
+    "uniaxial/in.uniaxial": {"name": "test"},
+    "wind/in.wind": {"field": "random"},
+    "wind/in.wind_random": {"field": "lattice"},
+}
+
+INDEX = re.compile(r"^variable\s+(\w+)\s+index\s+(\S+)", re.M)
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
+
+
+def respelled(text):
+    """The same number written another way (1.285e6 -> 1285000.0, 5 -> 5.0 stays an int)."""
+    if re.fullmatch(r"[+-]?\d+", text):
+        return str(int(text))
+    return repr(float(text)) if repr(float(text)) != text else "%.10e" % float(text)
+
+
+def deck_values(deck):
+    rel = "%s/%s" % (deck.parent.name, deck.name)
+    words = WORDS.get(rel, {})
+    values = {}
+    for name, default in INDEX.findall(deck.read_text()):
+        if name in HARNESS or name in values:
+            continue
+        if is_number(default):
+            values[name] = respelled(default)
+        elif name in words:
+            values[name] = words[name]
+        else:
+            raise AssertionError("examples/%s: no value to try for its documented variable %s "
+                                 "(default %s): add one to WORDS" % (rel, name, default))
+    return values
+
+
+@unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
+class TestExampleDecks(unittest.TestCase):
+    def test_every_documented_variable(self):
+        decks = sorted(EXAMPLES.glob("*/in.*"))
+        self.assertGreater(len(decks), 10)
+        for deck in decks:
+            scene = deck.parent.name
+            values = deck_values(deck)
+            with self.subTest(deck=str(deck.relative_to(ROOT))), tempfile.TemporaryDirectory() as tmp:
+                work = pathlib.Path(tmp, scene)
+                shutil.copytree(deck.parent, work, ignore=shutil.ignore_patterns("*.png", "*.csv"))
+                cmd = [os.environ["SEAICE_LMP"], "-skiprun", "-in", deck.name, "-log", "log.lammps",
+                       "-var", "short", "1", "-var", "seaice", str(ROOT / "tools/bin/seaice"),
+                       "-var", "examples", str(EXAMPLES)]
+                if os.environ.get("SEAICE_PLUGIN"):
+                    cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
+                for name, value in values.items():
+                    cmd += ["-var", name, value]
+                run = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
+                errors = [l for l in (run.stdout + run.stderr).splitlines() if "ERROR" in l]
+                self.assertEqual(run.returncode, 0, "\n".join(errors[:3]) or run.stderr[-2000:])
+                self.assertEqual(errors, [])
+
+
+if __name__ == "__main__":
+    unittest.main()
