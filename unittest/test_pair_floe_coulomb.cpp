@@ -744,16 +744,6 @@ TEST_F(FloeCoulomb, ErrorOnPointParticles)
   EXPECT_LMP_ERROR("requires an atom style with radius", deck("run 0"));
 }
 
-TEST_F(FloeCoulomb, ErrorOnAParticleOfRadiusZero)
-{
-  // a point particle among disks (its overlap warning said "inf times the smaller radius")
-  deck(packing2d(2, "1.0+0*id") + "pair_style floe_coulomb\npair_coeff * * 1e5 0.3 0.5 0\n"
-                                  "set atom 2 diameter 0.0\nset atom 2 mass 1.0\n");
-  EXPECT_LMP_ERROR("Pair floe_coulomb: atom 2 has radius 0 and mass 1: a contact needs "
-                   "particles of radius > 0 and mass > 0",
-                   deck("run 0"));
-}
-
 TEST_F(FloeCoulomb, ErrorUserFixesWithTheInternalIDs)
 {
   // the contact history and the heat vectors: named, not LAMMPS's fix replacement errors
@@ -765,11 +755,10 @@ TEST_F(FloeCoulomb, ErrorUserFixesWithTheInternalIDs)
                    deck("run 0"));
   delete lmp;
   lmp = make_lammps(MPI_COMM_WORLD);
-  deck(base + "pair_style floe_coulomb heat yes\npair_coeff * * 1e5 0.3 0.5 0\n"
-              "fix SEAICE_FLOE_HEAT all nve\n");
+  deck(base + "fix SEAICE_FLOE_HEAT all nve\n");
   EXPECT_LMP_ERROR("Pair floe_coulomb heat yes: fix ID SEAICE_FLOE_HEAT is reserved for the "
                    "per-atom heat vectors.*style nve with that ID must be renamed",
-                   deck("run 0"));
+                   deck("pair_style floe_coulomb heat yes\npair_coeff * * 1e5 0.3 0.5 0\nrun 0"));
 }
 
 // ---------------------------------------------------------------- stability checks
@@ -811,6 +800,15 @@ TEST_F(FloeCoulomb, ParticlesAtTheSamePositionAreAnError)
 }
 
 // ---------------------------------------------------------------- MPI: 1 vs 2 ranks
+
+TEST_F(FloeCoulomb, ErrorOnAParticleOfRadiusZero)
+{
+  // a point particle among disks (its overlap warning said "inf times the smaller radius")
+  deck(two_disks(1.99, 50.0) + "set atom 2 diameter 0.0\nset atom 2 mass 1.0\n");
+  EXPECT_LMP_ERROR("Pair floe_coulomb: atom 2 has radius 0 and mass 1: a contact needs "
+                   "particles of radius > 0 and mass > 0",
+                   deck("run 0"));
+}
 
 TEST(FloeCoulombMPI, TwoRanksMatchOneRank)
 {

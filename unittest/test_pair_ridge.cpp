@@ -662,11 +662,11 @@ TEST_F(Ridge, Errors)
 
 TEST_F(Ridge, ErrorUserFixWithTheHeatID)
 {
-  deck(two_floes(1.9, 0.0, 1.0, 1.0, 0.5, 0.5, "pair_style ridge heat yes\n") +
-       "fix SEAICE_RIDGE_HEAT all nve\n");
+  // the deck's fix before the pair style (after it, LAMMPS's own fix replacement error)
+  deck(two_floes(1.9, 0.0, 1.0, 1.0, 0.5, 0.5, "", "") + "fix SEAICE_RIDGE_HEAT all nve\n");
   EXPECT_LMP_ERROR("Pair ridge heat yes: fix ID SEAICE_RIDGE_HEAT is reserved for the per-atom "
                    "heat vectors.*style nve with that ID must be renamed",
-                   deck("run 0"));
+                   deck("pair_style ridge heat yes\npair_coeff * * 2e7 0.185 0.4 1285e3\nrun 0"));
 }
 
 TEST_F(Ridge, ErrorIn3D)

@@ -46,6 +46,7 @@ from seaice import analysis, build, lammpsio, snapshot  # noqa: E402
 
 MIN_DROP = 100.0        # peak / median post-failure stress
 SAME_TOL = 1e-6         # --same: another rank count or a restart, to round-off (of the range)
+                        # before the first broken bond
 LEDGER_TOL = 0.02       # the ledger's total within this fraction of the edges' work
 LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 60% of the peak
 # refreezing (in.refreeze, run in refreeze/): the same peak within 5%, and a post-failure level
@@ -394,19 +395,25 @@ def plot_errors(pairs):
 
 def check_same(ref, run="."):
     """The run in RUN_DIR against the one in REF (another rank count, or a continuation from a
-    restart file: its record in parts, stress.first.txt then stress.txt): the same stress,
-    shortening and broken bonds on every recorded step, to SAME_TOL."""
+    restart file: its record in parts, stress.first.txt then stress.txt): the same shortening,
+    stress and broken bonds on every recorded step up to the first broken bond, to SAME_TOL
+    (after it the ridging is chaotic: round-off of another summation order grows; reported)."""
     one = lammpsio.read_avetime(os.path.join(ref, "stress.txt"))
     parts = [os.path.join(run, n) for n in ("stress.first.txt", "stress.txt")]
     other = analysis.join_records(*[lammpsio.read_avetime(p) for p in parts if os.path.exists(p)])
-    diff, rows = analysis.record_difference(one, other, ["v_shortening", "v_stress", "v_nbroken"])
-    ok = rows == len(one["TimeStep"])
-    print(f"{'ok  ' if ok else 'FAIL'} the same {rows} recorded steps as {ref} "
-          f"({len(one['TimeStep'])} there)")
-    for name, d in diff.items():
-        good = d <= SAME_TOL
-        print(f"{'ok  ' if good else 'FAIL'} {name}: largest difference {d:.3g} of its range "
-              f"<= {SAME_TOL}")
+    intact = one["v_nbroken"] == 0
+    before = {k: v[intact] for k, v in one.items()}
+    names = ["v_shortening", "v_stress", "v_nbroken"]
+    diff, rows = analysis.record_difference(before, other, names)
+    after, _ = analysis.record_difference(one, other, names)
+    ok = rows == int(intact.sum()) and other["v_nbroken"][-1] > 0
+    print(f"{'ok  ' if ok else 'FAIL'} the same {rows} recorded steps before the first broken "
+          f"bond as {ref}; bonds broke in both ({one['v_nbroken'][-1]:g} and "
+          f"{other['v_nbroken'][-1]:g})")
+    for name in names:
+        good = diff[name] <= SAME_TOL
+        print(f"{'ok  ' if good else 'FAIL'} {name}: largest difference {diff[name]:.3g} of its "
+              f"range <= {SAME_TOL} (over the whole record: {after[name]:.3g})")
         ok = ok and good
     return ok
 

@@ -379,13 +379,16 @@ void PairSeaiceContact::end_of_compute()
 {
   if (update->setupflag) {
     // the timestep against the stiffest contact, touching now or to be made; start overlaps
-    Seaice::StepLimit limit = stiffest_new_contact(), overlap;
+    // (the touching pairs first: at a tie they are named)
+    Seaice::StepLimit limit, overlap;
     const double icoef = Seaice::default_inertia(domain->dimension);
     scan([&](const Touch &t) {
       const tagint *tag = atom->tag;
       limit.consider(Seaice::contact_omega2(t.kn, t.kt, t.mi, t.mj, icoef), tag[t.i], tag[t.j]);
       overlap.consider(t.overlap, tag[t.i], tag[t.j]);
     });
+    const Seaice::StepLimit made = stiffest_new_contact();
+    limit.consider(made.omega2, made.id[0], made.id[1]);
     step_check.setup(lmp, limit);
     const Seaice::StepLimit o = Seaice::reduce_max(lmp, overlap);
     if (o.omega2 > 1.0 && !warned_overlap) {

@@ -16,6 +16,7 @@
 #include "pair_seaice_contact.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -81,6 +82,7 @@ void StepCheck::setup(LAMMPS *lmp, const StepLimit &limit)
 
 std::string StepCheck::atoms() const
 {
+  if (id[1] == id[0]) return "atom " + std::to_string(id[0]) + " and another of its type";
   return id[1] ? "atoms " + std::to_string(id[0]) + " " + std::to_string(id[1])
                : "atom " + std::to_string(id[0]);
 }
@@ -102,19 +104,30 @@ static std::vector<const StepCheck *> all_checks(LAMMPS *lmp)
 
 std::string StepCheck::diagnosis(LAMMPS *lmp, const StepCheck *self)
 {
-  // the check of the largest dt / dt_crit at setup names the likely cause
+  // every check's ratio of dt to its critical timestep at setup, the largest first: those
+  // above 0.5 (all that can be the cause), or else the largest
   const double dt = lmp->update->dt;
-  const StepCheck *worst = self;
-  for (const StepCheck *c : all_checks(lmp))
-    if (!worst || dt / c->dtc > dt / worst->dtc) worst = c;
-  if (!worst || !std::isfinite(worst->dtc)) return "";
-  const double ratio = dt / worst->dtc;
-  return "the timestep " + gnum(dt) + " s is " + gnum(ratio) + " times the critical timestep " +
-         gnum(worst->dtc) + " s of the stiffest " + worst->element + " of " + worst->style + " (" +
-         worst->atoms() + ") at the run's setup" +
-         (ratio > 0.5 ? ": use a timestep below " + gnum(0.5 * worst->dtc) + " s"
-                      : ", well below it: a force, a current or a prescribed motion too large? "
-                        "(fix seaice/timestep checks the assembled system)");
+  std::vector<const StepCheck *> checks = all_checks(lmp);
+  if (self && std::find(checks.begin(), checks.end(), self) == checks.end()) checks.push_back(self);
+  std::vector<const StepCheck *> known;
+  for (const StepCheck *c : checks)
+    if (std::isfinite(c->dtc)) known.push_back(c);
+  if (known.empty()) return "";
+  std::stable_sort(known.begin(), known.end(),
+                   [](const StepCheck *a, const StepCheck *b) { return a->dtc < b->dtc; });
+  std::string why;
+  double smallest = known[0]->dtc;
+  for (const StepCheck *c : known) {
+    if (c != known[0] && dt / c->dtc <= 0.5) break;
+    why += std::string(why.empty() ? "the timestep " + gnum(dt) + " s is " : "; ") +
+           gnum(dt / c->dtc) + " times the critical timestep " + gnum(c->dtc) +
+           " s of the stiffest " + c->element + " of " + c->style + " (" + c->atoms() + ")";
+  }
+  why += " at the run's setup";
+  return why + (dt / smallest > 0.5
+                    ? ": use a timestep below " + gnum(0.5 * smallest) + " s"
+                    : ", well below it: a force, a current or a prescribed motion too large? "
+                      "(fix seaice/timestep checks the assembled system)");
 }
 
 void StepCheck::blown_up(LAMMPS *lmp, const std::string &cause) const
