@@ -25,6 +25,8 @@ WORDS = {
                              "refreeze": "yes", "images": "yes", "ends": "lattice", "part": "first",
                              "length_thick": "12.0"},
     "two_floe/in.refreeze": {"refreeze": "no"},
+    "two_floe_3d/in.two_floe_3d": {"h_thick": "0.8", "lateral": "free", "crit": "plastic",
+                                   "images": "no", "ledger": "no"},
     "compression/in.compression": {"name": "test"},
     "compression/in.compression_noridge": {"name": "test"},
     "elastic_sheet/in.elastic_sheet": {"crit": "plastic"},
