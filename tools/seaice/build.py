@@ -117,20 +117,8 @@ class Scene:
         out = [f"# SEAICE scene for {data_name}: include right after read_data",
                "# 2d masses per metre are rho pi r^2 (read_data made them 4/3 pi r^3 rho)",
                f"set group all density/disc {self.rho_ice:.15g}"]
-        for k in range(1, len(self.floes) + 1):
-            out.append(f"group floe{k} molecule {k}")
-        for side in ("left", "right"):
-            out += _group_lines(f"edge_{side}", self.edge(side) + 1)
-        out.append(f"variable nfloes equal {len(self.floes)}")
+        out += _scene_lines(self)
         out.append(f"variable nbondtypes equal {self.bond_types.max(initial=1)}")
-        out.append(f"variable diameter equal {self.diameter:.15g}")
-        out.append(f"variable rho_ice equal {self.rho_ice:.15g}")
-        out.append(f"variable rho_water equal {self.rho_water:.15g}")
-        out.append(f"variable hmin equal {min(f['h'] for f in self.floes):.15g}")
-        for k, f in enumerate(self.floes, start=1):
-            for key, name in (("h", "h"), ("draft", "draft"), ("freeboard", "freeboard"),
-                              ("mass", "m"), ("xlo", "xlo"), ("xhi", "xhi")):
-                out.append(f"variable {name}{k} equal {f[key]:.15g}")
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
 
@@ -145,6 +133,24 @@ class Scene:
                          f"{f['xhi'] - f['xlo']:>10.4f} {f['particles']:>9} {f['mass']:>11.2f} "
                          f"{f['draft']:>9.4f} {f['freeboard']:>10.4f}")
         return "\n".join(lines)
+
+
+def _scene_lines(scene):
+    """The include file's groups floe<k>, edge_left, edge_right and the equal-style variables
+    of the scene and of every floe, shared by the 2d and 3d scenes."""
+    out = [f"group floe{k} molecule {k}" for k in range(1, len(scene.floes) + 1)]
+    for side in ("left", "right"):
+        out += _group_lines(f"edge_{side}", scene.edge(side) + 1)
+    out.append(f"variable nfloes equal {len(scene.floes)}")
+    out.append(f"variable diameter equal {scene.diameter:.15g}")
+    out.append(f"variable rho_ice equal {scene.rho_ice:.15g}")
+    out.append(f"variable rho_water equal {scene.rho_water:.15g}")
+    out.append(f"variable hmin equal {min(f['h'] for f in scene.floes):.15g}")
+    for k, f in enumerate(scene.floes, start=1):
+        for key, name in (("h", "h"), ("draft", "draft"), ("freeboard", "freeboard"),
+                          ("mass", "m"), ("xlo", "xlo"), ("xhi", "xhi")):
+            out.append(f"variable {name}{k} equal {f[key]:.15g}")
+    return out
 
 
 def _group_lines(name, ids):

@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .build import SIN60, Scene, _check_floes, _group_lines
+from .build import SIN60, Scene, _check_floes, _scene_lines
 
 LAYER = math.sqrt(2.0 / 3.0)  # layer spacing of a close packing, in diameters
 
@@ -147,21 +147,9 @@ class Slabs(Scene):
         variables of every floe's figures (masses per metre of ridge).  Include it right after
         read_data (the sphere masses 4/3 pi r^3 rho are read_data's own)."""
         out = [f"# SEAICE 3d slab scene for {data_name}: include right after read_data"]
-        for k in range(1, len(self.floes) + 1):
-            out.append(f"group floe{k} molecule {k}")
-        for side in ("left", "right"):
-            out += _group_lines(f"edge_{side}", self.edge(side) + 1)
-        out.append(f"variable nfloes equal {len(self.floes)}")
-        out.append(f"variable diameter equal {self.diameter:.15g}")
-        out.append(f"variable rho_ice equal {self.rho_ice:.15g}")
-        out.append(f"variable rho_water equal {self.rho_water:.15g}")
-        out.append(f"variable hmin equal {min(f['h'] for f in self.floes):.15g}")
+        out += _scene_lines(self)
         out.append(f"variable slab_width equal {self.width:.15g}")
         out.append(f"variable periodic_y equal {int(self.periodic)}")
-        for k, f in enumerate(self.floes, start=1):
-            for key, name in (("h", "h"), ("draft", "draft"), ("freeboard", "freeboard"),
-                              ("mass", "m"), ("xlo", "xlo"), ("xhi", "xhi")):
-                out.append(f"variable {name}{k} equal {f[key]:.15g}")
         with open(path, "w") as f:
             f.write("\n".join(out) + "\n")
 

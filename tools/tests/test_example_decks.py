@@ -9,6 +9,7 @@ import pathlib
 import re
 import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -19,7 +20,9 @@ EXAMPLES = ROOT / "examples"
 HARNESS = {"plugin", "so", "short", "seaice", "examples"}
 
 # the value tried for each variable whose default is a word (or an expression), per deck: the
-# other documented values, numbers where 'auto' stands for one
+# other documented values, numbers where 'auto' stands for one; '@field ARGS' is a field file
+# made beforehand by `seaice build field ARGS`, given by its absolute path.  A number given
+# here replaces the default's other spelling
 WORDS = {
     "two_floe/in.two_floe": {"h_thick": "0.8", "dt": "4e-5", "crit": "plastic", "edge": "pinned",
                              "refreeze": "yes", "images": "yes", "ends": "lattice", "part": "first",
@@ -30,11 +33,22 @@ WORDS = {
     "compression/in.compression": {"name": "test"},
     "compression/in.compression_noridge": {"name": "test"},
     "elastic_sheet/in.elastic_sheet": {"crit": "plastic"},
-    "shear/in.shear": {"name": "test"},
-    "uniaxial/in.uniaxial": {"name": "test"},
+    "shear/in.shear": {"name": "test", "dist": "powerlaw", "wall": "plane", "redistribute": "yes",
+                       "field": "@field --periodic x --walls none",
+                       "wall_stress": "1e5"},  # 0 takes the compaction's stress: -skiprun has none
+    "shear/in.shear_plane": {"wall": "rows"},
+    "uniaxial/in.uniaxial": {"name": "test", "dist": "powerlaw", "wall": "plane",
+                             "redistribute": "yes", "field": "@field --periodic y --walls none"},
+    "uniaxial/in.uniaxial_plane": {"wall": "rows"},
+    "uniaxial/in.uniaxial_redistribute": {"wall": "rows", "redistribute": "no"},
     "wind/in.wind": {"field": "random"},
     "wind/in.wind_random": {"field": "lattice"},
 }
+
+# values that need what a target's LAMMPS may lack (the 4Feb2025 build has neither RIGID nor PNG
+# images): tried only where `lmp -h` lists that style or compile-time flag
+NEEDS = {("two_floe/in.two_floe", "edge"): "rigid/nve",
+         ("two_floe/in.two_floe", "images"): "-DLAMMPS_PNG"}
 
 INDEX = re.compile(r"^variable\s+(\w+)\s+index\s+(\S+)", re.M)
 
@@ -54,17 +68,24 @@ def respelled(text):
     return repr(float(text)) if repr(float(text)) != text else "%.10e" % float(text)
 
 
-def deck_values(deck):
+def lammps_styles():
+    """The words of `lmp -h`: the styles and compile-time flags this LAMMPS has."""
+    run = subprocess.run([os.environ["SEAICE_LMP"], "-h"], capture_output=True, text=True)
+    return set(run.stdout.split())
+
+
+def deck_values(deck, styles):
     rel = "%s/%s" % (deck.parent.name, deck.name)
     words = WORDS.get(rel, {})
     values = {}
     for name, default in INDEX.findall(deck.read_text()):
-        if name in HARNESS or name in values:
+        need = NEEDS.get((rel, name))
+        if name in HARNESS or name in values or (need and need not in styles):
             continue
-        if is_number(default):
-            values[name] = respelled(default)
-        elif name in words:
+        if name in words:
             values[name] = words[name]
+        elif is_number(default):
+            values[name] = respelled(default)
         else:
             raise AssertionError("examples/%s: no value to try for its documented variable %s "
                                  "(default %s): add one to WORDS" % (rel, name, default))
@@ -75,10 +96,11 @@ def deck_values(deck):
 class TestExampleDecks(unittest.TestCase):
     def test_every_documented_variable(self):
         decks = sorted(EXAMPLES.glob("*/in.*"))
+        styles = lammps_styles()
         self.assertGreater(len(decks), 10)
         for deck in decks:
             scene = deck.parent.name
-            values = deck_values(deck)
+            values = deck_values(deck, styles)
             with self.subTest(deck=str(deck.relative_to(ROOT))), tempfile.TemporaryDirectory() as tmp:
                 work = pathlib.Path(tmp, scene)
                 shutil.copytree(deck.parent, work, ignore=shutil.ignore_patterns("*.png", "*.csv"))
@@ -88,6 +110,12 @@ class TestExampleDecks(unittest.TestCase):
                 if os.environ.get("SEAICE_PLUGIN"):
                     cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
                 for name, value in values.items():
+                    if value.startswith("@field"):
+                        value = str(work.parent / "given.field.data")
+                        subprocess.run([sys.executable, str(ROOT / "tools/bin/seaice"), "build",
+                                        "field", "--number", "60", "--seed", "1",
+                                        *values[name].split()[1:], "-o", value], check=True,
+                                       capture_output=True)
                     cmd += ["-var", name, value]
                 run = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
                 errors = [l for l in (run.stdout + run.stderr).splitlines() if "ERROR" in l]
