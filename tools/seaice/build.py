@@ -46,12 +46,17 @@ def floating_offset(y, r, rho_ice, rho_water):
     """
     if rho_ice >= rho_water:
         raise ValueError(f"ice denser than water ({rho_ice} >= {rho_water} kg/m^3): it sinks")
-    mass = rho_ice * np.sum(np.pi * r * r)
+    return float_shift(y, r, rho_ice * np.sum(np.pi * r * r), rho_water, submerged_area)
 
+
+def float_shift(h, r, mass, rho_water, submerged):
+    """Vertical shift c at which particles of radii r at heights h + c displace `mass` of water,
+    `submerged(r, depth)` the part of each under water (area in 2d, volume in 3d); by
+    bisection (buoyancy falls monotonically with c)."""
     def excess(c):
-        return rho_water * np.sum(submerged_area(r, r - (y + c))) - mass
+        return rho_water * np.sum(submerged(r, r - (h + c))) - mass
 
-    lo, hi = -np.max(y + r), -np.min(y - r)  # all under water / all above water
+    lo, hi = -np.max(h + r), -np.min(h - r)  # all under water / all above water
     for _ in range(200):
         mid = 0.5 * (lo + hi)
         if mid in (lo, hi):

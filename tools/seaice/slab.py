@@ -19,7 +19,7 @@ import math
 
 import numpy as np
 
-from .build import SIN60, Scene, _check_floes, _scene_lines
+from .build import SIN60, Scene, _check_floes, _scene_lines, float_shift
 
 LAYER = math.sqrt(2.0 / 3.0)  # layer spacing of a close packing, in diameters
 
@@ -46,21 +46,8 @@ def floating_offset(z, r, rho_ice, rho_water):
     rho_w sum V_cap = rho_i sum 4/3 pi r^3, by bisection on the discrete spheres."""
     if rho_ice >= rho_water:
         raise ValueError(f"ice denser than water ({rho_ice} >= {rho_water} kg/m^3): it sinks")
-    mass = rho_ice * np.sum(4.0 / 3.0 * np.pi * r**3)
-
-    def excess(c):
-        return rho_water * np.sum(submerged_volume(r, r - (z + c))) - mass
-
-    lo, hi = -np.max(z + r), -np.min(z - r)
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if mid in (lo, hi):
-            break
-        if excess(mid) > 0.0:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
+    return float_shift(z, r, rho_ice * np.sum(4.0 / 3.0 * np.pi * r**3), rho_water,
+                       submerged_volume)
 
 
 def heave_stiffness(z, r, rho_water, g=9.81):
