@@ -33,6 +33,7 @@ WORDS = {
     "compression/in.compression": {"name": "test"},
     "compression/in.compression_noridge": {"name": "test"},
     "elastic_sheet/in.elastic_sheet": {"crit": "plastic"},
+    "elastic_sheet_3d/in.elastic_sheet_3d": {"crit": "plastic"},
     "shear/in.shear": {"name": "test", "dist": "powerlaw", "wall": "plane", "redistribute": "yes",
                        "field": "@field --periodic x --walls none",
                        "wall_stress": "1e5"},  # 0 takes the compaction's stress: -skiprun has none
