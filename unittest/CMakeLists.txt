@@ -59,7 +59,9 @@ set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyanc
 
 # every example deck runs (its short CI variant: -var short 1); where the scene has a plot.py,
 # its --check tests the physics the run shows.  Decks with a short variant also run on 2 ranks
-# (in a folder of their own) and are checked the same way.
+# and are checked the same way.  Each deck and rank count runs in a folder of its own
+# (examples/SCENE/DECK.run or DECK_mpiN.run, with a copy of the scene's decks), so that no
+# other deck's run can come between a run and its check.
 find_program(SEAICE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
 set(SEAICE_DECK_VARS -var short 1 -var seaice ${CMAKE_SOURCE_DIR}/tools/bin/seaice
@@ -74,6 +76,7 @@ foreach(deck ${SEAICE_EXAMPLES})
   get_filename_component(dir ${deck} DIRECTORY)
   get_filename_component(scene ${dir} NAME)
   get_filename_component(deckname ${deck} NAME)
+  string(REGEX REPLACE "^in\\." "" deckdir ${deckname})
   file(STRINGS ${deck} has_short REGEX "^variable +short +index")
   set(ranks 1)
   if(has_short)
@@ -82,30 +85,39 @@ foreach(deck ${SEAICE_EXAMPLES})
   file(GLOB scene_decks ${dir}/in.*)
   foreach(np ${ranks})
     set(name example_${scene}_${deckname})
-    set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene})
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/${scene}/${deckdir})
     set(cmd ${SEAICE_DECK_LMP})
     if(np GREATER 1)
       set(name ${name}_mpi${np})
       set(work ${work}_mpi${np})
       set(cmd ${SEAICE_MPIRUN} -np ${np} ${SEAICE_DECK_LMP})
     endif()
+    set(work ${work}.run)
     # run in a copy of the scene's folder, as a user would (decks include each other)
     file(COPY ${scene_decks} DESTINATION ${work})
     add_test(NAME ${name} COMMAND ${cmd} -in ${deckname} -log log.lammps ${SEAICE_DECK_VARS}
              WORKING_DIRECTORY ${work})
-    # the decks of one scene share its folder: one at a time
     set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" FIXTURES_SETUP ${name}
-                                            RESOURCE_LOCK example_${scene}_${np})
+                                            RESOURCE_LOCK ${name})
     set(env "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
     if(SEAICE_LAMMPS_ENV)
       set(env "${env};${SEAICE_LAMMPS_ENV}")
     endif()
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
     if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
-      add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check
+      # in.refreeze is checked against the plain run of in.two_floe (same rank count)
+      set(check_args "")
+      set(check_needs ${name})
+      if(deckname STREQUAL "in.refreeze")
+        string(REPLACE "in.refreeze" "in.two_floe" plain ${name})
+        string(REPLACE "/refreeze.run" "/two_floe.run" plain_work ${work})
+        set(check_args --plain ${plain_work})
+        list(APPEND check_needs ${plain})
+      endif()
+      add_test(NAME ${name}_check COMMAND ${SEAICE_PYTHON} ${dir}/plot.py --check ${check_args}
                WORKING_DIRECTORY ${work})
-      set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED ${name}
-                                                    RESOURCE_LOCK example_${scene}_${np})
+      set_tests_properties(${name}_check PROPERTIES FIXTURES_REQUIRED "${check_needs}"
+                                                    RESOURCE_LOCK ${name})
     endif()
   endforeach()
 endforeach()
@@ -125,9 +137,9 @@ if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
            COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/tools/bin/seaice movie snap.dump
                    -o two_floe.mp4 --color f_SEAICE_BEAM_STATE --clim 0,6 --exaggeration 4
                    --width 640
-           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/two_floe)
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/examples/two_floe/two_floe.run)
   set_tests_properties(movie_two_floe PROPERTIES FIXTURES_REQUIRED example_two_floe_in.two_floe
-                                                 RESOURCE_LOCK example_two_floe_1
+                                                 RESOURCE_LOCK example_two_floe_in.two_floe
                                                  PASS_REGULAR_EXPRESSION "wrote two_floe.mp4")
 endif()
 
@@ -135,9 +147,9 @@ endif()
 # runs with it on the wind example's CI run (once per CI run, on the Debian target)
 if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
   add_test(NAME python_install COMMAND bash ${CMAKE_SOURCE_DIR}/tools/tests/install_check.sh
-                                       ${CMAKE_CURRENT_BINARY_DIR}/examples/wind)
+                                       ${CMAKE_CURRENT_BINARY_DIR}/examples/wind/wind.run)
   set_tests_properties(python_install PROPERTIES FIXTURES_REQUIRED example_wind_in.wind
-                                                 RESOURCE_LOCK example_wind_1)
+                                                 RESOURCE_LOCK example_wind_in.wind)
 endif()
 
 # the restart example (examples/two_floe/README.md): the short variant in two parts, the first
@@ -163,7 +175,7 @@ set_tests_properties(example_two_floe_restart_second_mpi4 PROPERTIES
                      FIXTURES_REQUIRED restart_first FIXTURES_SETUP restart_second)
 if(SEAICE_PYTHON)
   add_test(NAME example_two_floe_restart_check
-           COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/two_floe/plot.py --same ../two_floe .
+           COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/two_floe/plot.py --same ../two_floe/two_floe.run .
            WORKING_DIRECTORY ${work})
   set_tests_properties(example_two_floe_restart_check PROPERTIES
                        FIXTURES_REQUIRED "restart_second;example_two_floe_in.two_floe"

@@ -323,13 +323,16 @@ TEST_F(BuoyancyDrag, RotationalDragDecay)
 TEST_F(BuoyancyDrag, StiffDragIsStable)
 {
   // drag relaxation time m / c ~ 1e-6 s, 1e5 times below the timestep: the particle takes the
-  // current's velocity at once and never overshoots
+  // current's velocity at once and never overshoots.  It moves 20-500 radii a step across;
+  // the heave of its first step (0.01 m) is below half its radius, where the fix's guard would
+  // call it a blow-up of the water-line spring (the neighbor list is built every step)
   const double r = 0.05, mass = 0.5 * RHO_W * PI * r * r;
   deck(side2d(0.0, r, mass));
-  deck("fix g all gravity 9.81 vector 0 -1 0\n"
+  deck("neigh_modify delay 0 every 1 check no\n"
+       "fix g all gravity 9.81 vector 0 -1 0\n"
        "fix bd all buoyancy/drag side lin_drag 1e8 drag 100 current 2.0 0\n"
        "fix 2d all enforce2d\n"
-       "velocity all set 50 -20 0\n"
+       "velocity all set 50 -0.2 0\n"
        "timestep 0.1\n");
   for (int k = 0; k < 20; k++) {
     deck("run 5\n");
@@ -390,7 +393,10 @@ TEST_F(BuoyancyDrag, PlanViewThinFloeFollowsCurrentStably)
   // time scale m / (k |dv0|) ~ 0.2 s is five times below the 1 s timestep
   const double r = 1.0, h = 0.01, mass = 916.0 * PI * r * r * h;
   deck(plan2d(r, h, mass));
-  deck("variable uy atom 0.05+0*x\n"
+  // 3 m a step, 3 radii: the plan view's drag has no guard of its own (no spring; the contact
+  // styles guard motion), with the neighbor list built every step
+  deck("neigh_modify delay 0 every 1 check no\n"
+       "variable uy atom 0.05+0*x\n"
        "fix bd all buoyancy/drag plan current 0.2 v_uy air_drag 0 0\n"
        "velocity all set -3 0 0\n");
   const double k = RHO_W * (0.85 * 2 * PI * r * 0.9 * h + 5e-4 * PI * r * r);

@@ -117,12 +117,18 @@ TEST_F(RidgeTimestep, EnergyStaysBoundedAtHalfTheRuleAndGrowsAtTwice)
   deck(packed_field() + "timestep " + num(0.5 * rule_dt()) + "\nthermo 100\nrun 0\n");
   const double e0 = eval("v_etot");
   EXPECT_LT(max_energy(10, 200), 1.01 * e0);
-  // at 2 dt_rule it grows by orders of magnitude within a few steps (then floes fly off)
+  // at 2 dt_rule it grows by orders of magnitude within a few steps, until a floe moves half
+  // its radius in a step and the pair style's guard stops the run (with the neighbor list
+  // built every step, as LAMMPS's default since 2022 does here), naming the ratio
   fresh();
-  deck(packed_field() + "timestep " + num(2.0 * rule_dt()) + "\nthermo 1\nrun 0\n");
+  deck(packed_field() + "neigh_modify delay 0 every 1 check no\ntimestep " + num(2.0 * rule_dt()) +
+       "\nthermo 1\nrun 0\n");
   const double e1 = eval("v_etot");
-  deck("run 3\n");
+  deck("run 2\n");
   EXPECT_GT(eval("v_etot"), 100.0 * e1);
+  EXPECT_LMP_ERROR("Pair ridge: atom [0-9]+ moves .* times its radius in one step .* the "
+                   "timestep [0-9.]+ s is 2 times the critical timestep",
+                   deck("run 20\n"));
 }
 
 }    // namespace

@@ -282,17 +282,26 @@ def ridging_law(sh, fig, scene, mu, g=9.81):
     return np.where(sh < s_fail, np.maximum(peak + slope * (sh - s_fail), 0.0), post)
 
 
-def check(fig, run="."):
+def refreeze_tests(fr, fig):
+    """in.refreeze's run (figures fr) against the plain run's (fig)"""
+    return [("refreezing keeps the peak", abs(fr["peak"] / fig["peak"] - 1) < REFREEZE_PEAK,
+             f"{fr['peak']:.4g} against {fig['peak']:.4g} Pa, within {REFREEZE_PEAK:.0%}"),
+            ("refreezing raises the post-failure level", fr["level"] >= REFREEZE_LEVEL * fig["level"],
+             f"{fr['level']:.4g} >= {REFREEZE_LEVEL} x {fig['level']:.4g} Pa")]
+
+
+def report(tests):
     ok = True
+    for name, good, detail in tests:
+        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
+        ok = ok and good
+    return ok
+
+
+def check(fig, run="."):
     tests = []
-    if os.path.exists(os.path.join(run, "refreeze", "stress.txt")) and \
-            os.path.exists(os.path.join(run, "stress.txt")):
-        fr = figures(os.path.join(run, "refreeze"))[0]
-        tests += [("refreezing keeps the peak", abs(fr["peak"] / fig["peak"] - 1) < REFREEZE_PEAK,
-                   f"{fr['peak']:.4g} against {fig['peak']:.4g} Pa, within {REFREEZE_PEAK:.0%}"),
-                  ("refreezing raises the post-failure level",
-                   fr["level"] >= REFREEZE_LEVEL * fig["level"],
-                   f"{fr['level']:.4g} >= {REFREEZE_LEVEL} x {fig['level']:.4g} Pa")]
+    if os.path.exists(os.path.join(run, "refreeze", "stress.txt")):
+        tests += refreeze_tests(figures(os.path.join(run, "refreeze"))[0], fig)
     tests += [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
               f"{fig.get('rise_r2', float('nan')):.4f} >= {LINEAR_R2}"),
              ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
@@ -306,10 +315,7 @@ def check(fig, run="."):
              ("the peak is reached with every bond intact (the buckle's, not a bond's)",
               fig["nbroken_at_peak"] == 0, f"{fig['nbroken_at_peak']:.0f} broken at the peak; "
               f"first break {fig.get('first_break_at', '-')}")]
-    for name, good, detail in tests:
-        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
-        ok = ok and good
-    return ok
+    return report(tests)
 
 
 def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
@@ -440,11 +446,22 @@ def main():
     if "--thickness" in sys.argv:
         plot_thickness([a for a in sys.argv[sys.argv.index("--thickness") + 1:]])
         return
+    plain = None
+    if "--plain" in sys.argv:
+        plain = sys.argv[sys.argv.index("--plain") + 1]
+        sys.argv[sys.argv.index("--plain"):sys.argv.index("--plain") + 2] = []
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     run = args[0] if args else "."
     if not os.path.exists(os.path.join(run, "stress.txt")) and \
             os.path.exists(os.path.join(run, "refreeze", "stress.txt")):
-        run = os.path.join(run, "refreeze")  # in.refreeze ran here, in.two_floe not yet
+        # in.refreeze ran here without in.two_floe: its checks need the plain run (--plain DIR)
+        if "--check" in sys.argv:
+            if plain is None:
+                sys.exit(f"plot.py: {run} holds in.refreeze's run only: give the plain run of "
+                         "in.two_floe with --plain DIR (or run both decks in one folder)")
+            fr = figures(os.path.join(run, "refreeze"))[0]
+            sys.exit(0 if report(refreeze_tests(fr, figures(plain)[0])) else 1)
+        run = os.path.join(run, "refreeze")
     fig, t, brk = figures(run)
     if "--json" in sys.argv:
         print(json.dumps(fig))

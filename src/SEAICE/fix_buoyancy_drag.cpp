@@ -516,8 +516,10 @@ void FixBuoyancyDrag::finish_tally(double e1, double e2)
 
 void FixBuoyancyDrag::post_force(int /*vflag*/)
 {
-  // a blow-up that stays finite (see the pair styles)
-  if (!update->setupflag && neighbor->ago == 0) step_check.guard_motion(lmp, groupbit);
+  // a blow-up of the water-line spring that stays finite: the heave (see the pair styles); the
+  // drag is implicit, and the plan view has no spring
+  if (mode == SIDE && !update->setupflag && neighbor->ago == 0)
+    step_check.guard_motion(lmp, groupbit, domain->dimension - 1);
   eval_flow(current, "current");
   eval_flow(wind, "wind");
   for (double &v : fsum) v = 0.0;

@@ -138,30 +138,37 @@ void StepCheck::blown_up(LAMMPS *lmp, const std::string &cause) const
                              (why.empty() ? "" : "; " + why));
 }
 
-void StepCheck::guard_motion(LAMMPS *lmp, int groupbit) const
+void StepCheck::guard_motion(LAMMPS *lmp, int groupbit, int axis) const
 {
   Atom *atom = lmp->atom;
   double **v = atom->v, **omega = atom->omega;
   const double *radius = atom->radius;
   const int *mask = atom->mask;
   const double dt = lmp->update->dt, dt2 = dt * dt;
-  // squared: v^2 dt^2 > r^2 / 4, omega^2 dt^2 > 1/4, summed without branches
+  // the squared displacement along the axis, or in all directions
+  auto moved2 = [&](int i) {
+    if (axis >= 0) return v[i][axis] * v[i][axis] * dt2;
+    return (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) * dt2;
+  };
+  // the squared turn, none counted along an axis
+  auto turned2 = [&](int i) {
+    if (axis >= 0) return 0.0;
+    return (omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2]) *
+           dt2;
+  };
+  // squared: d^2 > r^2 / 4, turn^2 > 1/4
   int bad = 0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
-    const double w2 =
-        omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] + omega[i][2] * omega[i][2];
-    bad += (mask[i] & groupbit) && (4.0 * v2 * dt2 > radius[i] * radius[i] || 4.0 * w2 * dt2 > 1.0);
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    bad +=
+        (mask[i] & groupbit) && (4.0 * moved2(i) > radius[i] * radius[i] || 4.0 * turned2(i) > 1.0);
   if (!bad) return;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double d = dt * sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double turn = dt * sqrt(omega[i][0] * omega[i][0] + omega[i][1] * omega[i][1] +
-                                  omega[i][2] * omega[i][2]);
+    const double d = sqrt(moved2(i)), turn = sqrt(turned2(i));
     if (2.0 * d > radius[i])
       blown_up(lmp, "atom " + std::to_string(atom->tag[i]) + " moves " + gnum(d / radius[i]) +
-                        " times its radius in one step (speed " + gnum(d / dt) + " m/s)");
+                        " times its radius" + (axis >= 0 ? " vertically" : "") +
+                        " in one step (speed " + gnum(d / dt) + " m/s)");
     if (2.0 * turn > 1.0)
       blown_up(lmp, "atom " + std::to_string(atom->tag[i]) + " turns by " + gnum(turn) +
                         " rad in one step");

@@ -102,8 +102,9 @@ namespace Seaice {
     void setup(LAMMPS *lmp, const StepLimit &limit);
     // this rank saw a blow-up (cause: "bond 3-4 is 2.5 times its length"): error->one
     void blown_up(LAMMPS *lmp, const std::string &cause) const;
-    // the local atoms in groupbit: their displacement and turn in the last step (v dt, omega dt)
-    void guard_motion(LAMMPS *lmp, int groupbit) const;
+    // the local atoms in groupbit: their displacement and turn in the last step (v dt, omega dt);
+    // with axis >= 0 only the displacement along that axis (the heave of a water-line spring)
+    void guard_motion(LAMMPS *lmp, int groupbit, int axis = -1) const;
     // what the checks of the package's styles present (and self's) say of the timestep: the
     // largest dt / dt_crit of the last setup, and a timestep to use ("" when none estimated)
     static std::string diagnosis(LAMMPS *lmp, const StepCheck *self);
