@@ -18,6 +18,9 @@ else()
 endif()
 
 set(SEAICE_MPIRUN ${MPIEXEC_EXECUTABLE} --oversubscribe --allow-run-as-root)
+# ctest -j2 runs no other test beside one on 2 or more ranks (PROCESSORS 2): on a 2-core machine a
+# third busy process makes the ranks wait for one another at every step (the two_floe short
+# variant: 22 s on 1 rank, 70 s on 2 ranks beside other tests)
 set(SEAICE_SOURCE_DIR ${CMAKE_SOURCE_DIR})
 
 function(seaice_test name)
@@ -30,6 +33,7 @@ function(seaice_test name)
                                      --gtest_filter=*MPI*)
   set_tests_properties(${name} ${name}_mpi2 PROPERTIES
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  set_tests_properties(${name}_mpi2 PROPERTIES PROCESSORS 2)
 endfunction()
 
 seaice_test(test_bond_seaice_beam)
@@ -59,9 +63,9 @@ set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyanc
 
 # every example deck runs (its short CI variant: -var short 1); where the scene has a plot.py,
 # its --check tests the physics the run shows.  Decks with a short variant also run on 2 ranks
-# and are checked the same way.  Each deck and rank count runs in a folder of its own
-# (examples/SCENE/DECK.run or DECK_mpiN.run, with a copy of the scene's decks), so that no
-# other deck's run can come between a run and its check.
+# and are checked the same way, but for those marked '# CI: one rank'.  Each deck and rank count
+# runs in a folder of its own (examples/SCENE/DECK.run or DECK_mpiN.run, with a copy of the
+# scene's decks), so that no other deck's run can come between a run and its check.
 find_program(SEAICE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 file(GLOB SEAICE_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*/in.*)
 set(SEAICE_DECK_VARS -var short 1 -var seaice ${CMAKE_SOURCE_DIR}/tools/bin/seaice
@@ -78,8 +82,11 @@ foreach(deck ${SEAICE_EXAMPLES})
   get_filename_component(deckname ${deck} NAME)
   string(REGEX REPLACE "^in\\." "" deckdir ${deckname})
   file(STRINGS ${deck} has_short REGEX "^variable +short +index")
+  # a deck that runs another's on its default path (elastic_sheet: two_floe's, which runs on
+  # 2 and 4 ranks) says so with '# CI: one rank'
+  file(STRINGS ${deck} one_rank REGEX "^# CI: one rank")
   set(ranks 1)
-  if(has_short)
+  if(has_short AND NOT one_rank)
     list(APPEND ranks 2)
   endif()
   file(GLOB scene_decks ${dir}/in.*)
@@ -104,6 +111,9 @@ foreach(deck ${SEAICE_EXAMPLES})
       set(env "${env};${SEAICE_LAMMPS_ENV}")
     endif()
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${env}")
+    if(np GREATER 1)
+      set_tests_properties(${name} PROPERTIES PROCESSORS 2)
+    endif()
     if(EXISTS ${dir}/plot.py AND SEAICE_PYTHON)
       # in.refreeze is checked against the plain run of in.two_floe (same rank count)
       set(check_args "")
@@ -153,7 +163,10 @@ if(SEAICE_PYTHON AND NOT SEAICE_LAMMPS STREQUAL "current")
 endif()
 
 # the restart example (examples/two_floe/README.md): the short variant in two parts, the first
-# on 1 rank, the second read from its restart file on 4 ranks, against the one run on 1 rank
+# on 1 rank, the second read from its restart file on 4 ranks, against the one run on 1 rank.
+# 20000 of its 66765 steps (-var nrun): the restart at step 10000, in the elastic rise after the
+# speed ramp, and the first broken bond (by step 14600) on 4 ranks
+set(SEAICE_RESTART_STEPS -var nrun 20000)
 set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/two_floe_restart)
 set(env "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 if(SEAICE_LAMMPS_ENV)
@@ -162,17 +175,18 @@ endif()
 file(COPY ${CMAKE_SOURCE_DIR}/examples/two_floe/in.two_floe DESTINATION ${work})
 add_test(NAME example_two_floe_restart_first
          COMMAND ${SEAICE_DECK_LMP} -in in.two_floe -log log.first ${SEAICE_DECK_VARS} -var part first
+                 ${SEAICE_RESTART_STEPS}
          WORKING_DIRECTORY ${work})
 add_test(NAME example_two_floe_restart_second_mpi4
          COMMAND ${SEAICE_MPIRUN} -np 4 ${SEAICE_DECK_LMP} -in in.two_floe -log log.lammps
-                 ${SEAICE_DECK_VARS} -var part second
+                 ${SEAICE_DECK_VARS} -var part second ${SEAICE_RESTART_STEPS}
          WORKING_DIRECTORY ${work})
 set_tests_properties(example_two_floe_restart_first example_two_floe_restart_second_mpi4
                      PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR" ENVIRONMENT "${env}"
                                 RESOURCE_LOCK example_two_floe_restart)
 set_tests_properties(example_two_floe_restart_first PROPERTIES FIXTURES_SETUP restart_first)
 set_tests_properties(example_two_floe_restart_second_mpi4 PROPERTIES
-                     FIXTURES_REQUIRED restart_first FIXTURES_SETUP restart_second)
+                     FIXTURES_REQUIRED restart_first FIXTURES_SETUP restart_second PROCESSORS 2)
 if(SEAICE_PYTHON)
   add_test(NAME example_two_floe_restart_check
            COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/two_floe/plot.py --same ../two_floe/two_floe.run .
@@ -180,6 +194,25 @@ if(SEAICE_PYTHON)
   set_tests_properties(example_two_floe_restart_check PROPERTIES
                        FIXTURES_REQUIRED "restart_second;example_two_floe_in.two_floe"
                        RESOURCE_LOCK example_two_floe_restart)
+endif()
+
+# the ridging plan view on 4 ranks: examples/uniaxial's short variant (pair ridge, 300 floes,
+# 4081 steps) against its run on 1 rank, every recorded step to round-off and the same failures
+set(work ${CMAKE_CURRENT_BINARY_DIR}/examples/uniaxial/uniaxial_mpi4.run)
+file(COPY ${CMAKE_SOURCE_DIR}/examples/uniaxial/in.uniaxial DESTINATION ${work})
+add_test(NAME example_uniaxial_in.uniaxial_mpi4
+         COMMAND ${SEAICE_MPIRUN} -np 4 ${SEAICE_DECK_LMP} -in in.uniaxial -log log.lammps
+                 ${SEAICE_DECK_VARS}
+         WORKING_DIRECTORY ${work})
+set_tests_properties(example_uniaxial_in.uniaxial_mpi4 PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR"
+                     ENVIRONMENT "${env}" FIXTURES_SETUP uniaxial_mpi4 PROCESSORS 2)
+if(SEAICE_PYTHON)
+  add_test(NAME example_uniaxial_in.uniaxial_mpi4_check
+           COMMAND ${SEAICE_PYTHON} ${CMAKE_SOURCE_DIR}/examples/uniaxial/plot.py --same ../uniaxial.run .
+           WORKING_DIRECTORY ${work})
+  set_tests_properties(example_uniaxial_in.uniaxial_mpi4_check PROPERTIES
+                       FIXTURES_REQUIRED "uniaxial_mpi4;example_uniaxial_in.uniaxial"
+                       RESOURCE_LOCK example_uniaxial_in.uniaxial)
 endif()
 
 # the Python tools (tools/seaice): their unit tests, with the floe builder's data file read by

@@ -19,6 +19,9 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from seaice import lammpsio  # noqa: E402
+
 E, NU, R = 1.0e9, 0.3, 0.5
 G, A, I, K = E / (2 * (1 + NU)), 2 * R, (2 * R) ** 3 / 12, 5.0 / 6.0
 
@@ -31,11 +34,11 @@ def read(path):
     return data[:, 1], data[:, 2]
 
 
-def cantilever(x, p=200.0, length=30.0):
+def cantilever(x, p, length):
     return -(p * x * x * (3 * length - x) / (6 * E * I) + p * x / (K * G * A))
 
 
-def threepoint(x, p=400.0, length=40.0):
+def threepoint(x, p, length):
     s = np.minimum(x, length - x)
     return -(p * s * (3 * length**2 - 4 * s * s) / (48 * E * I) + p * s / (2 * K * G * A))
 
@@ -57,7 +60,10 @@ def main():
             continue
         x, y = read(f"{name}.dump")
         x = x - x[0]
-        exact = law(x)
+        # the run's load and length (params_NAME.txt: -var load, -var n included)
+        run = lammpsio.read_params(f"params_{name}.txt")
+        p, length = run["load"], (run["n"] - 1) * 2 * R   # n disks of diameter 2 R in a row
+        exact = law(x, p, length)
         peak = np.abs(exact).max()
         err = float(np.abs(y - exact).max() / peak)
         errors[f"{name}_error"] = err if np.isfinite(err) else 1e300
@@ -65,7 +71,7 @@ def main():
             print(f"{name}: max deflection {np.abs(y).max():.6g} m, analytic {peak:.6g} m, "
                   f"max error {err:.2e} of the peak")
         ok &= err < 0.02
-        curves.append((name, x, y, law))
+        curves.append((name, x, y, lambda s, law=law, p=p, length=length: law(s, p, length)))
     if not curves:
         print("no dump files: run the decks first")
         return 1

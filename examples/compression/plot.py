@@ -14,7 +14,8 @@ prints the budget at the end.
                                                  over the timestep ladder
 
 --check exits 1 unless: the run without the cap has no failure, the run with it has some,
-its stress stays below the bound of 8 wall floes x 3 contacts x K_Ic h^1.5 / (L_y h), and it
+its stress stays below the bound of the wall floes x 3 contacts x K_Ic h^1.5 / (L_y h) (the run's
+own, params_ridge.txt), and it
 is more than 10 times below the jammed stress of the run without the cap; and in each run the
 ledger's total stays within LEDGER_TOL of the walls' work.  Whichever run is missing is skipped
 (so the check can follow either deck).
@@ -33,7 +34,6 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from seaice import analysis, lammpsio  # noqa: E402
 
-KIC, H, LY, NWALL = 1.285e6, 1.0, 8 * 40.5, 8
 LEDGER_TOL = 0.01    # largest change of the ledger's total, as a fraction of the work put in
 
 
@@ -146,7 +146,9 @@ def main():
         print("no stress_*.dat: run the decks first")
         return 1
     ok = True
-    bound = NWALL * 3 * KIC * H**1.5 / (LY * H)
+    # the bound from the ridging run's own parameters (params_ridge.txt: -var kic included)
+    p = lammpsio.read_params("params_ridge.txt") if ridge is not None else None
+    bound = p["nwall"] * 3 * p["kic"] * p["h"] ** 1.5 / (p["ly"] * p["h"]) if p else None
     if noridge is not None:
         print(f"no cap:   peak stress {noridge[:, 2].max():.4g} Pa, failures {noridge[-1, 5]:.0f}")
         ok &= noridge[-1, 5] == 0
@@ -171,12 +173,14 @@ def main():
 
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
     for data, label, colour in ((noridge, "no ridging ($K_{Ic}$ = 0)", "tab:red"),
-                                (ridge, "ridging, $K_{Ic}$ = 1.285 MPa m$^{1/2}$", "tab:blue")):
+                                (ridge, f"ridging, $K_{{Ic}}$ = {p['kic'] / 1e6:.4g} MPa m$^{{1/2}}$"
+                                 if p else "", "tab:blue")):
         if data is None:
             continue
         ax.semilogy(data[:, 1], np.maximum(data[:, 2], 1.0), color=colour, label=label)
         ax2.plot(data[:, 1], data[:, 3], color=colour)
-    ax.axhline(bound, color="gray", ls=":", label="bound from $K_{Ic} h^{3/2}$")
+    if bound is not None:
+        ax.axhline(bound, color="gray", ls=":", label="bound from $K_{Ic} h^{3/2}$")
     ax.set_ylabel("stress on the wall (Pa)")
     ax.legend(fontsize=8)
     ax2.set_xlabel("strain")

@@ -13,7 +13,6 @@ peak K_Ic h_min^1.5 / (R_ij h_min), and after failure mu (rho_w - rho_i) g (h_1 
 import json
 import math
 import os
-import re
 import sys
 
 import numpy as np
@@ -26,22 +25,8 @@ G = 9.81
 TOL = 0.01  # the plan-view record against the closed forms (relative)
 
 
-def deck_values(path):
-    """the index variables of the deck (defaults; a run's -var overrides are not seen)"""
-    out = {}
-    with open(path) as f:
-        for line in f:
-            m = re.match(r"variable\s+(\w+)\s+index\s+(\S+)", line)
-            if m:
-                try:
-                    out[m.group(1)] = float(m.group(2))
-                except ValueError:
-                    pass
-    return out
-
-
 def figures(run="."):
-    p = deck_values(os.path.join(HERE, "in.two_floe_plan"))
+    p = lammpsio.read_params(os.path.join(run, "params.txt"))  # the run's, -var included
     t = lammpsio.read_avetime(os.path.join(run, "stress_plan.txt"))
     s, stress = t["v_shortening"], t["v_stress"]
     r, h1, h2 = p["width"], p["ratio"] * p["h_thin"], p["h_thin"]

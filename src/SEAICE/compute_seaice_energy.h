@@ -17,8 +17,8 @@ ComputeStyle(seaice/energy,ComputeSeaiceEnergy);
 namespace LAMMPS_NS {
 
 // the energy ledger of a SEAICE scene: kinetic (translational, rotational), elastic (bonds,
-// contacts, the springs of plane walls), gravitational and buoyancy potential, and the energy
-// dissipated so far by each mechanism; their sum less the work put in is conserved
+// contacts), gravitational and buoyancy potential, and the energy dissipated so far by each
+// mechanism; their sum is conserved
 class ComputeSeaiceEnergy : public Compute {
  public:
   enum {
@@ -38,9 +38,6 @@ class ComputeSeaiceEnergy : public Compute {
     BOND_BREAKING,
     RIDGE_RELEASED,
     WORK_IN,
-    WALL_WORK,
-    WALL_ELASTIC,
-    WALL_DISSIPATED,
     NVALUES
   };
 

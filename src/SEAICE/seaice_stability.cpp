@@ -9,6 +9,7 @@
 #include "bond_seaice_beam.h"
 #include "comm.h"
 #include "error.h"
+#include "fix.h"
 #include "fix_buoyancy_drag.h"
 #include "force.h"
 #include "lammps.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 #include <mpi.h>
@@ -215,6 +217,34 @@ void Seaice::check_finite(LAMMPS *lmp, const char *style, int groupbit)
   }
 }
 
+// the speed of atom i (a local or ghost index: the contact styles need comm_modify vel yes)
+static double speed(LAMMPS *lmp, int i)
+{
+  const double *v = lmp->atom->v[i];
+  return sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+// the fastest atom this rank sees (local or ghost) that a fix move drives, or "" if none
+static std::string fastest_prescribed(LAMMPS *lmp)
+{
+  Atom *atom = lmp->atom;
+  const Fix *by = nullptr;
+  int fastest = -1;
+  for (int n = 0; n < lmp->modify->nfix; n++) {
+    const Fix *f = lmp->modify->fix[n];
+    if (strcmp(f->style, "move") != 0) continue;
+    for (int i = 0; i < atom->nlocal + atom->nghost; i++)
+      if ((atom->mask[i] & f->groupbit) && (fastest < 0 || speed(lmp, i) > speed(lmp, fastest))) {
+        fastest = i;
+        by = f;
+      }
+  }
+  if (!by) return "";
+  return "; the fastest prescribed motion here: fix " + std::string(by->id) +
+         " (move) moves atom " + std::to_string(atom->tag[fastest]) + " at " +
+         gnum(speed(lmp, fastest)) + " m/s";
+}
+
 void Seaice::coincident_error(LAMMPS *lmp, const char *style, int i, int j)
 {
   const std::string why = StepCheck::diagnosis(lmp, nullptr);
@@ -222,9 +252,10 @@ void Seaice::coincident_error(LAMMPS *lmp, const char *style, int i, int j)
       FLERR, std::string("Pair ") + style + ": atoms " + std::to_string(lmp->atom->tag[i]) +
                  " and " + std::to_string(lmp->atom->tag[j]) +
                  " are at the same position on step " + std::to_string(lmp->update->ntimestep) +
-                 ": their contact has no direction.  Placed there: remove or move "
+                 " (at " + gnum(speed(lmp, i)) + " and " + gnum(speed(lmp, j)) +
+                 " m/s): their contact has no direction.  Placed there: remove or move "
                  "one of them; brought there by the run: it has blown up, or a "
                  "prescribed motion is too fast (fix move without 'units box' moves "
                  "in lattice units)" +
-                 (why.empty() ? "" : "; " + why));
+                 fastest_prescribed(lmp) + (why.empty() ? "" : "; " + why));
 }

@@ -4,6 +4,7 @@ runs are set up, not stepped), numbers as other spellings of their defaults and 
 other values their comments document, so that a deck that only works with its defaults fails
 here (two_floe's `-var dt 1e-3` and `-var h_thick 0.8` stopped in an if command)."""
 
+import concurrent.futures
 import os
 import pathlib
 import re
@@ -93,34 +94,44 @@ def deck_values(deck, styles):
     return values
 
 
+def read_deck(deck, values):
+    """Reads DECK to its end (-skiprun) in a copy of its folder with VALUES given; returns the
+    exit code and the output."""
+    scene = deck.parent.name
+    with tempfile.TemporaryDirectory() as tmp:
+        work = pathlib.Path(tmp, scene)
+        shutil.copytree(deck.parent, work, ignore=shutil.ignore_patterns("*.png", "*.csv"))
+        cmd = [os.environ["SEAICE_LMP"], "-skiprun", "-in", deck.name, "-log", "log.lammps",
+               "-var", "short", "1", "-var", "seaice", str(ROOT / "tools/bin/seaice"),
+               "-var", "examples", str(EXAMPLES)]
+        if os.environ.get("SEAICE_PLUGIN"):
+            cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
+        for name, value in values.items():
+            if value.startswith("@field"):
+                value = str(work.parent / "given.field.data")
+                subprocess.run([sys.executable, str(ROOT / "tools/bin/seaice"), "build",
+                                "field", "--number", "60", "--seed", "1",
+                                *values[name].split()[1:], "-o", value], check=True,
+                               capture_output=True)
+            cmd += ["-var", name, value]
+        run = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
+    return run.returncode, run.stdout + run.stderr
+
+
 @unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
 class TestExampleDecks(unittest.TestCase):
     def test_every_documented_variable(self):
         decks = sorted(EXAMPLES.glob("*/in.*"))
         styles = lammps_styles()
         self.assertGreater(len(decks), 10)
-        for deck in decks:
-            scene = deck.parent.name
-            values = deck_values(deck, styles)
-            with self.subTest(deck=str(deck.relative_to(ROOT))), tempfile.TemporaryDirectory() as tmp:
-                work = pathlib.Path(tmp, scene)
-                shutil.copytree(deck.parent, work, ignore=shutil.ignore_patterns("*.png", "*.csv"))
-                cmd = [os.environ["SEAICE_LMP"], "-skiprun", "-in", deck.name, "-log", "log.lammps",
-                       "-var", "short", "1", "-var", "seaice", str(ROOT / "tools/bin/seaice"),
-                       "-var", "examples", str(EXAMPLES)]
-                if os.environ.get("SEAICE_PLUGIN"):
-                    cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
-                for name, value in values.items():
-                    if value.startswith("@field"):
-                        value = str(work.parent / "given.field.data")
-                        subprocess.run([sys.executable, str(ROOT / "tools/bin/seaice"), "build",
-                                        "field", "--number", "60", "--seed", "1",
-                                        *values[name].split()[1:], "-o", value], check=True,
-                                       capture_output=True)
-                    cmd += ["-var", name, value]
-                run = subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
-                errors = [l for l in (run.stdout + run.stderr).splitlines() if "ERROR" in l]
-                self.assertEqual(run.returncode, 0, "\n".join(errors[:3]) or run.stderr[-2000:])
+        values = [deck_values(deck, styles) for deck in decks]
+        # two decks at a time (the machine's 2 cores): each is mostly its set-up
+        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+            runs = list(pool.map(read_deck, decks, values))
+        for deck, (code, out) in zip(decks, runs):
+            with self.subTest(deck=str(deck.relative_to(ROOT))):
+                errors = [l for l in out.splitlines() if "ERROR" in l]
+                self.assertEqual(code, 0, "\n".join(errors[:3]) or out[-2000:])
                 self.assertEqual(errors, [])
 
 

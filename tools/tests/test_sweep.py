@@ -74,11 +74,14 @@ class TestSweep(unittest.TestCase):
         with open(os.path.join(self.tmp, "extra.txt"), "w") as f:
             f.write("extra\n")
         self.record = os.path.join(self.tmp, "record.txt")
+        self.environ = dict(os.environ)  # given back in tearDown: later tests need the plugin
         os.environ["FAKE_RECORD"] = self.record
         os.environ.pop("FAKE_FAIL", None)
         os.environ.pop("SEAICE_PLUGIN", None)
 
     def tearDown(self):
+        os.environ.clear()
+        os.environ.update(self.environ)
         shutil.rmtree(self.tmp)
 
     def grid(self, text):

@@ -1,0 +1,72 @@
+"""The examples' analyses take their parameters from the run they read (the deck's params file),
+not from constants that disagree with a -var override: a run with other values than the
+defaults must pass its own plot.py --check (beam: the load and the length; two_floe_plan: K_Ic,
+the slope and the friction), and uniaxial's --same must tell records apart."""
+
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+
+
+def run_example(scene, deck, work, args):
+    cmd = [os.environ["SEAICE_LMP"], "-in", deck, "-log", "log.lammps", *args]
+    if os.environ.get("SEAICE_PLUGIN"):
+        cmd += ["-var", "plugin", "yes", "-var", "so", os.environ["SEAICE_PLUGIN"]]
+    shutil.copy(EXAMPLES / scene / deck, work)
+    return subprocess.run(cmd, cwd=work, capture_output=True, text=True, timeout=600)
+
+
+def check(scene, work, *args):
+    return subprocess.run([sys.executable, str(EXAMPLES / scene / "plot.py"), *args], cwd=work,
+                          capture_output=True, text=True, timeout=600)
+
+
+@unittest.skipUnless(os.environ.get("SEAICE_LMP"), "SEAICE_LMP (an lmp_seaice) not set")
+class TestRunParameters(unittest.TestCase):
+    def test_beam_takes_the_runs_load_and_length(self):
+        # 21 disks (20 m) under 300 N: the defaults' curve (30 m, 200 N) is 3.3x off at the tip
+        with tempfile.TemporaryDirectory() as work:
+            run = run_example("beam", "in.cantilever", work,
+                              ["-var", "n", "21", "-var", "load", "300", "-var", "time", "10"])
+            self.assertEqual(run.returncode, 0, run.stdout[-2000:])
+            out = check("beam", work, "--check")
+            self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
+
+    def test_two_floe_plan_takes_the_runs_toughness(self):
+        # K_Ic 8e5 against the deck's 5.92e5: the peak 35% above the default's law
+        with tempfile.TemporaryDirectory() as work:
+            run = run_example("two_floe_plan", "in.two_floe_plan", work,
+                              ["-var", "kic", "8.0e5", "-var", "mu", "0.3"])
+            self.assertEqual(run.returncode, 0, run.stdout[-2000:])
+            out = check("two_floe_plan", work, "--check")
+            self.assertEqual(out.returncode, 0, out.stdout + out.stderr)
+
+
+class TestUniaxialSame(unittest.TestCase):
+    def write(self, folder, stresses):
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "stress_k1.285e6.dat"), "w") as f:
+            f.write("# Time-averaged data for fix out\n"
+                    "# TimeStep v_strain v_stress c_rp[3] c_rp[4] c_rp[5]\n")
+            for k, s in enumerate(stresses):
+                f.write(f"{100 * k} {0.01 * k} {s} {k} {10 + k} {2 * k}\n")
+
+    def test_same_and_different(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b, c = (os.path.join(tmp, n) for n in "abc")
+            self.write(a, [0.0, 1.0e5, 2.0e5])
+            self.write(b, [0.0, 1.0e5, 2.0e5])
+            self.write(c, [0.0, 1.0e5, 2.0001e5])  # 5e-5 of the range
+            self.assertEqual(check("uniaxial", tmp, "--same", a, b).returncode, 0)
+            self.assertEqual(check("uniaxial", tmp, "--same", a, c).returncode, 1)
+
+
+if __name__ == "__main__":
+    unittest.main()
