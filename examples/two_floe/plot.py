@@ -16,8 +16,13 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  resolution.png (Fig. S1): peaks at 0.05 and
                                                  0.0125 m/s against d, brought to v -> 0 by
                                                  RATE's ratio, and to d -> 0 (Richardson)
-  python3 plot.py --grids                        writes regime.toml and branches.toml: each
-                                                 case at its quasi_static_speed
+  python3 plot.py --regime CSV                   regime.png and its table: peak and first
+                                                 failure against the closed forms, the map
+                                                 over E and sigma_t / E (regime.toml's sweep)
+  python3 plot.py --branches CSV [CSV ...]       thickness exponents per sigma_t / E
+  python3 plot.py --grids                        writes regime.toml, branches.toml and
+                                                 thickness_flat.toml: each case at its
+                                                 quasi_static_speed
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -25,9 +30,9 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
 RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes.in.  Without
 --check: writes two_floe.png (curves) and two_floe_snapshots.png.  With --check: exits 1
 unless the run shows what the experiment is about (tolerances below, printed with the
-figures): an elastic rise, a peak, a post-failure drop of more than 100x, the first broken
-bond away from the outer edges, and the energy ledger (ledger.txt) closing with the driven
-edges' work.  With --json: prints the run's figures as JSON (what the
+figures): an elastic rise, a peak reached with every bond intact, a post-failure drop of more
+than 100x, and the energy ledger (ledger.txt) closing with the driven edges' work; and of the
+variants run beside it (in.refreeze, in.rows4, in.weak: check()).  With --json: prints the run's figures as JSON (what the
 sweeps' analyze step records): peak stress (Pa) and the shortening there (m), the post-failure
 level and drop ratio, the peak force per metre (N/m), the failure strain (peak shortening over
 the length of the two floes), the K_Ic the peak implies (F_peak / h_min^1.5), broken bonds and
@@ -55,14 +60,24 @@ LINEAR_R2 = 0.98        # elastic rise: stress against shortening, from 20% to 6
 # level over timesteps is 147-427 Pa)
 REFREEZE_PEAK = 0.05
 REFREEZE_LEVEL = 2.0
+# CI's physics variants (in.rows4 in rows4/, in.weak in weak/, beside the plain short run):
+ROWS_TOL = 0.12         # 4 rows' peak above 3 rows' by less than this (flat ends: the peak rises
+                        # with the resolution; measured +9.3% on the short variant's 10 m floes at
+                        # 0.1 m/s, +5.8% on 20 m floes at 0.05 m/s; the toothed ends' step between
+                        # 4 and 5 rows was +18%)
+WEAK_BUCKLE = 0.01      # weak bonds (in.weak, sigma_t = 3e4 Pa): the first bond breaks at the
+                        # contact with the thinner floe's buckle below this fraction of h_min
 FAILURE_NEAR = 1.0     # m: a first break this close to the floe-floe contact (or an outer
                        # edge) is "at the contact" ("at the edge"), else "inside"
 
 
 RHO_W, RHO_I, G = 1025.0, 917.0, 9.81
-TB_OVER_T = 1.83  # loading time to the peak over the thin floe's heave period of the 0.05 m/s
-# runs at h = 0.5 m, E = 1e8 Pa: their peaks are 1.23x the quasi-static limit (rate_qs.csv),
-# and each branch's rate sweep (rate_qs.csv, rate_strength.csv) corrects them (README)
+TB_OVER_T = 14.0  # loading time to the peak over the thin floe's heave period that puts the
+# peak within 5% of its quasi-static limit: the 0.00625 m/s run of rate_qs.csv (h = 0.5 m,
+# E = 1e8 Pa, 40 m of floes: the peak at 0.1176 m of shortening, 18.8 s, 14.0 heave periods,
+# +3.6% above the limit; 0.0125 m/s, 7 periods, is +6.7%)
+FIRST_FAILURE = 1.5  # the contact's first failure stress over sigma_t expected on the strength
+# branch (in.weak's short variant: 1.42), for the grids' speeds and run lengths only
 
 
 def buckling_force(E, h, rho_w=RHO_W, g=G):
@@ -83,42 +98,65 @@ def heave_period(h, rho_i=RHO_I, rho_w=RHO_W, g=G):
 
 
 def quasi_static_speed(E, sigma_t, h, length, tb_over_t=TB_OVER_T):
-    """The speed that loads two floes of `length` to their expected peak (the smaller of the
-    buckling force and 2 sigma_t h, the strength branch at alpha = 1/4) in tb_over_t heave
-    periods; the peak shortening is 0.735 stress x total length / E (rate_qs.csv: 0.118 m at
-    399 kPa, 40 m, E = 1e8 Pa).  The floes' lengths (`length`) are both floes'.  Returns (v, expected peak shortening)."""
-    stress = min(buckling_force(E, h), 2.0 * sigma_t * h) / h
+    """The speed that loads two floes of `length` each to their expected first failure (the
+    smaller of the buckling stress and FIRST_FAILURE sigma_t) in tb_over_t heave periods; the
+    shortening to the peak is 0.735 stress x total length / E (rate_qs.csv: 0.118 m at 399
+    kPa, 40 m, E = 1e8 Pa).  Returns (v, expected shortening at the first failure)."""
+    stress = min(buckling_force(E, h) / h, FIRST_FAILURE * sigma_t)
     s_peak = 0.735 * stress * 2.0 * length / E
     return s_peak / (tb_over_t * heave_period(h)), s_peak
 
 
+def flexural_length(E, h, rho_w=RHO_W, g=G):
+    """(E h^3 / (12 rho_w g))^(1/4) (m)"""
+    return (E * h ** 3 / (12.0 * rho_w * g)) ** 0.25
+
+
+def floe_length(E, h):
+    """The shortest floes that hold the floating-plate buckle: a half wavelength pi l between
+    guided ends, 10% more, and at least 10 m (the short variant's floes)"""
+    return max(10.0, round(1.1 * math.pi * flexural_length(E, h), 1))
+
+
+MAP_E = (1e7, 3e7, 1e8, 3e8)          # regime.toml: E (Pa) at h_min = 0.5 m
+MAP_RATIO = (3e-4, 1e-3, 3e-3, 1e-2)        # and sigma_t / E
+BRANCH_RATIO = {"buckling": 1e-2, "strength": 3e-4}   # branches.toml, E = 1e8 Pa
+THICKNESSES = (0.25, 0.5, 1.0, 2.0)
+
+
 def write_grids():
-    """regime.toml (E x sigma_t/E at h = 0.5 m) and branches.toml (h_min on each branch), every
-    case at its quasi_static_speed, 3 rows, ending a quarter of the peak shortening after
-    failure"""
-    head = ('deck = "in.two_floe"\njobs = 2\nanalyze = "/usr/bin/python3 ../../plot.py --json"\n'
+    """regime.toml (E x sigma_t/E at h = 0.5 m), branches.toml (h_min on each branch) and
+    thickness_flat.toml (h_min at the deck's defaults), 3 rows, flat ends, every case at its
+    quasi_static_speed on floes floe_length long; a run ends a quarter of the expected
+    shortening after failure (stop) or at twice that shortening (s_max: on the strength branch
+    the contact crushes on, and the stress need not fall)"""
+    head = ('deck = "in.two_floe"\njobs = 1\nanalyze = "/usr/bin/python3 ../../plot.py --json"\n'
             '[vars]\nseaice = "seaice"\nrows = 3\ndtfrac = 0.4\n')
 
-    def case(E, st, h, length):
-        v, s_peak = quasi_static_speed(E, st, h, length)
+    def case(E, st, h):
+        v, s_peak = quasi_static_speed(E, st, h, floe_length(E, h))
         return (f"[[case]]\nE = {E:.6g}\nsigma_t = {st:.6g}\ntau_c = {2 * st:.6g}\n"
-                f"h_thin = {h:g}\nlength = {length:g}\nv = {v:.4g}\nstop = {0.25 * s_peak:.3g}\n")
+                f"h_thin = {h:g}\nlength = {floe_length(E, h):g}\nv = {v:.4g}\n"
+                f"stop = {0.25 * s_peak:.3g}\ns_max = {2.0 * s_peak + v * 0.25:.3g}\n")
 
     with open("regime.toml", "w") as f:
-        f.write("# The regime map: peak stress over E and sigma_t / E at h_min = 0.5 m (20 m floes),\n"
-                "# each case at plot.quasi_static_speed (written by plot.py --grids)\n" + head)
-        for E in (3e7, 1e8, 3e8, 1e9):
-            for ratio in (3e-4, 1e-3, 3e-3, 1e-2):
-                f.write(case(E, ratio * E, 0.5, 20.0))
+        f.write("# The regime map: peak stress over E and sigma_t / E at h_min = 0.5 m, each case\n"
+                "# quasi-static (written by plot.py --grids)\n" + head)
+        for E in MAP_E:
+            for ratio in MAP_RATIO:
+                f.write(case(E, ratio * E, 0.5))
     with open("branches.toml", "w") as f:
         f.write("# Thickness exponents on each branch: E = 1e8 Pa, sigma_t / E = 1e-2 (buckling) and\n"
-                "# 3e-4 (strength), floes 6 flexural lengths long (at least 20 m), each case at\n"
-                "# plot.quasi_static_speed (written by plot.py --grids)\n" + head)
-        for ratio in (1e-2, 3e-4):
-            for h in (0.25, 0.5, 1.0, 2.0):
-                flex = (1e8 * h ** 3 / (12 * RHO_W * G)) ** 0.25
-                f.write(case(1e8, ratio * 1e8, h, max(20.0, round(6 * flex, 1))))
-    print("wrote regime.toml and branches.toml")
+                "# 3e-4 (strength), each case quasi-static (written by plot.py --grids)\n" + head)
+        for ratio in BRANCH_RATIO.values():
+            for h in THICKNESSES:
+                f.write(case(1e8, ratio * 1e8, h))
+    with open("thickness_flat.toml", "w") as f:
+        f.write("# The thickness law at the deck's defaults (E = 1e8 Pa, sigma_t = 5e5 Pa), flat ends,\n"
+                "# each case quasi-static (written by plot.py --grids)\n" + head)
+        for h in THICKNESSES:
+            f.write(case(1e8, 5e5, h))
+    print("wrote regime.toml, branches.toml and thickness_flat.toml")
 
 
 def rate_limit(csv, key="peak"):
@@ -250,7 +288,12 @@ def figures(run="."):
     if brk:
         x0 = brk[0][1]
         fig["first_break_x"] = x0
-        s_break = sh[int(np.argmax(t["v_nbroken"] > 0))]  # the driven edge moved in by this
+        i_break = int(np.argmax(t["v_nbroken"] > 0))  # the first record with a broken bond
+        s_break = sh[i_break]  # the driven edge moved in by this
+        # the strength branch's figures: the stress when the first bond broke and the thinner
+        # floe's buckle (amplitude over h_min) then
+        fig["stress_first_break"] = float(stress[i_break])
+        fig["buckle_first_break"] = float(t["c_buckle[2]"][i_break]) / scene["hmin"]
         fig["first_break_edge_distance"] = min(x0 - left, right - s_break - x0)
         if n == 2:
             fig["first_break_contact_distance"] = abs(x0 - scene["xhi1"])
@@ -282,6 +325,23 @@ def ridging_law(sh, fig, scene, mu, g=9.81):
     return np.where(sh < s_fail, np.maximum(peak + slope * (sh - s_fail), 0.0), post)
 
 
+def check_run(fig):
+    """What every run with the default (strong) bonds shows: (name, passed, detail) tuples"""
+    return [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
+             f"{fig.get('rise_r2', float('nan')):.4f} >= {LINEAR_R2}"),
+            ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
+             f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP}, level {fig['level']:.3g} Pa > 0"),
+            ("bonds broke", fig["nbroken"] > 0, f"{fig['nbroken']} broken"),
+            ("the energy ledger closes with the edges' work",
+             fig.get("ledger_closure", 0.0) < LEDGER_TOL,
+             f"total within {fig.get('ledger_closure', float('nan')):.2g} of the work "
+             f"{fig.get('work', float('nan')):.4g} J/m < {LEDGER_TOL}" if "work" in fig
+             else "no ledger.txt (skipped)"),
+            ("the peak is reached with every bond intact (the buckle's, not a bond's)",
+             fig["nbroken_at_peak"] == 0, f"{fig['nbroken_at_peak']:.0f} broken at the peak; "
+             f"first break {fig.get('first_break_at', '-')}")]
+
+
 def refreeze_tests(fr, fig):
     """in.refreeze's run (figures fr) against the plain run's (fig)"""
     return [("refreezing keeps the peak", abs(fr["peak"] / fig["peak"] - 1) < REFREEZE_PEAK,
@@ -290,31 +350,64 @@ def refreeze_tests(fr, fig):
              f"{fr['level']:.4g} >= {REFREEZE_LEVEL} x {fig['level']:.4g} Pa")]
 
 
+def rows_tests(f4, fig):
+    """in.rows4's run (figures f4) against the plain run's (fig, 3 rows in the short variant),
+    and the plain run's checks on it"""
+    up = f4["peak"] / fig["peak"] - 1
+    return [("3 against 4 rows: the peak rises with the resolution by less than "
+             f"{ROWS_TOL:.0%}", 0.0 < up < ROWS_TOL,
+             f"{f4['peak']:.4g} against {fig['peak']:.4g} Pa, {up:+.1%}")] + \
+        [(f"4 rows: {n}", g, d) for n, g, d in check_run(f4)]
+
+
+def weak_tests(run):
+    """in.weak (weak/): bonds 17x weaker than the default break at the floe-floe contact
+    before the thinner floe buckles.  The closed forms bound the stress at that first break:
+    at least sigma_t / 2 (strength_force with the contact's resultant at the face's top,
+    alpha = 1/2) and below half the floating-plate buckling stress."""
+    fig = figures(run)[0]
+    par = lammpsio.read_params(os.path.join(run, "params.txt"))
+    sb = buckling_force(par["E"], fig["hmin"], par["rho_w"]) / fig["hmin"]
+    lo = strength_force(par["sigma_t"], fig["hmin"], 0.5) / fig["hmin"]
+    s1 = fig.get("stress_first_break", math.nan)
+    return [("weak bonds: the first break is at the contact", fig.get("first_break_at") == "contact",
+             f"{fig.get('first_break_at', 'no break')}, "
+             f"{fig.get('first_break_contact_distance', math.nan):.3g} m from it"),
+            ("weak bonds: the first break comes between sigma_t / 2 and half the buckling stress",
+             lo <= s1 < 0.5 * sb, f"{lo:.4g} <= {s1:.4g} < {0.5 * sb:.4g} Pa"),
+            ("weak bonds: the first break comes before any buckle",
+             fig.get("buckle_first_break", math.inf) < WEAK_BUCKLE,
+             f"amplitude {fig.get('buckle_first_break', math.nan):.3g} h_min < {WEAK_BUCKLE}")]
+
+
 def report(tests):
-    ok = True
     for name, good, detail in tests:
         print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
-        ok = ok and good
-    return ok
+    return all(good for _, good, _ in tests)
 
 
-def check(fig, run="."):
-    tests = []
-    if os.path.exists(os.path.join(run, "refreeze", "stress.txt")):
-        tests += refreeze_tests(figures(os.path.join(run, "refreeze"))[0], fig)
-    tests += [("elastic rise is linear (r^2)", fig.get("rise_r2", 0.0) >= LINEAR_R2,
-              f"{fig.get('rise_r2', float('nan')):.4f} >= {LINEAR_R2}"),
-             ("post-failure drop", fig["drop_ratio"] > MIN_DROP and fig["level"] > 0.0,
-              f"peak/level = {fig['drop_ratio']:.3g} > {MIN_DROP}, level {fig['level']:.3g} Pa > 0"),
-             ("bonds broke", fig["nbroken"] > 0, f"{fig['nbroken']} broken"),
-             ("the energy ledger closes with the edges' work",
-              fig.get("ledger_closure", 0.0) < LEDGER_TOL,
-              f"total within {fig.get('ledger_closure', float('nan')):.2g} of the work "
-              f"{fig.get('work', float('nan')):.4g} J/m < {LEDGER_TOL}" if "work" in fig
-              else "no ledger.txt (skipped)"),
-             ("the peak is reached with every bond intact (the buckle's, not a bond's)",
-              fig["nbroken_at_peak"] == 0, f"{fig['nbroken_at_peak']:.0f} broken at the peak; "
-              f"first break {fig.get('first_break_at', '-')}")]
+def check(run=".", plain=None):
+    """plot.py --check [--plain DIR]: the plain run in RUN_DIR and the variants whose folders
+    are there (refreeze/: in.refreeze, rows4/: in.rows4, weak/: in.weak); refreeze/ and rows4/
+    are compared with the plain run, RUN_DIR's own or DIR's"""
+    sub = {k: os.path.join(run, k) for k in ("refreeze", "rows4", "weak")}
+    has = {k: os.path.exists(os.path.join(d, "stress.txt")) for k, d in sub.items()}
+    here = os.path.exists(os.path.join(run, "stress.txt"))
+    tests = check_run(figures(run)[0]) if here else []
+    plain = run if here else plain
+    if (has["refreeze"] or has["rows4"]) and plain is None:
+        sys.exit(f"plot.py: {run} holds a variant's run only (refreeze/ or rows4/): give the plain "
+                 "run of in.two_floe with --plain DIR (or run the decks in one folder)")
+    fig = figures(plain)[0] if plain is not None else None
+    if has["refreeze"]:
+        tests += refreeze_tests(figures(sub["refreeze"])[0], fig)
+    if has["rows4"]:
+        tests += rows_tests(figures(sub["rows4"])[0], fig)
+    if has["weak"]:
+        tests += weak_tests(sub["weak"])
+    if not tests:
+        print(f"FAIL nothing to check: no stress.txt in {run} or its variants' folders")
+        return False
     return report(tests)
 
 
@@ -354,6 +447,125 @@ def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
         print(f"{name}: F = {fit['a']:.4g} h^{fit['b']:.3f} (95% CI {fit['b_lo']:.3f} .. "
               f"{fit['b_hi']:.3f}), r^2 = {fit['r2']:.4f}")
     print("wrote thickness.png")
+
+
+def regime_rows(csv):
+    """The ok cases of a regime or branch sweep as dicts, each with the closed forms' numbers:
+    sigma_b (the buckling stress), s = sigma_t h / F_b (the strength parameter: the buckling
+    branch lies at s > 6 alpha - 1) and the first failure's stress over sigma_t"""
+    t = lammpsio.read_csv(csv)
+    rows = []
+    for k in range(len(t["status"])):
+        if t["status"][k] != "ok":
+            continue
+        r = {c: t[c][k] for c in t}
+        h = float(r["h_thin"])
+        r["sigma_b"] = buckling_force(float(r["E"]), h) / h
+        r["s"] = float(r["sigma_t"]) / r["sigma_b"]
+        r["first_over_sigma_t"] = float(r.get("stress_first_break", math.nan)) / float(r["sigma_t"])
+        if r.get("first_break_at") not in ("contact", "inside", "edge"):
+            r["first_break_at"] = "no break"  # none within the run (s_max)
+        rows.append(r)
+    return rows
+
+
+def fit_alpha(rows, confidence=0.95):
+    """alpha of the strength branch from the cases whose first break is at the contact below
+    half the buckling stress: 1 / (6 alpha - 1) = the mean of sigma_first / sigma_t, with its
+    Student's t interval.  Returns (alpha, alpha_lo, alpha_hi, n, mean, mean_lo, mean_hi)."""
+    q = np.array([r["first_over_sigma_t"] for r in rows if r.get("first_break_at") == "contact"
+                  and r["stress_first_break"] < 0.5 * r["sigma_b"]])
+    n = len(q)
+    m = float(np.mean(q))
+    half = analysis.t_quantile((1 + confidence) / 2, n - 1) * float(np.std(q, ddof=1)) / \
+        math.sqrt(n) if n > 1 else math.nan
+    to_alpha = lambda x: (1.0 + 1.0 / x) / 6.0  # noqa: E731
+    return to_alpha(m), to_alpha(m + half), to_alpha(m - half), n, m, m - half, m + half
+
+
+def plot_regime(csv, kic=1.285e6):
+    """regime.png and a table: the peak and the first failure's stress over the buckling
+    stress against s = sigma_t h / F_b (both branches and their crossover from the closed
+    forms), and the map over E and sigma_t / E with the first failure's place"""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = regime_rows(csv)
+    alpha, alo, ahi, n, m, mlo, mhi = fit_alpha(rows)
+    k = 6 * alpha - 1
+    print(f"strength branch: sigma_first / sigma_t = {m:.3f} ({mlo:.3f}-{mhi:.3f}, 95%, n = {n}),"
+          f" alpha = {alpha:.3f} ({alo:.3f}-{ahi:.3f}); crossover at s = 6 alpha - 1 = {k:.3f}")
+    print("| E (Pa) | sigma_t / E | sigma_t (kPa) | s | v (m/s) | first failure (kPa) | at | "
+          "buckle then (h) | peak (kPa) | peak / sigma_b | broken at the peak | CPU (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (float(r["E"]), float(r["sigma_t"]))):
+        print(f"| {float(r['E']):.0e} | {float(r['sigma_t']) / float(r['E']):.0e} | "
+              f"{float(r['sigma_t']) / 1e3:.0f} | {r['s']:.2f} | {float(r['v']):.3g} | "
+              f"{float(r['stress_first_break']) / 1e3:.1f} | {r['first_break_at']} | "
+              f"{float(r['buckle_first_break']):.2g} | {float(r['peak']) / 1e3:.1f} | "
+              f"{float(r['peak']) / r['sigma_b']:.3f} | {float(r['nbroken_at_peak']):.0f} | "
+              f"{float(r['cpu_s']):.0f} |")
+    marks = {"contact": "s", "inside": "o", "edge": "^", "no break": "D"}
+    f, (a1, a2) = plt.subplots(1, 2, figsize=(11.5, 5.2))
+    ss = np.geomspace(min(r["s"] for r in rows) / 1.5, max(r["s"] for r in rows) * 1.5, 200)
+    a1.loglog(ss, np.minimum(1.0, ss / k), "k-", lw=1,
+              label=f"closed forms: min(1, s / (6 alpha - 1)), alpha = {alpha:.3f}")
+    a1.axvline(k, color="0.6", ls=":", lw=1)
+    for place, mk in marks.items():
+        sel = [r for r in rows if r.get("first_break_at") == place]
+        if sel:
+            a1.loglog([r["s"] for r in sel], [float(r["peak"]) / r["sigma_b"] for r in sel], mk,
+                      mfc="none", color="tab:blue", label=f"peak, first failure {place}")
+            a1.loglog([r["s"] for r in sel],
+                      [float(r["stress_first_break"]) / r["sigma_b"] for r in sel], mk,
+                      color="tab:red", ms=4, label=f"first failure, {place}")
+    a1.set_xlabel("s = sigma_t h / F_b")
+    a1.set_ylabel("stress / buckling stress sqrt(rho_w g E h / 3)")
+    a1.legend(fontsize=7)
+    Es = np.array([float(r["E"]) for r in rows])
+    rat = np.array([float(r["sigma_t"]) / float(r["E"]) for r in rows])
+    pk = np.array([float(r["peak"]) for r in rows]) / 1e3
+    for place, mk in marks.items():
+        sel = np.array([r.get("first_break_at") == place for r in rows])
+        if sel.any():
+            sc = a2.scatter(Es[sel], rat[sel], c=pk[sel], marker=mk, s=90, cmap="viridis",
+                            norm=matplotlib.colors.LogNorm(pk.min(), pk.max()),
+                            label=f"first failure {place}", edgecolors="k")
+    f.colorbar(sc, ax=a2, label="peak stress (kPa)")
+    e_line = np.geomspace(Es.min() / 1.5, Es.max() * 1.5, 100)
+    h = float(rows[0]["h_thin"])
+    a2.loglog(e_line, k * np.sqrt(RHO_W * G * h / (3 * e_line)), "k-", lw=1,
+              label="crossover sigma_t / E = (6 alpha - 1) sqrt(rho_w g h / (3 E))")
+    e_h = 3 * kic ** 2 / (RHO_W * G)
+    a2.axvline(e_h, color="tab:red", ls="--", lw=1,
+               label=f"Hopkins's K_Ic = sqrt(rho_w g E / 3): E = {e_h:.2g} Pa")
+    a2.set_xscale("log")
+    a2.set_yscale("log")
+    a2.set_xlabel("E (Pa)")
+    a2.set_ylabel("sigma_t / E")
+    a2.set_title(f"h_min = {h:g} m: F = K h^1.5 (the paper's law) on the buckling side", fontsize=9)
+    a2.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.14), ncol=2)
+    f.tight_layout()
+    f.savefig("regime.png", dpi=120)
+    print("wrote regime.png")
+
+
+def plot_branches(csv):
+    """The thickness exponent of the peak force and of the first failure's force on each
+    branch (the cases grouped by sigma_t / E), with 95% intervals"""
+    rows = regime_rows(csv)
+    for ratio in sorted({float(r["sigma_t"]) / float(r["E"]) for r in rows}):
+        sel = [r for r in rows if abs(float(r["sigma_t"]) / float(r["E"]) / ratio - 1) < 1e-6]
+        h = np.array([float(r["h_thin"]) for r in sel])
+        for key in ("force_peak", "stress_first_break"):
+            y = np.array([float(r[key]) for r in sel]) * (1.0 if key == "force_peak" else h)
+            fit = analysis.powerlaw_fit(h, y)
+            print(f"sigma_t / E = {ratio:g}: {key.replace('stress', 'force')} = {fit['a']:.3g} "
+                  f"h^{fit['b']:.3f} (95%: {fit['b_lo']:.3f}-{fit['b_hi']:.3f}, n = {fit['n']}); "
+                  f"h = {', '.join(f'{x:g}' for x in h)}: {', '.join(f'{x:.3g}' for x in y)}; "
+                  f"first failure {', '.join(r['first_break_at'] for r in sel)}")
 
 
 def plot_errors(pairs):
@@ -428,6 +640,13 @@ def main():
     if "--grids" in sys.argv:
         write_grids()
         return
+    if "--regime" in sys.argv:
+        plot_regime(sys.argv[sys.argv.index("--regime") + 1])
+        return
+    if "--branches" in sys.argv:
+        for csv in sys.argv[sys.argv.index("--branches") + 1:]:
+            plot_branches(csv)
+        return
     if "--rate" in sys.argv:
         for csv in sys.argv[sys.argv.index("--rate") + 1:]:
             print_rate(csv)
@@ -452,23 +671,16 @@ def main():
         sys.argv[sys.argv.index("--plain"):sys.argv.index("--plain") + 2] = []
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     run = args[0] if args else "."
+    if "--check" in sys.argv:
+        sys.exit(0 if check(run, plain) else 1)
     if not os.path.exists(os.path.join(run, "stress.txt")) and \
             os.path.exists(os.path.join(run, "refreeze", "stress.txt")):
-        # in.refreeze ran here without in.two_floe: its checks need the plain run (--plain DIR)
-        if "--check" in sys.argv:
-            if plain is None:
-                sys.exit(f"plot.py: {run} holds in.refreeze's run only: give the plain run of "
-                         "in.two_floe with --plain DIR (or run both decks in one folder)")
-            fr = figures(os.path.join(run, "refreeze"))[0]
-            sys.exit(0 if report(refreeze_tests(fr, figures(plain)[0])) else 1)
-        run = os.path.join(run, "refreeze")
+        run = os.path.join(run, "refreeze")  # in.refreeze ran here, in.two_floe not yet
     fig, t, brk = figures(run)
     if "--json" in sys.argv:
         print(json.dumps(fig))
         return
     print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items() if isinstance(v, float)))
-    if "--check" in sys.argv:
-        sys.exit(0 if check(fig, run) else 1)
 
     import matplotlib
 
