@@ -2,7 +2,8 @@
    SEAICE package for LAMMPS: tests of compute seaice/energy, the energy ledger.  Each term
    against its closed form or LAMMPS's own computes; the total constant over a breaking, a
    floating (side view) and a ridging (plan view) scene, to a tolerance that falls with the
-   timestep; 1 and 2 ranks alike; the dissipation tallies across a restart.
+   timestep; the work of plane walls against its closed form and the ledger closing with
+   them; 1 and 2 ranks alike; the dissipation tallies across a restart.
 ------------------------------------------------------------------------- */
 
 #include "seaice_test.h"
@@ -37,7 +38,10 @@ enum {
   BOND_BREAKING,
   RIDGE_RELEASED,
   WORK_IN,
-  NVALUES = WORK_IN
+  WALL_WORK,
+  WALL_ELASTIC,
+  WALL_DISSIPATED,
+  NVALUES = WALL_DISSIPATED
 };
 
 // a 2d side-view box of hex-packed, bonded disks (d = 0.25 m); the regions are given by
@@ -203,6 +207,98 @@ TEST_F(Ledger, DrivenSceneClosesWithTheWorkPutIn)
   largest_change(driven_scene(false), 1e-3, 5.0, "", e0);
   EXPECT_NEAR(led(TOTAL) - e0, work, 0.01 * work);
   EXPECT_EQ(led(WORK_IN), 0.0);
+}
+
+// ---------------------------------------------------------------- plane walls
+
+// one free floe of radius 10 m, h = 1 m (rho 916 kg/m^3) touching a wall at x = -80 that
+// moves along +x at v (fix seaice/wall, undamped, frictionless)
+std::string floe_and_wall(double v, double dt)
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nboundary f p p\nneighbor 1.0 bin\n"
+         "region box block -100 100 -100 100 -0.5 0.5\ncreate_box 1 box\n"
+         "fix th all property/atom d_thickness\ncreate_atoms 1 single -70 0 0\n"
+         "set atom 1 diameter 20\nset atom 1 d_thickness 1.0\nset atom 1 mass " +
+         num(R_RHO * PI * 100.0) +
+         "\npair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere disc\n"
+         "fix 2d all enforce2d\nfix w all seaice/wall xlo -80.0 2e7 vel " +
+         num(v) + "\ncompute led all seaice/energy\ntimestep " + num(dt) +
+         "\nthermo_style custom step c_led[1] f_w\n";
+}
+
+TEST_F(Ledger, WallWorkIsTheIntegralOfItsForceTimesItsVelocity)
+{
+  // the wall at v meets the floe at rest: the overlap is (v / w) sin(w t), w = sqrt(k_n / m),
+  // k_n = E h, for t < pi / w; the wall's force k_n (v / w) sin(w t) times v integrates to
+  // W(t) = m v^2 (1 - cos(w t)): m v^2 at a quarter period (half of it in the wall's spring,
+  // E = m v^2 / 2, half in the floe's motion), 2 m v^2 when the floe leaves at 2 v.  The
+  // ledger's column 17 is that work, 18 the spring's energy, and the total stays at 0
+  const double v = 0.3, m = R_RHO * PI * 100.0, w = std::sqrt(2e7 / m), tc = PI / w;
+  const double dt = tc / 4000.0;
+  deck(floe_and_wall(v, dt) + "run 0\n");
+  EXPECT_EQ(led(TOTAL), 0.0);
+  for (double t : {0.25 * tc, 0.5 * tc, 0.8 * tc, 1.2 * tc}) {
+    const int steps = (int)std::lround(t / dt) - (int)std::lround(eval("step"));
+    deck("run " + std::to_string(steps) + "\n");
+    const double now = eval("step") * dt, wt = std::min(w * now, PI);
+    const double work = m * v * v * (1 - std::cos(wt));
+    const double spring = 0.5 * m * v * v * std::pow(std::sin(wt), 2);
+    EXPECT_NEAR(led(WALL_WORK), work, 2e-3 * m * v * v) << t / tc;
+    EXPECT_NEAR(eval("f_w[5]"), led(WALL_WORK), 1e-12 * m * v * v);
+    EXPECT_NEAR(led(WALL_ELASTIC), spring, 2e-3 * m * v * v) << t / tc;
+    EXPECT_NEAR(eval("f_w[7]"), led(WALL_ELASTIC), 1e-12 * m * v * v);
+    EXPECT_EQ(led(WALL_DISSIPATED), 0.0);
+    EXPECT_NEAR(led(TOTAL), 0.0, 1e-3 * m * v * v) << t / tc;
+  }
+  EXPECT_NEAR(eval("vx[1]"), 2 * v, 1e-3 * v);
+  EXPECT_NEAR(led(KE_TRANS), 2 * m * v * v, 1e-3 * m * v * v);
+}
+
+// 25 floes of 40-60 m moving down at 0.3 m/s in a box closed by four plane walls: xhi moving
+// in at 1 m/s with a dashpot, ylo sliding along +x at 0.5 m/s with friction (0.5 m below the
+// lowest floe), yhi pushed down with 2e5 N (damped, as a mass of 1e6 kg), xlo fixed; pair
+// ridge among the floes
+std::string walled_scene()
+{
+  return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nboundary f f p\nneighbor 5.0 bin\n"
+         "region box block -400 400 -400 400 -0.5 0.5\ncreate_box 1 box\n"
+         "fix th all property/atom d_thickness\nlattice sq 60\n"
+         "region field block -2 2 -2 2 -0.5 0.5\ncreate_atoms 1 region field\n"
+         "variable d atom 50+10*sin(7*id)\nset group all diameter v_d\n"
+         "set group all d_thickness 1.0\nvariable m atom 916*PI*(v_d/2)^2\n"
+         "set group all mass v_m\nvelocity all set 0 -0.3 0 units box\n"
+         "pair_style ridge\npair_coeff * * 2e7 0.185 0.4 1285e3\n"
+         "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
+         "fix xlo all seaice/wall xlo -160 2e7\n"
+         "fix xhi all seaice/wall xhi 160 2e7 vel -1.0 zeta 0.2\n"
+         "fix ylo all seaice/wall ylo -150.5 2e7 slide 0.5 mu 0.3\n"
+         "fix yhi all seaice/wall yhi 160 2e7 force 2e5 mass 1e6 zeta 0.5\n";
+}
+
+TEST_F(Ledger, PlaneWallsCloseTheLedger)
+{
+  // the walls' work (17) against what the floes gained, the walls' springs (18) and their
+  // dashpots and friction (19) and the ridging: the departure of the total, relative to the
+  // work put in, falls with dt (first order, as the dissipation tallies)
+  double rel[2];
+  for (int k = 0; k < 2; k++) {
+    double e0;
+    const double worst = largest_change(walled_scene(), 2e-3 / (1 << k), 60.0, "c_led[17]", e0);
+    const double work = led(WALL_WORK);
+    ASSERT_GT(work, 5.0 * e0) << "the walls did little work";
+    EXPECT_GT(led(WALL_DISSIPATED), 0.01 * work);
+    for (const char *id : {"xhi", "ylo", "yhi"})    // the dashpots and the friction
+      EXPECT_GT(eval(std::string("f_") + id + "[8]"), 1e-3 * work) << id;
+    EXPECT_GT(led(RIDGE_FAILED) + led(RIDGE_INTACT), 0.01 * work);
+    double sum = 0.0;
+    for (const char *id : {"xlo", "xhi", "ylo", "yhi"}) sum += eval(std::string("f_") + id + "[5]");
+    EXPECT_NEAR(led(WALL_WORK), sum, 1e-12 * std::fabs(sum));
+    rel[k] = worst / work;
+  }
+  EXPECT_LT(rel[0], 5e-3);    // measured 1.2e-3 and 5.8e-4 of the 38 MJ put in
+  EXPECT_LT(rel[1], 0.7 * rel[0]);
 }
 
 // ---------------------------------------------------------------- each term

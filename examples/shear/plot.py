@@ -18,7 +18,8 @@ current folder.  With --json: the figures of the one run in DIR.  With --check: 
 the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
 failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
 the intact (load-bearing) contacts' major axis of the jammed run (K_Ic = 0) within ANGLE_TOL
-of the compression axis (-45 degrees), with an anisotropy of at least MIN_ANISOTROPY.  The
+of the compression axis (-45 degrees), with an anisotropy of at least MIN_ANISOTROPY; without
+redistribution the energy ledger's total in the shear within LEDGER_TOL of the walls' work.  The
 other axes are printed, not checked: the failed contacts' is not along the compression axis
 in the full runs (README), and the intact contacts' of a ridging short variant is chaotic (the
 same run on three builds that differ only in the round-off of fix buoyancy/drag gave -32, -34
@@ -38,6 +39,7 @@ ANGLE_TOL = 30.0        # degrees from the compression axis (-45)
 MIN_ANISOTROPY = 0.05   # measured on the short variants: 0.078 (K_Ic = 0), 0.156 (1.285e6)
 STEADY = 0.5            # the steady part of the record: the last half of the shear strain
 WINDOW = 0.02           # of shear strain: the displacements of the deformation field
+LEDGER_TOL = 0.01       # the ledger's total within this fraction of the walls' work
 
 
 def figures(kic, folder, name):
@@ -70,12 +72,17 @@ def figures(kic, folder, name):
         _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
         fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,
                     f"{what}_anisotropy": aniso})
-    rec = dict(gamma=gamma, tau=tau, sigma=sigma, ffail=ffail, lx=lx, drops=sizes, last=None)
+    rec = dict(gamma=gamma, tau=tau, sigma=sigma, ffail=ffail, lx=lx, drops=sizes, last=None,
+               last_floe=None)
+    led = os.path.join(folder, f"ledger_{name}.dat")
+    if os.path.exists(led):  # where the walls' work went in the shear
+        b = analysis.ledger_budget(lammpsio.read_avetime(led))
+        fig.update(wall_work=float(b["work"][-1]), ledger_closure=b["closure"])
     snap = os.path.join(folder, f"snap_{name}.dump")
     if os.path.exists(snap):
         frames = snapshot.read_dump(snap)
         steps = np.array([k for k, _ in frames], dtype=float)
-        figs, rec["last"] = localisation.run_figures(
+        figs, rec["last"], rec["last_floe"] = localisation.run_figures(
             frames, np.interp(steps, t["TimeStep"], gamma), (lx, None), STEADY * gamma[-1],
             WINDOW)
         fig.update(figs)
@@ -109,6 +116,12 @@ def check_kind(runs):
               f"{fig['failed_fraction_steady']:.3f}, failed contacts' axis "
               f"{fig['failed_angle']:.1f} deg (anisotropy {fig['failed_anisotropy']:.3f}), "
               f"intact {fig['intact_angle']:.1f} deg ({fig['intact_anisotropy']:.3f})")
+    for fig, *_ in runs:
+        if "ledger_closure" in fig and not fig["redistribute"]:
+            ok &= sweep.say(fig["ledger_closure"] < LEDGER_TOL,
+                            f"K_Ic {fig['kic']:.4g}: the energy ledger closes with the walls' "
+                            f"work in the shear, total within {fig['ledger_closure']:.2g} of "
+                            f"{fig['wall_work']:.4g} J (< {LEDGER_TOL:g})")
     for fig, *_ in zero:
         ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
     for fig, *_ in ridged:
@@ -163,11 +176,9 @@ def plots(runs, prefix=""):
            if r["last"] is not None]
     if loc:
         snapshot.strain_panels(prefix + "localisation.png", [
-            (final, heat, con, None, r["last"][0],
+            (final, heat, con, None, localisation.picture_fields(f, r["last"], r["last_floe"]),
              (0.0, float(np.min(final["y"] - final["radius"]))),
-             f"{lab}, shear strain {f['gamma_end']:.2f}: half the deformation on "
-             f"{f['loc_half']:.2f} of the ice, bands {f['loc_angle']:.0f} deg, "
-             f"{f['loc_width']:.0f} m")
+             f"{lab}, shear strain {f['gamma_end']:.2f}")
             for f, r, final, heat, con, lab in loc])
         written.append("localisation.png")
     fig, ax = plt.subplots(figsize=(6, 4))

@@ -25,7 +25,8 @@ no failure without ridging, failures with it; the stress without ridging above S
 times the stress of every run with it at the same strain; the fraction of failed contacts
 falling with K_Ic (these within each kind of run: walls, redistribution); with redistribute
 yes the ice volume kept to the dump's precision (VOLUME_TOL), the overlap below that of the
-same run without, thicker ice.  Runs that are not there yet are left out of the comparisons.
+same run without, thicker ice; without it the energy ledger's total within LEDGER_TOL of the
+walls' work.  Runs that are not there yet are left out of the comparisons.
 """
 import os
 import sys
@@ -42,6 +43,7 @@ STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
 VOLUME_TOL = 1e-8       # relative change of the ice volume with redistribute (dumps: 10 digits)
 WINDOW = 0.02           # of strain: the displacements of the deformation field
 SAME_TOL = 1e-6         # --same: another rank count, to round-off (of each column's range)
+LEDGER_TOL = 0.01       # the ledger's total within this fraction of the walls' work
 
 
 def figures(kic, folder, name):
@@ -86,10 +88,16 @@ def figures(kic, folder, name):
     fig.update(drop_pa_median=float(np.median(sizes[:, 1])) if len(sizes) else 0.0,
                drop_pa_max=float(sizes[:, 1].max()) if len(sizes) else 0.0)
     rec = dict(strain=strain, stress=stress, ffail=ffail, snap_strain=snap_strain,
-               overlap=overlap, ly=ly, drops=sizes, last=None, thick=None)
+               overlap=overlap, ly=ly, drops=sizes, last=None, last_floe=None, thick=None)
+    led = os.path.join(folder, f"ledger_{name}.dat")
+    if os.path.exists(led):  # where the walls' work went
+        b = analysis.ledger_budget(lammpsio.read_avetime(led))
+        fig.update(wall_work=float(b["work"][-1]), ledger_closure=b["closure"],
+                   **{"work_share_" + k.replace(" ", "_").replace("'", "").replace(",", ""): v
+                      for k, v in b["shares"].items()})
     if "xu" in frames[0][1]:  # snapshots with unwrapped positions: the deformation field
-        figs, rec["last"] = localisation.run_figures(frames, snap_strain, (None, ly), JAMMED,
-                                                     WINDOW)
+        figs, rec["last"], rec["last_floe"] = localisation.run_figures(
+            frames, snap_strain, (None, ly), JAMMED, WINDOW)
         fig.update(figs)
     if "d_thickness" in frames[0][1]:
         extent = [float(np.ptp(np.concatenate([f["x"] - f["radius"], f["x"] + f["radius"]])))
@@ -120,6 +128,11 @@ def check(runs):
     for k in sorted({kind(r[0]) for r in runs}):
         ok &= check_kind([r for r in runs if kind(r[0]) == k])
     for fig, *_ in runs:
+        if "ledger_closure" in fig and not fig["redistribute"]:
+            ok &= sweep.say(fig["ledger_closure"] < LEDGER_TOL,
+                            f"{label(fig)}: the energy ledger closes with the walls' work, "
+                            f"total within {fig['ledger_closure']:.2g} of {fig['wall_work']:.4g} J "
+                            f"(< {LEDGER_TOL:g})")
         if not fig["redistribute"]:
             continue
         ok &= sweep.say(fig["volume_change"] < VOLUME_TOL,
@@ -207,11 +220,10 @@ def plots(runs, prefix=""):
            if r["last"] is not None]
     if loc:
         snapshot.strain_panels(prefix + "localisation.png", [
-            (final, heat, con, (0, r["ly"]), r["last"][0],
+            (final, heat, con, (0, r["ly"]),
+             localisation.picture_fields(f, r["last"], r["last_floe"]),
              (float(np.min(final["x"] - final["radius"])), 0.0),
-             f"{lab}, strain {f['strain_end']:.2f}: half the deformation on "
-             f"{f['loc_half']:.2f} of the ice, bands {f['loc_angle']:.0f} deg, "
-             f"{f['loc_width']:.0f} m")
+             f"{lab}, strain {f['strain_end']:.2f}")
             for f, r, final, heat, con, lab in loc])
         written.append("localisation.png")
 

@@ -6,7 +6,9 @@
    gathers what the styles already tally (pair and bond energies, the
    dissipation of floe_coulomb, ridge and buoyancy/drag, fix gravity's
    potential) and asks bond_style seaice_beam for its dampers' work and the
-   energy of broken bonds, which it tallies only for a ledger.
+   energy of broken bonds, which it tallies only for a ledger; from each fix
+   seaice/wall its work, the energy in its springs and what its dashpot and
+   friction took out.
 ------------------------------------------------------------------------- */
 
 #include "compute_seaice_energy.h"
@@ -19,6 +21,7 @@
 #include "fix.h"
 #include "fix_buoyancy_drag.h"
 #include "fix_seaice_beam_state.h"
+#include "fix_seaice_wall.h"
 #include "fix_seaice_work.h"
 #include "force.h"
 #include "modify.h"
@@ -127,9 +130,15 @@ void ComputeSeaiceEnergy::compute_vector()
       if (bd->has_buoyancy()) values[BUOYANCY] += bd->compute_vector(4);
     } else if (auto work = dynamic_cast<FixSeaiceWork *>(f))
       values[WORK_IN] += work->compute_scalar();
+    else if (auto wall = dynamic_cast<FixSeaiceWall *>(f)) {
+      values[WALL_WORK] += wall->compute_vector(4);
+      values[WALL_ELASTIC] += wall->compute_vector(6);
+      values[WALL_DISSIPATED] += wall->compute_vector(7);
+    }
   }
 
   // the energy of the particles and what the mechanisms took out, less what was put in
-  values[TOTAL] = -values[WORK_IN];
+  values[TOTAL] =
+      values[WALL_ELASTIC] + values[WALL_DISSIPATED] - values[WORK_IN] - values[WALL_WORK];
   for (int k = TOTAL + 1; k < WORK_IN; k++) values[TOTAL] += values[k];
 }

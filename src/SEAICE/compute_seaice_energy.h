@@ -17,8 +17,8 @@ ComputeStyle(seaice/energy,ComputeSeaiceEnergy);
 namespace LAMMPS_NS {
 
 // the energy ledger of a SEAICE scene: kinetic (translational, rotational), elastic (bonds,
-// contacts), gravitational and buoyancy potential, and the energy dissipated so far by each
-// mechanism; their sum is conserved
+// contacts, the springs of plane walls), gravitational and buoyancy potential, and the energy
+// dissipated so far by each mechanism; their sum less the work put in is conserved
 class ComputeSeaiceEnergy : public Compute {
  public:
   enum {
@@ -38,6 +38,9 @@ class ComputeSeaiceEnergy : public Compute {
     BOND_BREAKING,
     RIDGE_RELEASED,
     WORK_IN,
+    WALL_WORK,
+    WALL_ELASTIC,
+    WALL_DISSIPATED,
     NVALUES
   };
 

@@ -9,6 +9,9 @@
    never pulling.  With friction, the contact point's slip along the wall
    meets -min(mu F_n, gamma_t |slip|) (gamma_t = sqrt(k_n m_i)).  The wall
    moves at a constant velocity, or, pushed by a constant force, as a mass.
+   For the energy ledger: the wall's work F v_w, the energy k_n delta^2 / 2
+   in its springs, and what its dashpot and friction take out,
+   (k_n delta - F_n) v_n + |F_t slip| per floe and step.
 ------------------------------------------------------------------------- */
 
 #include "fix_seaice_wall.h"
@@ -37,8 +40,8 @@ using namespace FixConst;
 FixSeaiceWall::FixSeaiceWall(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), axis(0), side(1.0), pos(0.0), pos_step(0), vnormal(0.0), vslide(0.0),
       youngs(0.0), zeta(0.0), mu(0.0), push(0.0), wall_mass(0.0), thickness_name("thickness"),
-      ithickness(-1), local{0.0, 0.0, 0.0, 0.0}, power_old(0.0), work(0.0), all{0.0, 0.0, 0.0, 0.0},
-      all_step(-1)
+      ithickness(-1), local{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, power_old(0.0), work(0.0),
+      dissipated(0.0), all{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, all_step(-1)
 {
   Seaice::cite(lmp);
   Seaice::require_si(lmp, "Fix seaice/wall");
@@ -90,7 +93,7 @@ FixSeaiceWall::FixSeaiceWall(LAMMPS *lmp, int narg, char **arg)
   pos_step = update->ntimestep;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 8;
   global_freq = 1;
   extscalar = 1;
   extvector = 0;
@@ -139,7 +142,7 @@ void FixSeaiceWall::post_force(int /*vflag*/)
   const double *radius = atom->radius, *rmass = atom->rmass, *h = atom->dvector[ithickness];
   const int *mask = atom->mask;
   const int t = 1 - axis;    // the axis along the wall
-  double fnsum = 0.0, ftsum = 0.0, count = 0.0;
+  double fnsum = 0.0, ftsum = 0.0, count = 0.0, elastic = 0.0, loss = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double delta = radius[i] - side * (x[i][axis] - pos);
@@ -149,6 +152,10 @@ void FixSeaiceWall::post_force(int /*vflag*/)
     double fn = kn * delta;
     if (zeta > 0.0) fn -= 2.0 * zeta * sqrt(kn * rmass[i]) * vn;
     if (!(fn > 0.0)) fn = 0.0;
+    // the spring's energy; the dashpot's loss, also where the force is cut at 0 (then the
+    // spring's energy goes as the floe leaves)
+    elastic += 0.5 * kn * delta * delta;
+    loss += (kn * delta - fn) * vn;
     f[i][axis] += side * fn;
     fnsum += fn;
     count += 1.0;
@@ -162,6 +169,7 @@ void FixSeaiceWall::post_force(int /*vflag*/)
       f[i][t] += tsign * ft;
       torque[i][2] -= radius[i] * ft;
       ftsum += tsign * ft;
+      loss -= ft * slip;
     }
   }
   // the ice on the wall: minus the forces on the floes; the wall's power is the floes' force
@@ -170,9 +178,12 @@ void FixSeaiceWall::post_force(int /*vflag*/)
   local[1] = -ftsum;
   local[2] = count;
   local[3] = side * fnsum * vnormal + ftsum * vslide;
+  local[4] = elastic;
+  local[5] = loss;
   if (!update->setupflag) {
     work += 0.5 * (power_old + local[3]) * update->dt;
     power_old = local[3];
+    dissipated += loss * update->dt;
   }
   all_step = -1;    // the sums of all ranks are made again when asked
   // a pushed wall: its velocity from the push less the ice's normal force (the position of
@@ -187,8 +198,8 @@ void FixSeaiceWall::post_force(int /*vflag*/)
 void FixSeaiceWall::reduce()
 {
   if (all_step == update->ntimestep) return;
-  double mine[4] = {local[0], local[1], local[2], work};
-  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  double mine[6] = {local[0], local[1], local[2], work, local[4], dissipated};
+  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
   all_step = update->ntimestep;
 }
 
@@ -196,7 +207,8 @@ void FixSeaiceWall::reduce()
    scalar: the normal force of the ice on the wall (N); vector: (1) that force, (2) the
    tangential force of the ice on the wall along +x or +y (N), (3) the wall's position (m),
    (4) the floes touching it, (5) the work the wall has done on the ice (J), (6) the wall's
-   velocity along its axis (m/s)
+   velocity along its axis (m/s), (7) the elastic energy in its springs now (J), (8) the
+   energy its dashpot and friction have taken out so far (J)
 ------------------------------------------------------------------------- */
 
 double FixSeaiceWall::compute_scalar()
@@ -212,6 +224,7 @@ double FixSeaiceWall::compute_vector(int n)
   if (n == 3) return all[2];
   if (n == 4) return all[3];
   if (n == 5) return vnormal;
+  if (n >= 6) return all[n - 2];
   return all[n];
 }
 
@@ -219,22 +232,24 @@ double FixSeaiceWall::compute_vector(int n)
 
 void FixSeaiceWall::write_restart(FILE *fp)
 {
-  double w;
-  MPI_Allreduce(&work, &w, 1, MPI_DOUBLE, MPI_SUM, world);
+  double mine[2] = {work, dissipated}, w[2];
+  MPI_Allreduce(mine, w, 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    const double v[4] = {pos, static_cast<double>(pos_step), w, vnormal};
+    const double v[5] = {pos, static_cast<double>(pos_step), w[0], vnormal, w[1]};
     int size = sizeof(v);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(v, sizeof(double), 4, fp);
+    fwrite(v, sizeof(double), 5, fp);
   }
 }
 
 void FixSeaiceWall::restart(char *buf)
 {
-  double v[4];
+  double v[5];
   memcpy(v, buf, sizeof(v));
   pos = v[0];
   vnormal = v[3];
   pos_step = static_cast<bigint>(v[1]);
-  work = (comm->me == 0) ? v[2] : 0.0;    // the sum of all ranks, counted once
+  // the sums of all ranks, counted once
+  work = (comm->me == 0) ? v[2] : 0.0;
+  dissipated = (comm->me == 0) ? v[4] : 0.0;
 }

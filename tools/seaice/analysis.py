@@ -257,23 +257,28 @@ LEDGER_TERMS = (("post-failure sliding", (12,)), ("released at failure", (15,)),
                 ("contact damping", (10,)), ("bond dampers", (13,)), ("broken bonds", (14,)),
                 ("drag", (8,)), ("potential (gravity, buoyancy)", (6, 7)),
                 ("bonds' elastic energy", (4,)), ("contacts' elastic energy", (5,)),
-                ("kinetic energy", (2, 3)))
+                ("kinetic energy", (2, 3)), ("plane walls' springs", (18,)),
+                ("plane walls' dashpots and friction", (19,)))
 
 
 def ledger_budget(table, prefix="c_led"):
-    """Where the work put in (the ledger's value 16, fix seaice/work) went, from a fix ave/time
-    record of compute seaice/energy's vector (columns prefix[1] ... prefix[16], as
-    lammpsio.read_avetime reads them): a dict with work (the record of value 16), terms (label:
-    the record of each LEDGER_TERMS term's change since the first row; terms that stay 0 are
-    left out), shares (label: its change at the end over the work at the end) and closure (the
-    largest change of the total, value 1, over the work at the end)."""
+    """Where the work put in went, from a fix ave/time record of compute seaice/energy's
+    vector (columns prefix[1] ... prefix[16] or [19], as lammpsio.read_avetime reads them):
+    the work is value 16 (fix seaice/work) plus, where the record has it, value 17 (fix
+    seaice/wall).  A dict with work (its record), terms (label: the record of each
+    LEDGER_TERMS term's change since the first row; terms that stay 0 or that the record
+    lacks are left out), shares (label: its change at the end over the work at the end) and
+    closure (the largest change of the total, value 1, over the work at the end)."""
     col = lambda k: np.asarray(table[f"{prefix}[{k}]"], float)
-    work = col(16)
+    has = lambda k: f"{prefix}[{k}]" in table
+    work = col(16) + (col(17) if has(17) else 0.0)
     if not work[-1] > 0:
-        raise ValueError(f"the work put in (value 16) is {work[-1]}: no fix seaice/work, or "
-                         "nothing done")
+        raise ValueError(f"the work put in (values 16 and 17) is {work[-1]}: no fix seaice/work "
+                         "or seaice/wall, or nothing done")
     terms = {}
     for label, ks in LEDGER_TERMS:
+        if not all(has(k) for k in ks):
+            continue
         change = sum(col(k) - col(k)[0] for k in ks)
         if np.any(change != 0):
             terms[label] = change

@@ -69,18 +69,154 @@ def strain_rate_field(x, y, u, v, area, box, periodic=(False, False), cell=100.0
                 shear=shear, total=np.where(ice, total, np.nan), dx=dx, dy=dy)
 
 
-def half_share(total, ice):
-    """Share of the ice nodes (equal areas) that carry half of the summed deformation: sorted
-    from the most deforming down, the fraction of them whose sum first reaches half the total
-    (0.5 for deformation spread evenly, small when a few cells carry it)."""
-    e = np.sort(np.asarray(total)[np.asarray(ice)])[::-1]
-    if len(e) == 0 or e.sum() <= 0:
+def half_share(total, ice, area=None):
+    """Share of the ice (nodes of equal area, or items of the given `area`) that carries half
+    of the summed deformation (rate times area): sorted from the most deforming down, the
+    share of the area whose sum first reaches half the total (0.5 for deformation spread
+    evenly, small when a few cells or floes carry it)."""
+    sel = np.asarray(ice, bool)
+    e = np.asarray(total, float)[sel]
+    a = np.ones_like(e) if area is None else np.asarray(area, float)[sel]
+    o = np.argsort(e)[::-1]
+    e, a = e[o], a[o]
+    if len(e) == 0 or np.sum(e * a) <= 0:
         return math.nan
-    c = np.cumsum(e)
+    c = np.cumsum(e * a)
     k = int(np.searchsorted(c, 0.5 * c[-1]))
-    # interpolated within the node that crosses half
+    # interpolated within the node (floe) that crosses half
     before = c[k - 1] if k > 0 else 0.0
-    return float((k + (0.5 * c[-1] - before) / e[k]) / len(e))
+    covered = (a[:k].sum() + a[k] * (0.5 * c[-1] - before) / (e[k] * a[k]))
+    return float(covered / a.sum())
+
+
+def neighbour_pairs(x, y, r, box, periodic=(False, False), gap=10.0):
+    """The ordered pairs (i, j), i != j, of floes whose centres are closer than r_i + r_j +
+    gap, found through square bins of side 2 max(r) + gap; the minimum image along a periodic
+    axis of the box (lx, ly).  Returns (i, j, dx, dy), d = x_j - x_i."""
+    x, y, r = (np.asarray(a, float) for a in (x, y, r))
+    cut = 2.0 * float(r.max()) + gap
+    bins, sizes = [], []
+    for c, length, per in ((x, box[0], periodic[0]), (y, box[1], periodic[1])):
+        if per:
+            n = max(1, int(length // cut))
+            b = np.floor(np.mod(c, length) / (length / n)).astype(int) % n
+        else:
+            n = int((c.max() - c.min()) // cut) + 1
+            b = np.minimum(((c - c.min()) // cut).astype(int), n - 1)
+        bins.append(b)
+        sizes.append(n)
+    cell = bins[1] * sizes[0] + bins[0]
+    order = np.argsort(cell, kind="stable")
+    first = np.searchsorted(cell[order], np.arange(sizes[0] * sizes[1] + 1))
+    out = [[], [], [], []]
+    offsets = {(ox % sizes[0] if periodic[0] else ox, oy % sizes[1] if periodic[1] else oy)
+               for ox in (-1, 0, 1) for oy in (-1, 0, 1)}
+    for ox, oy in offsets:
+        bx, by = bins[0] + ox, bins[1] + oy
+        bx = bx % sizes[0] if periodic[0] else bx
+        by = by % sizes[1] if periodic[1] else by
+        ok = (bx >= 0) & (bx < sizes[0]) & (by >= 0) & (by < sizes[1])
+        i = np.nonzero(ok)[0]
+        c = by[ok] * sizes[0] + bx[ok]
+        count = first[c + 1] - first[c]
+        ii = np.repeat(i, count)
+        within = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+        jj = order[np.repeat(first[c], count) + within]
+        dx = _wrap(x[jj] - x[ii], box[0] if periodic[0] else None)
+        dy = _wrap(y[jj] - y[ii], box[1] if periodic[1] else None)
+        near = (ii != jj) & (np.hypot(dx, dy) < r[ii] + r[jj] + gap)
+        for k, a in enumerate((ii, jj, dx, dy)):
+            out[k].append(a[near])
+    return tuple(np.concatenate(a) for a in out)
+
+
+def floe_strain_rate(x, y, u, v, r, box, periodic=(False, False), gap=10.0):
+    """Each floe's strain rate from its neighbours, without a grid: the velocity gradient L
+    that fits u_j - u_c = L (x_j - x_c) in the area-weighted least squares over the floe and
+    the floes whose rims lie within `gap` (m) of its rim (neighbour_pairs: its touching
+    neighbours for a small gap), about their area-weighted centre c; the minimum image along
+    a periodic axis of the box (lx, ly).  Floes with fewer than two neighbours, or neighbours
+    all in a line, get nan.  Returns a dict of per-floe arrays dudx, dudy, dvdx, dvdy, div,
+    shear, total (1/s; the conventions of strain_rate_field) and neighbours (their number)."""
+    x, y, u, v, r = (np.asarray(a, float) for a in (x, y, u, v, r))
+    n = len(x)
+    a = np.pi * r * r
+    i, j, dx, dy = neighbour_pairs(x, y, r, box, periodic, gap)
+    w = a[j]
+    du, dv = u[j] - u[i], v[j] - v[i]
+
+    def total(f):  # sum over each floe's neighbours (the floe itself adds 0: d = 0)
+        return np.bincount(i, weights=w * f, minlength=n)
+
+    sw = a + np.bincount(i, weights=w, minlength=n)
+    m = {k: total(f) / sw for k, f in (("x", dx), ("y", dy), ("u", du), ("v", dv))}
+    cov = {p + q: total(fp * fq) / sw - m[p] * m[q]
+           for p, fp in (("x", dx), ("y", dy), ("u", du), ("v", dv))
+           for q, fq in (("x", dx), ("y", dy))}
+    det = cov["xx"] * cov["yy"] - cov["xy"] ** 2
+    # a fit needs a spread in both directions: det against the squared spread's scale
+    ok = det > 1e-6 * (cov["xx"] + cov["yy"]) ** 2
+    out = {}
+    with np.errstate(invalid="ignore", divide="ignore"):
+        inv = (cov["yy"] / det, -cov["xy"] / det, cov["xx"] / det)
+        for f, row in (("u", ("dudx", "dudy")), ("v", ("dvdx", "dvdy"))):
+            out[row[0]] = np.where(ok, cov[f + "x"] * inv[0] + cov[f + "y"] * inv[1], np.nan)
+            out[row[1]] = np.where(ok, cov[f + "x"] * inv[1] + cov[f + "y"] * inv[2], np.nan)
+    out["div"] = out["dudx"] + out["dvdy"]
+    out["shear"] = np.hypot(out["dudx"] - out["dvdy"], out["dudy"] + out["dvdx"])
+    out["total"] = np.hypot(out["div"], out["shear"])
+    out["neighbours"] = np.bincount(i, minlength=n)
+    return out
+
+
+def floe_raster(x, y, r, values, box, periodic=(False, False), spacing=20.0):
+    """Per-floe values drawn on a grid of square cells of about `spacing` (m) over the box
+    (lx, ly) from 0: a node takes the value of the floe that covers it (of several, the one
+    whose centre is nearest in units of its radius); a node no floe covers, or whose floe's
+    value is nan, is not ice.  Returns a dict as strain_rate_field's with xc, yc, ice, total,
+    dx, dy (for bands() and the pictures)."""
+    x, y, r, values = (np.asarray(a, float) for a in (x, y, r, values))
+    lx, ly = box
+    nx, ny = max(2, int(round(lx / spacing))), max(2, int(round(ly / spacing)))
+    dx, dy = lx / nx, ly / ny
+    best = np.full((ny, nx), np.inf)
+    val = np.full((ny, nx), np.nan)
+    for xi, yi, ri, vi in zip(x, y, r, values):
+        ix = np.arange(int(math.floor((xi - ri) / dx - 0.5)), int(math.ceil((xi + ri) / dx)))
+        iy = np.arange(int(math.floor((yi - ri) / dy - 0.5)), int(math.ceil((yi + ri) / dy)))
+        if not periodic[0]:
+            ix = ix[(ix >= 0) & (ix < nx)]
+        if not periodic[1]:
+            iy = iy[(iy >= 0) & (iy < ny)]
+        if len(ix) == 0 or len(iy) == 0:
+            continue
+        q = (((ix + 0.5) * dx - xi)[None, :] ** 2
+             + ((iy + 0.5) * dy - yi)[:, None] ** 2) / (ri * ri)
+        jx, jy = np.mod(ix, nx), np.mod(iy, ny)
+        sub = best[np.ix_(jy, jx)]
+        take = (q < 1.0) & (q < sub)
+        best[np.ix_(jy, jx)] = np.where(take, q, sub)
+        vs = val[np.ix_(jy, jx)]
+        val[np.ix_(jy, jx)] = np.where(take, vi, vs)
+    ice = np.isfinite(val)
+    X, Y = np.meshgrid((np.arange(nx) + 0.5) * dx, (np.arange(ny) + 0.5) * dy)
+    return dict(xc=X, yc=Y, ice=ice, total=val, dx=dx, dy=dy)
+
+
+def floe_localisation(x, y, u, v, r, box, periodic=(False, False), gap=10.0, spacing=20.0):
+    """The figures of localisation() from per-floe strain rates (floe_strain_rate with `gap`):
+    the half share over the floes' areas, the bands from the floes' values on a grid of
+    `spacing` (floe_raster).  Returns (the raster field with the per-floe arrays under
+    'floes', the figures dict)."""
+    rate = floe_strain_rate(x, y, u, v, r, box, periodic, gap)
+    ok = np.isfinite(rate["total"])
+    fld = floe_raster(x, y, r, rate["total"], box, periodic, spacing)
+    fld["floes"] = rate
+    angle, aniso, wid = bands(fld, periodic)
+    figs = dict(half_share=half_share(rate["total"], ok, np.pi * np.asarray(r, float) ** 2),
+                band_angle=angle, band_anisotropy=aniso, band_width=wid,
+                mean_total=float(np.mean(rate["total"][ok])) if ok.any() else math.nan)
+    return fld, figs
 
 
 def _lobe(c, centre):
@@ -193,12 +329,15 @@ def _circular_mean_angle(angles):
     return m + 180 if m <= -90 else m
 
 
-def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15):
+def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15, gap=None,
+               spacing=20.0):
     """Localisation over a run's snapshots (snapshot.read_dump frames with id, xu, yu, radius;
     `strains` the imposed strain of each frame): from `start` on, the floes' displacements over
     windows of at least `window` of imposed strain, per unit of that strain (a deformation
     rate per unit imposed strain, dimensionless), through localisation() on cells of `cell`
-    (m; kernel width cell / 2).  period = (px, py), None along an open axis (the field's extent
+    (m; kernel width cell / 2), or, with a `gap` (m), through floe_localisation() (each floe's
+    rate from its neighbours within that gap, the bands on a raster of `spacing`).
+    period = (px, py), None along an open axis (the field's extent
     there is taken from the window's first frame).  Returns (a dict of arrays over the windows:
     strain (the window's end), half_share, band_angle, band_anisotropy, band_width; the last
     window's field; its first frame's x, y (as gridded))."""
@@ -231,8 +370,13 @@ def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15):
                 box.append(float(p))
         u = (b["xu"][ib] - a["xu"][ia]) / de
         w = (b["yu"][ib] - a["yu"][ia]) / de
-        fld, figs = localisation(pos[0], pos[1], u, w, np.pi * r * r, tuple(box),
-                                 (period[0] is not None, period[1] is not None), cell, cell / 2)
+        per = (period[0] is not None, period[1] is not None)
+        if gap is None:
+            fld, figs = localisation(pos[0], pos[1], u, w, np.pi * r * r, tuple(box), per, cell,
+                                     cell / 2)
+        else:
+            fld, figs = floe_localisation(pos[0], pos[1], u, w, r, tuple(box), per, gap,
+                                          spacing)
         out["strain"].append(strains[m])
         for key in ("half_share", "band_angle", "band_anisotropy", "band_width"):
             out[key].append(figs[key])
@@ -255,26 +399,47 @@ def summary(record):
 
 
 CELLS = (100.0, 200.0, 400.0)  # coarse-graining cells of a run's figures (m): D_max / 2 to 2 D_max
+GAPS = (10.0, 100.0, 200.0)  # per-floe neighbourhoods (m): touching neighbours to 2 shells
 
 
-def run_figures(frames, strains, period, start, window=0.02, cells=CELLS, main=200.0):
+def run_figures(frames, strains, period, start, window=0.02, cells=CELLS, gaps=GAPS, main=200.0,
+                main_gap=10.0):
     """The localisation figures of a run for its figures dict: per cell size c, loc_half_c,
     loc_angle_c, loc_aniso_c, loc_width_c (the summary of run_record from `start`), and loc_*
-    without the suffix for the `main` cell; returns (figures, the main cell's last window (field,
-    positions) or None)."""
-    figs, last = {}, None
-    for c in cells:
-        rec, lw = run_record(frames, strains, period, c, window, start)
+    without the suffix for the `main` cell; per neighbourhood gap g of the per-floe rates the
+    same as loc_half_fg, ... and floe_loc_* for `main_gap`.  Returns (figures, the main cell's
+    last window (field, positions) or None, the main gap's)."""
+    figs, last, last_floe = {}, None, None
+    for tag, c, g in ([(f"_{c:g}", c, None) for c in cells]
+                      + [(f"_f{g:g}", main, g) for g in gaps]):
+        rec, lw = run_record(frames, strains, period, c, window, start, g)
         s = summary(rec)
-        tag = f"_{c:g}"
         figs.update({"loc_half" + tag: s["half_share"], "loc_angle" + tag: s["band_angle"],
                      "loc_aniso" + tag: s["band_anisotropy"], "loc_width" + tag: s["band_width"]})
-        if c == main:
-            figs.update(loc_half=s["half_share"], loc_angle=s["band_angle"],
-                        loc_aniso=s["band_anisotropy"], loc_width=s["band_width"],
-                        loc_windows=s["windows"])
-            last = lw
-    return figs, last
+        if tag in (f"_{main:g}", f"_f{main_gap:g}"):
+            pre = "loc_" if g is None else "floe_loc_"
+            figs.update({pre + "half": s["half_share"], pre + "angle": s["band_angle"],
+                         pre + "aniso": s["band_anisotropy"], pre + "width": s["band_width"],
+                         pre + "windows": s["windows"]})
+            if g is None:
+                last = lw
+            else:
+                last_floe = lw
+    return figs, last, last_floe
+
+
+def picture_fields(figs, last, last_floe):
+    """The deformation columns of snapshot.strain_panels for a run's figures (run_figures'
+    loc_* and floe_loc_*) and its last windows (run_figures' second and third values)."""
+    out = []
+    if last is not None:
+        out.append((last[0], f"grid of {last[0]['dx']:.0f} m: half the deformation on "
+                    f"{figs['loc_half']:.2f} of the ice, bands {figs['loc_angle']:.0f} deg, "
+                    f"{figs['loc_width']:.0f} m"))
+    if last_floe is not None:
+        out.append((last_floe[0], f"per floe: half on {figs['floe_loc_half']:.2f}, bands "
+                    f"{figs['floe_loc_angle']:.0f} deg, {figs['floe_loc_width']:.0f} m"))
+    return out
 
 
 def thickness_record(frames, box_area):

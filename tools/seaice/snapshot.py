@@ -133,35 +133,41 @@ def plan_view_panels(output, panels, dpi=110):
 
 
 def strain_panels(output, panels, dpi=55):
-    """Plan-view heat snapshots beside their coarse-grained deformation: one row per panel,
-    (frame, heat, contacts, ylim, field, offset, title) with field a
-    localisation.strain_rate_field of positions shifted by offset (x0, y0) from the frame's,
-    drawn as eps_tot per unit imposed strain (log colours)."""
+    """Plan-view heat snapshots beside their deformation: one row per panel, (frame, heat,
+    contacts, ylim, fields, offset, title) with fields a list of (field, label): a
+    localisation.strain_rate_field or floe_localisation raster of positions shifted by offset
+    (x0, y0) from the frame's, drawn as eps_tot per unit imposed strain (log colours), one
+    column each."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm
 
-    fig, axes = plt.subplots(len(panels), 2, figsize=(12, 5.6 * len(panels)), squeeze=False)
-    for (a1, a2), (frame, heat, contacts, ylim, fld, offset, title) in zip(axes, panels):
-        disks = plan_view(a1, frame, heat, contacts, ylim, title)
-        fig.colorbar(disks, ax=a1, shrink=0.7, label="frictional heat per floe (J)")
-        e = np.where(fld["ice"], fld["total"], np.nan)
-        pos = e[np.isfinite(e) & (e > 0)]
-        norm = LogNorm(vmin=max(pos.min(), pos.max() * 1e-3), vmax=pos.max()) if len(pos) else None
-        half = (0.5 * fld["dx"], 0.5 * fld["dy"])
-        ext = (fld["xc"].min() - half[0] + offset[0], fld["xc"].max() + half[0] + offset[0],
-               fld["yc"].min() - half[1] + offset[1], fld["yc"].max() + half[1] + offset[1])
-        im = a2.imshow(e, origin="lower", extent=ext, norm=norm, cmap="magma",
-                       interpolation="nearest")
-        a2.set_xlim(*a1.get_xlim())
-        a2.set_ylim(*a1.get_ylim())
-        a2.set_aspect("equal")
-        a2.set_xlabel("x (m)")
-        a2.set_title("deformation over the last window (cell %.0f m)" % fld["dx"],
-                     fontsize=9)
-        fig.colorbar(im, ax=a2, shrink=0.7, label="eps_tot per unit imposed strain (-)")
+    ncol = 1 + max(len(p[4]) for p in panels)
+    fig, axes = plt.subplots(len(panels), ncol, figsize=(6 * ncol, 5.6 * len(panels)),
+                             squeeze=False)
+    for row, (frame, heat, contacts, ylim, fields, offset, title) in zip(axes, panels):
+        disks = plan_view(row[0], frame, heat, contacts, ylim, title)
+        fig.colorbar(disks, ax=row[0], shrink=0.7, label="frictional heat per floe (J)")
+        for ax, (fld, label) in zip(row[1:], fields):
+            e = np.where(fld["ice"], fld["total"], np.nan)
+            pos = e[np.isfinite(e) & (e > 0)]
+            norm = (LogNorm(vmin=max(pos.min(), pos.max() * 1e-3), vmax=pos.max())
+                    if len(pos) else None)
+            half = (0.5 * fld["dx"], 0.5 * fld["dy"])
+            ext = (fld["xc"].min() - half[0] + offset[0], fld["xc"].max() + half[0] + offset[0],
+                   fld["yc"].min() - half[1] + offset[1], fld["yc"].max() + half[1] + offset[1])
+            im = ax.imshow(e, origin="lower", extent=ext, norm=norm, cmap="magma",
+                           interpolation="nearest")
+            ax.set_xlim(*row[0].get_xlim())
+            ax.set_ylim(*row[0].get_ylim())
+            ax.set_aspect("equal")
+            ax.set_xlabel("x (m)")
+            ax.set_title(label, fontsize=9)
+            fig.colorbar(im, ax=ax, shrink=0.7, label="eps_tot per unit imposed strain (-)")
+        for ax in row[1 + len(fields):]:
+            ax.axis("off")
     fig.tight_layout()
     fig.savefig(output, dpi=dpi)
     plt.close(fig)

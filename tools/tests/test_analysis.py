@@ -227,8 +227,20 @@ class LedgerBudget(unittest.TestCase):
         np.testing.assert_allclose(b["terms"]["drag"], [0.0, 15.0, 30.0])
 
     def test_no_work_is_an_error(self):
-        with self.assertRaisesRegex(ValueError, "value 16"):
+        with self.assertRaisesRegex(ValueError, "values 16 and 17"):
             analysis.ledger_budget(self.table(0.0, {12: 1.0}))
+
+    def test_plane_walls_work_and_their_terms(self):
+        # a 19-column ledger: the walls' work (17) adds to 16, their springs (18) and dashpots
+        # and friction (19) are terms
+        t = self.table(40.0, {12: 50.0, 18: 10.0, 19: 20.0}, total_drift=0.1)
+        t["c_led[17]"] = np.array([0.0, 30.0, 60.0])
+        b = analysis.ledger_budget(t)
+        np.testing.assert_allclose(b["work"], [0.0, 50.0, 100.0])
+        self.assertAlmostEqual(b["shares"]["plane walls' springs"], 0.1)
+        self.assertAlmostEqual(b["shares"]["plane walls' dashpots and friction"], 0.2)
+        self.assertAlmostEqual(b["closure"], 0.001)
+
 
 class TestFirstFailureByStrip(unittest.TestCase):
     def test_each_strip_keeps_its_earliest_break(self):

@@ -32,6 +32,21 @@ class TestStrainRate(unittest.TestCase):
         self.assertTrue(np.allclose(fld["div"][inner], 0.0, atol=1e-6 * rate))
         self.assertAlmostEqual(figs["half_share"], 0.5, delta=0.02)
 
+    def test_a_wave_along_the_periodic_axis(self):
+        # v = A sin(k x), periodic in x: the Gaussian kernel (s = cell) and the central
+        # difference over the cells (dx) give dv/dx = A k cos(k x) exp(-k^2 s^2 / 2)
+        # sin(k dx) / (k dx) at the nodes
+        lx, ly, cell, amp = 4000.0, 2000.0, 100.0, 1e-3
+        k = 2 * math.pi / lx * 2
+        x, y, a = lattice(lx, ly, 20.0)
+        fld = loc.strain_rate_field(x, y, 0 * x, amp * np.sin(k * x), a, (lx, ly),
+                                    periodic=(True, False), cell=cell)
+        inner = fld["ice"] & (fld["yc"] > 600) & (fld["yc"] < 1400)
+        want = (amp * k * np.cos(k * fld["xc"]) * math.exp(-0.5 * (k * cell) ** 2)
+                * math.sin(k * fld["dx"]) / (k * fld["dx"]))
+        self.assertTrue(np.allclose(fld["dvdx"][inner], want[inner], atol=1e-3 * amp * k))
+        self.assertTrue(np.allclose(fld["dudx"][inner], 0.0, atol=1e-9 * amp * k))
+
     def test_uniform_compression_is_divergence(self):
         rate = 2e-5
         x, y, a = lattice(3000.0, 3000.0, 25.0)
@@ -87,6 +102,71 @@ class TestStrainRate(unittest.TestCase):
         self.assertTrue(fld["ice"][:, fld["xc"][0] < 1700].all())
 
 
+class TestFloeStrainRate(unittest.TestCase):
+    def test_uniform_fields_are_exact_for_every_floe(self):
+        # a linear velocity field is fitted exactly by each floe's neighbours, at the open
+        # edges too: simple shear u = rate y (periodic in x) and a pure compression
+        rate = 1e-5
+        x, y, a = lattice(1000.0, 1000.0, 25.0)
+        r = np.sqrt(a / np.pi)
+        f = loc.floe_strain_rate(x, y, rate * y, 0 * y, r, (1000.0, 1000.0), (True, False))
+        self.assertTrue(np.allclose(f["shear"], rate, rtol=1e-9))
+        self.assertTrue(np.allclose(f["div"], 0.0, atol=1e-9 * rate))
+        # rims within 10 m: the 8 around a floe, 5 at the open edges
+        self.assertEqual(int(f["neighbours"].min()), 5)
+        self.assertEqual(int(f["neighbours"].max()), 8)
+        f = loc.floe_strain_rate(x, y, -rate * x, -rate * y, r, (1000.0, 1000.0))
+        self.assertTrue(np.allclose(f["div"], -2 * rate, rtol=1e-9))
+        self.assertTrue(np.allclose(f["shear"], 0.0, atol=1e-9 * rate))
+
+    def test_a_floe_alone_or_in_a_line_has_no_rate(self):
+        # floe 0 alone; floe 1 has two neighbours at right angles (a fit: u = x, v = y gives
+        # div 2); floes 2 and 3 each see only floe 1, a line
+        x, y = np.array([0.0, 500.0, 530.0, 500.0]), np.array([0.0, 500.0, 500.0, 530.0])
+        f = loc.floe_strain_rate(x, y, x, y, np.full(4, 12.0), (1000.0, 1000.0), gap=10.0)
+        self.assertEqual(list(f["neighbours"]), [0, 2, 1, 1])
+        self.assertAlmostEqual(f["div"][1], 2.0)
+        self.assertTrue(np.isnan(f["total"][[0, 2, 3]]).all())
+
+    def test_half_share_over_floes_of_unequal_area(self):
+        # rates 3, 1, 1 on areas 1, 1, 2: rate times area 3 + 1 + 2, half of it on the first
+        # floe, a quarter of the area
+        self.assertAlmostEqual(loc.half_share([3.0, 1.0, 1.0], [True] * 3, [1.0, 1.0, 2.0]), 0.25)
+        self.assertAlmostEqual(loc.half_share([1.0, 1.0], [True, True], [1.0, 3.0]), 0.5)
+
+    def test_a_band_narrower_than_the_grid_cells_is_resolved(self):
+        # a shear band of w = 120 m in a field of 20 m floes, at three angles: per floe, from
+        # the touching neighbours, the half share f / 2 and the width w (1 - f) (the measure's
+        # definition, within 15%); the 200 m grid cells smear it to more than twice that width
+        lx = ly = 1200.0
+        w = 120.0
+        x, y, a = lattice(lx, ly, 20.0)
+        r = np.sqrt(a / np.pi)
+        for theta in (30.0, -60.0, 0.0):
+            t = math.radians(theta)
+            tx, ty, nx, ny = math.cos(t), math.sin(t), -math.sin(t), math.cos(t)
+            s = (x - lx / 2) * nx + (y - ly / 2) * ny
+            along = np.clip(s / w, -0.5, 0.5)
+            f = float(np.mean(np.abs(s) < w / 2))
+            fld, figs = loc.floe_localisation(x, y, along * tx, along * ty, r, (lx, ly), gap=5.0,
+                                              spacing=10.0)
+            self.assertAlmostEqual(figs["half_share"], f / 2, delta=0.1 * f / 2, msg=theta)
+            self.assertAlmostEqual(figs["band_angle"], theta, delta=1.0, msg=theta)
+            self.assertAlmostEqual(figs["band_width"], w * (1 - f), delta=0.15 * w, msg=theta)
+            inside = np.abs(s) < w / 2 - 20.0
+            self.assertTrue(np.allclose(fld["floes"]["shear"][inside], 1.0 / w, rtol=1e-9))
+            _, grid = loc.localisation(x, y, along * tx, along * ty, a, (lx, ly), cell=200.0,
+                                       width=100.0)
+            self.assertGreater(grid["band_width"], 2.0 * w, msg=theta)
+
+    def test_raster_takes_the_covering_floe(self):
+        fld = loc.floe_raster([50.0, 150.0], [50.0, 50.0], [30.0, 60.0], [1.0, 2.0],
+                              (200.0, 100.0), spacing=10.0)
+        self.assertEqual(fld["total"][5, 5], 1.0)  # node (55, 55): the first floe
+        self.assertEqual(fld["total"][5, 12], 2.0)  # (125, 55): inside both, nearer the second
+        self.assertFalse(fld["ice"][0, 0])
+
+
 class TestRecord(unittest.TestCase):
     def test_frames_of_a_band_sheared_by_hand(self):
         # three frames, 0.02 of strain apart, of a field periodic in y whose floes in a band
@@ -106,6 +186,13 @@ class TestRecord(unittest.TestCase):
         self.assertAlmostEqual(abs(s["band_angle"]), 90.0, delta=2.0)
         self.assertAlmostEqual(s["band_width"], w * (1 - f), delta=0.2 * w)
         self.assertEqual(loc.summary({"strain": []})["windows"], 0)
+        # per floe: the same band
+        rec, (fld, _) = loc.run_record(frames, [0.0, 0.02, 0.04], (None, ly), window=0.02,
+                                       start=0.0, gap=5.0, spacing=12.5)
+        s = loc.summary(rec)
+        self.assertAlmostEqual(s["half_share"], f / 2, delta=0.1 * f / 2)
+        self.assertAlmostEqual(abs(s["band_angle"]), 90.0, delta=1.0)
+        self.assertAlmostEqual(s["band_width"], w * (1 - f), delta=0.15 * w)
 
 
 class TestThickness(unittest.TestCase):
