@@ -20,9 +20,9 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  failure against the closed forms, the map
                                                  over E and sigma_t / E (regime.toml's sweep)
   python3 plot.py --branches CSV [CSV ...]       thickness exponents per sigma_t / E
-  python3 plot.py --grids                        writes regime.toml, branches.toml and
-                                                 thickness_flat.toml: each case at its
-                                                 quasi_static_speed
+  python3 plot.py --grids                        writes regime.toml, branches.toml,
+                                                 thickness_flat.toml, resolution_map.toml:
+                                                 each case at its quasi_static_speed
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -125,8 +125,9 @@ THICKNESSES = (0.25, 0.5, 1.0, 2.0)
 
 
 def write_grids():
-    """regime.toml (E x sigma_t/E at h = 0.5 m), branches.toml (h_min on each branch) and
-    thickness_flat.toml (h_min at the deck's defaults), 3 rows, flat ends, every case at its
+    """regime.toml (E x sigma_t/E at h = 0.5 m), branches.toml (h_min on each branch),
+    thickness_flat.toml (h_min at the deck's defaults), 3 rows, and resolution_map.toml (3-8
+    rows at the defaults), flat ends, every case at its
     quasi_static_speed on floes floe_length long; a run ends a quarter of the expected
     shortening after failure (stop) or at twice that shortening (s_max: on the strength branch
     the contact crushes on, and the stress need not fall)"""
@@ -156,7 +157,13 @@ def write_grids():
                 "# each case quasi-static (written by plot.py --grids)\n" + head)
         for h in THICKNESSES:
             f.write(case(1e8, 5e5, h))
-    print("wrote regime.toml, branches.toml and thickness_flat.toml")
+    with open("resolution_map.toml", "w") as f:
+        f.write("# Resolution at the map's quasi-static set-up and the deck's defaults (E = 1e8 Pa,\n"
+                "# sigma_t = 5e5 Pa, h_min = 0.5 m, floes floe_length long): rows across the thinner\n"
+                "# floe (written by plot.py --grids)\n" + head.replace("rows = 3\n", ""))
+        for rows in (3, 4, 5, 6, 8):
+            f.write(case(1e8, 5e5, 0.5).replace("[[case]]\n", f"[[case]]\nrows = {rows}\n"))
+    print("wrote regime.toml, branches.toml, thickness_flat.toml and resolution_map.toml")
 
 
 def rate_limit(csv, key="peak"):
@@ -552,6 +559,15 @@ def plot_regime(csv, kic=1.285e6):
     print("wrote regime.png")
 
 
+def fit_k(h, force, exponent=1.5, confidence=0.95):
+    """K of force = K h^exponent with the exponent fixed: the mean of log(force / h^exponent)
+    and its Student's t interval (n - 1 degrees of freedom).  Returns (K, K_lo, K_hi)."""
+    lk = np.log(np.asarray(force, float) / np.asarray(h, float) ** exponent)
+    half = analysis.t_quantile((1 + confidence) / 2, len(lk) - 1) * float(np.std(lk, ddof=1)) / \
+        math.sqrt(len(lk))
+    return tuple(math.exp(float(np.mean(lk)) + d) for d in (0.0, -half, half))
+
+
 def plot_branches(csv):
     """The thickness exponent of the peak force and of the first failure's force on each
     branch (the cases grouped by sigma_t / E), with 95% intervals"""
@@ -566,6 +582,13 @@ def plot_branches(csv):
                   f"h^{fit['b']:.3f} (95%: {fit['b_lo']:.3f}-{fit['b_hi']:.3f}, n = {fit['n']}); "
                   f"h = {', '.join(f'{x:g}' for x in h)}: {', '.join(f'{x:.3g}' for x in y)}; "
                   f"first failure {', '.join(r['first_break_at'] for r in sel)}")
+        E = float(sel[0]["E"])
+        k, klo, khi = fit_k(h, [float(r["force_peak"]) for r in sel])
+        kb = buckling_force(E, 1.0)
+        over = [float(r["force_peak"]) / buckling_force(E, x) for r, x in zip(sel, h)]
+        print(f"  peak force = K h^1.5: K = {k:.3g} ({klo:.3g}-{khi:.3g}, 95%) Pa m^1/2; "
+              f"sqrt(rho_w g E / 3) = {kb:.3g}; peak / F_b = "
+              f"{', '.join(f'{x:.3f}' for x in over)}")
 
 
 def plot_errors(pairs):
