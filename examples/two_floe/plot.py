@@ -577,6 +577,8 @@ def plot_branches(csv):
         h = np.array([float(r["h_thin"]) for r in sel])
         for key in ("force_peak", "stress_first_break"):
             y = np.array([float(r[key]) for r in sel]) * (1.0 if key == "force_peak" else h)
+            if np.sum(np.isfinite(y)) < 3:
+                continue  # too few runs with a break for a fit with an interval
             fit = analysis.powerlaw_fit(h, y)
             print(f"sigma_t / E = {ratio:g}: {key.replace('stress', 'force')} = {fit['a']:.3g} "
                   f"h^{fit['b']:.3f} (95%: {fit['b_lo']:.3f}-{fit['b_hi']:.3f}, n = {fit['n']}); "

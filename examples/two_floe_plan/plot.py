@@ -74,7 +74,7 @@ def main():
     f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
     for ax in (a1, a2):
         ax.plot(b[:, 0], np.maximum(b[:, 1], 1.0) / 1e3, "k-", lw=1,
-                label="bonded floes (two_floe, 3 rows, 0.0125 m/s)")
+                label="bonded floes (two_floe, 3 rows, 0.0035 m/s, quasi-static)")
         ax.plot(s, np.maximum(stress, 1.0) / 1e3, "-", color="tab:green", lw=1.5,
                 label="two plan-view particles, pair_style ridge")
         ax.set_xlabel("shortening (m)")
