@@ -630,12 +630,9 @@ void FixBuoyancyDrag::plan_view()
   double *thickness = atom->dvector[thickness_index];
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-  double e1 = 0.0, e2 = 0.0;
-  auto tally = [&](double fd, double va, double h) {
-    e1 -= fd * (va + 0.5 * h);
-    e2 -= fd * (va + 1.5 * h);
-  };
+  const int bit = groupbit;
+  const double dt = update->dt, df = draft_fraction;
+  double e1 = 0.0, e2 = 0.0, fx = 0.0, fy = 0.0;
 
   // the drag coefficients per unit radius (form: side area 2 pi r h) and area (skin: pi r^2),
   // with the densities, and of the turning floe (skin r/5, form h, times pi r^4 |omega|)
@@ -645,47 +642,81 @@ void FixBuoyancyDrag::plan_view()
   const double turn_o = rho_w * co_form, turn_a = rho_a * ca_form;
 
   double sum = 0.0;    // of velocities and forces: inf or NaN if any is
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    sum += v[i][0] + v[i][1] + f[i][0] + f[i][1];
-    const double r = radius[i], r2 = r * r;
-    const double m = rmass[i];
-    const double draft = draft_fraction * thickness[i];
-    const double freeboard = thickness[i] - draft;
+  // one loop for flows that are the same for every floe (their values in registers) and for
+  // per-atom flows: flow(i, uo, ua) gives floe i's current and wind
+  auto loop = [&](auto flow) {
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & bit)) continue;
+      double *vi = v[i], *fi = f[i];
+      sum += vi[0] + vi[1] + fi[0] + fi[1];
+      const double r = radius[i], r2 = r * r;
+      const double m = rmass[i];
+      const double draft = df * thickness[i];
+      const double freeboard = thickness[i] - draft;
+      double uo[2], ua[2];
+      flow(i, uo, ua);
 
-    // quadratic form (side) and skin (bottom) drag of ocean and atmosphere, no 1/2 factor
-    const double ko = r * (form_o * draft + skin_o * r);
-    const double ka = r * (form_a * freeboard + skin_a * r);
-    double so = 0.0, sa = 0.0;
-    for (int k = 0; k < 2; k++) {
-      const double dvo = flow_at(current, k, i) - v[i][k];
-      const double dva = flow_at(wind, k, i) - v[i][k];
-      so += dvo * dvo;
-      sa += dva * dva;
-    }
-    const double co = ko * sqrt(so), ca = ka * sqrt(sa), c = co + ca;
-    // rotational drag of a floe turning in still water and air
-    const double cr =
-        MY_PI * r2 * r2 * fabs(omega[i][2]) * (turn_skin * r + turn_o * draft + turn_a * freeboard);
+      // quadratic form (side) and skin (bottom) drag of ocean and atmosphere, no 1/2 factor
+      const double ko = r * (form_o * draft + skin_o * r);
+      const double ka = r * (form_a * freeboard + skin_a * r);
+      const double dvo0 = uo[0] - vi[0], dva0 = ua[0] - vi[0];
+      const double dvo1 = uo[1] - vi[1], dva1 = ua[1] - vi[1];
+      const double so = 0.0 + dvo0 * dvo0 + dvo1 * dvo1, sa = 0.0 + dva0 * dva0 + dva1 * dva1;
+      const double co = ko * sqrt(so), ca = ka * sqrt(sa), c = co + ca;
+      // rotational drag of a floe turning in still water and air
+      const double w = omega[i][2];
+      const double cr =
+          MY_PI * r2 * r2 * fabs(w) * (turn_skin * r + turn_o * draft + turn_a * freeboard);
 
-    // backward Euler of both drags (implicit_drag), their denominators (translation,
-    // rotation with I = m r^2 / 2) from one division
-    const double a = dt / m, ar = (cr > 0.0) ? 2.0 * a / r2 : 0.0;
-    const double dtr = 1.0 + a * c, drr = 1.0 + ar * cr, both = 1.0 / (dtr * drr);
-    const double gt = drr * both, gr = dtr * both;
-    for (int k = 0; k < 2; k++) {
-      const double cu = co * flow_at(current, k, i) + ca * flow_at(wind, k, i);
-      const double fd = implicit_drag(a, gt, v[i][k], f[i][k], cu, c);
-      tally(fd, v[i][k], 0.5 * a * (f[i][k] + fd));
-      f[i][k] += fd;
-      fsum[1 + k] += fd;
+      // backward Euler of both drags (implicit_drag), their denominators (translation,
+      // rotation with I = m r^2 / 2) from one division
+      const double a = dt / m, ar = (cr > 0.0) ? 2.0 * a / r2 : 0.0;
+      const double dtr = 1.0 + a * c, drr = 1.0 + ar * cr, both = 1.0 / (dtr * drr);
+      const double gt = drr * both, gr = dtr * both;
+      const double f0 = fi[0], f1 = fi[1];
+      const double fd0 = implicit_drag(a, gt, vi[0], f0, co * uo[0] + ca * ua[0], c);
+      const double fd1 = implicit_drag(a, gt, vi[1], f1, co * uo[1] + ca * ua[1], c);
+      const double h0 = 0.5 * a * (f0 + fd0), h1 = 0.5 * a * (f1 + fd1);
+      e1 -= fd0 * (vi[0] + 0.5 * h0);
+      e2 -= fd0 * (vi[0] + 1.5 * h0);
+      e1 -= fd1 * (vi[1] + 0.5 * h1);
+      e2 -= fd1 * (vi[1] + 1.5 * h1);
+      fi[0] = f0 + fd0;
+      fi[1] = f1 + fd1;
+      fx += fd0;
+      fy += fd1;
+      if (cr > 0.0) {
+        const double tq = torque[i][2];
+        const double td = implicit_drag(ar, gr, w, tq, 0.0, cr);
+        const double h = 0.5 * ar * (tq + td);
+        e1 -= td * (w + 0.5 * h);
+        e2 -= td * (w + 1.5 * h);
+        torque[i][2] = tq + td;
+      }
     }
-    if (cr > 0.0) {
-      const double td = implicit_drag(ar, gr, omega[i][2], torque[i][2], 0.0, cr);
-      tally(td, omega[i][2], 0.5 * ar * (torque[i][2] + td));
-      torque[i][2] += td;
-    }
+  };
+  bool uniform = true;
+  for (int k = 0; k < 2; k++)
+    if (current.style[k] == ATOM || wind.style[k] == ATOM) uniform = false;
+  if (uniform) {
+    const double uo0 = current.value[0], uo1 = current.value[1];
+    const double ua0 = wind.value[0], ua1 = wind.value[1];
+    loop([=](int, double *uo, double *ua) {
+      uo[0] = uo0;
+      uo[1] = uo1;
+      ua[0] = ua0;
+      ua[1] = ua1;
+    });
+  } else {
+    loop([&](int i, double *uo, double *ua) {
+      for (int k = 0; k < 2; k++) {
+        uo[k] = flow_at(current, k, i);
+        ua[k] = flow_at(wind, k, i);
+      }
+    });
   }
+  fsum[1] = fx;
+  fsum[2] = fy;
   if (!std::isfinite(sum)) check_finite();
   finish_tally(e1, e2);
 }
