@@ -64,14 +64,10 @@ def figures(run="."):
 
 
 def check(fig):
-    tests = [("peak / sigma_cr(E_eff)", STRESS_BAND, fig["peak_ratio_eff"]),
-             ("wavelength / Lambda(E)", WAVELENGTH_BAND, fig["wavelength_ratio"])]
-    ok = True
-    for name, (lo, hi), val in tests:
-        good = lo <= val <= hi
-        print(f"{'ok  ' if good else 'FAIL'} {name} = {val:.3f} in [{lo}, {hi}]")
-        ok = ok and good
-    return ok
+    return analysis.report([
+        analysis.in_band("peak / sigma_cr(E_eff)", STRESS_BAND, fig["peak_ratio_eff"]),
+        analysis.in_band("wavelength / Lambda(E)", WAVELENGTH_BAND, fig["wavelength_ratio"]),
+    ])
 
 
 def plot_sweep(csv):

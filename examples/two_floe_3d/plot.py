@@ -103,11 +103,7 @@ def check(fig):
          f"within {fig.get('ledger_closure', float('nan')):.2g} of the work "
          f"{fig.get('work', float('nan')):.4g} J < {LEDGER_TOL}"),
     ]
-    ok = True
-    for name, good, detail in tests:
-        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
-        ok = ok and good
-    return ok
+    return analysis.report(tests)
 
 
 def plot(run, fig, t, brk):

@@ -376,3 +376,19 @@ def join_records(*tables):
             rows[float(t[names[0]][k])] = [t[n][k] for n in names]
     keys = sorted(rows)
     return {n: np.array([rows[k][j] for k in keys]) for j, n in enumerate(names)}
+
+
+def in_band(name, band, value):
+    """a check that value lies in band = (lo, hi), as report() takes it"""
+    lo, hi = band
+    return name, lo <= value <= hi, f"{value:.3f} in [{lo}, {hi}]"
+
+
+def report(tests):
+    """print each check (name, passed, detail) as 'ok   name: detail' or 'FAIL name: detail';
+    True when all passed"""
+    ok = True
+    for name, good, detail in tests:
+        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
+        ok = ok and bool(good)
+    return ok

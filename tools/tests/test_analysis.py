@@ -277,10 +277,6 @@ class TestRecordDifference(unittest.TestCase):
             analysis.join_records(first, {"TimeStep": np.array([1])})
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 class TestElasticRise(unittest.TestCase):
     def test_line_before_the_peak(self):
         """a straight rise of slope 3 to a peak, then a drop: slope 3, r^2 = 1"""
@@ -299,3 +295,18 @@ class TestElasticRise(unittest.TestCase):
 
     def test_too_few_samples(self):
         self.assertTrue(math.isnan(analysis.elastic_rise([0, 1, 2], [0, 1, 0])[0]))
+
+
+class ReportTest(unittest.TestCase):
+    def test_report_prints_each_check_and_fails_on_any(self):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertTrue(analysis.report([analysis.in_band("ratio", (1.0, 1.5), 1.2)]))
+            self.assertFalse(analysis.report([("a", True, "x"),
+                                              analysis.in_band("b", (1.0, 1.5), 1.6)]))
+        self.assertEqual(out.getvalue().splitlines(),
+                         ["ok   ratio: 1.200 in [1.0, 1.5]", "ok   a: x", "FAIL b: 1.600 in [1.0, 1.5]"])
+
+
+if __name__ == "__main__":
+    unittest.main()
