@@ -255,6 +255,38 @@ TEST_F(Ledger, WallWorkIsTheIntegralOfItsForceTimesItsVelocity)
   EXPECT_NEAR(led(KE_TRANS), 2 * m * v * v, 1e-3 * m * v * v);
 }
 
+TEST_F(Ledger, PushedWallOscillatingOnAFloeKeepsTheTotal)
+{
+  // a floe of radius 10 m squeezed between a fixed frictionless wall and one pushed with F =
+  // 1e6 N (a body of 1e6 kg, sliding at 0.5 m/s with friction): the wall and the floe
+  // oscillate undamped on the springs k_n = E h, the floe rolls with the sliding wall.  The
+  // work counted as the mean force over a step times the wall's displacement in it keeps the
+  // total within 2% of F^2 / k_n (measured 9e-3); counted as the mean of the power at the
+  // step's ends, it drifted by 2.8 F^2 / k_n in the same 50 s (the pushed wall's velocity
+  // changes within the step)
+  const double F = 1e6, kn = 2e7;
+  fresh();
+  deck("units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+       "comm_modify vel yes\nboundary p f p\nneighbor 1.0 bin\n"
+       "region box block -100 100 -100 100 -0.5 0.5\ncreate_box 1 box\n"
+       "fix th all property/atom d_thickness\ncreate_atoms 1 single 0 0 0\n"
+       "set atom 1 diameter 20\nset atom 1 d_thickness 1.0\nset atom 1 mass 287770\n"
+       "pair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere disc\n"
+       "fix 2d all enforce2d\nfix bot all seaice/wall ylo -10.01 2e7\n"
+       "fix top all seaice/wall yhi 10.01 2e7 slide 0.5 mu 0.4 force 1e6 mass 1e6\n"
+       "compute led all seaice/energy\nthermo_style custom step c_led[1]\ntimestep 0.01\n"
+       "run 0\n");
+  const double e0 = led(TOTAL);
+  deck("fix v all vector 100 c_led[1] c_led[18]\nthermo 5000\nrun 5000\n");
+  double worst = 0.0, spring = 0.0;
+  for (int k = 1; k <= 50; k++) {
+    worst = std::max(worst, std::fabs(eval("f_v[" + std::to_string(k) + "][1]") - e0));
+    spring = std::max(spring, eval("f_v[" + std::to_string(k) + "][2]"));
+  }
+  EXPECT_GT(spring, 2.0 * F * F / kn);    // it oscillates
+  EXPECT_LT(worst, 0.02 * F * F / kn);
+}
+
 // 25 floes of 40-60 m moving down at 0.3 m/s in a box closed by four plane walls: xhi moving
 // in at 1 m/s with a dashpot, ylo sliding along +x at 0.5 m/s with friction (0.5 m below the
 // lowest floe), yhi pushed down with 2e5 N (damped, as a mass of 1e6 kg), xlo fixed; pair
@@ -297,7 +329,7 @@ TEST_F(Ledger, PlaneWallsCloseTheLedger)
     EXPECT_NEAR(led(WALL_WORK), sum, 1e-12 * std::fabs(sum));
     rel[k] = worst / work;
   }
-  EXPECT_LT(rel[0], 5e-3);    // measured 1.2e-3 and 5.8e-4 of the 38 MJ put in
+  EXPECT_LT(rel[0], 5e-3);    // measured 1.7e-3 and 8.7e-4 of the 38 MJ put in
   EXPECT_LT(rel[1], 0.7 * rel[0]);
 }
 

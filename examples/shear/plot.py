@@ -65,9 +65,7 @@ def figures(kic, folder, name):
                sigma_steady=float(np.median(sigma[steady])),
                failed_fraction_steady=float(np.nanmedian(ffail[steady])),
                contacts_end=int(ncont[-1]), failures=int(t["c_rp[5]"][-1]),
-               drops=len(sizes),
-               drop_pa_median=float(np.median(sizes[:, 1])) if len(sizes) else 0.0,
-               drop_pa_max=float(sizes[:, 1].max()) if len(sizes) else 0.0)
+               **analysis.drop_figures(sizes))
     for what, sel in (("failed", flag == 1), ("intact", flag == 0)):
         _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
         fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,

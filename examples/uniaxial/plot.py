@@ -85,8 +85,7 @@ def figures(kic, folder, name):
                heat_failed_share=float(final["c_q[2]"].sum() / heat.sum()) if heat.sum() else 0.0,
                contacts_unflagged=int(np.isnan(con[4]).sum()))
     sizes = analysis.stress_drop_sizes(stress[loaded], DROP)
-    fig.update(drop_pa_median=float(np.median(sizes[:, 1])) if len(sizes) else 0.0,
-               drop_pa_max=float(sizes[:, 1].max()) if len(sizes) else 0.0)
+    fig.update({k: v for k, v in analysis.drop_figures(sizes).items() if k != "drops"})
     rec = dict(strain=strain, stress=stress, ffail=ffail, snap_strain=snap_strain,
                overlap=overlap, ly=ly, drops=sizes, last=None, last_floe=None, thick=None)
     led = os.path.join(folder, f"ledger_{name}.dat")

@@ -40,7 +40,7 @@ using namespace FixConst;
 FixSeaiceWall::FixSeaiceWall(LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg), axis(0), side(1.0), pos(0.0), pos_step(0), vnormal(0.0), vslide(0.0),
       youngs(0.0), zeta(0.0), mu(0.0), push(0.0), wall_mass(0.0), thickness_name("thickness"),
-      ithickness(-1), local{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, power_old(0.0), work(0.0),
+      ithickness(-1), local{0.0, 0.0, 0.0, 0.0, 0.0}, force_old{0.0, 0.0}, work(0.0),
       dissipated(0.0), all{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}, all_step(-1)
 {
   Seaice::cite(lmp);
@@ -120,7 +120,6 @@ void FixSeaiceWall::init()
 void FixSeaiceWall::setup(int /*vflag*/)
 {
   post_force(0);
-  power_old = local[3];
 }
 
 /* ----------------------------------------------------------------------
@@ -177,14 +176,18 @@ void FixSeaiceWall::post_force(int /*vflag*/)
   local[0] = fnsum;
   local[1] = -ftsum;
   local[2] = count;
-  local[3] = side * fnsum * vnormal + ftsum * vslide;
-  local[4] = elastic;
-  local[5] = loss;
+  local[3] = elastic;
+  local[4] = loss;
+  // the work over the step: the mean of the forces on the floes at its two ends times the
+  // wall's displacement in it (vnormal is the velocity that moved the wall to this step's
+  // position; a pushed wall's velocity changes below, after its force is known)
   if (!update->setupflag) {
-    work += 0.5 * (power_old + local[3]) * update->dt;
-    power_old = local[3];
+    work += 0.5 * update->dt *
+            ((force_old[0] + side * fnsum) * vnormal + (force_old[1] + ftsum) * vslide);
     dissipated += loss * update->dt;
   }
+  force_old[0] = side * fnsum;
+  force_old[1] = ftsum;
   all_step = -1;    // the sums of all ranks are made again when asked
   // a pushed wall: its velocity from the push less the ice's normal force (the position of
   // the next step then moves with it: symplectic Euler)
@@ -198,7 +201,7 @@ void FixSeaiceWall::post_force(int /*vflag*/)
 void FixSeaiceWall::reduce()
 {
   if (all_step == update->ntimestep) return;
-  double mine[6] = {local[0], local[1], local[2], work, local[4], dissipated};
+  double mine[6] = {local[0], local[1], local[2], work, local[3], dissipated};
   MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
   all_step = update->ntimestep;
 }

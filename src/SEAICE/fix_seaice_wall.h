@@ -45,11 +45,12 @@ class FixSeaiceWall : public Fix {
   double push, wall_mass;    // force keyword: the wall pushed towards the field (N), its mass
   std::string thickness_name;
   int ithickness;
-  double local[6];    // this rank's: normal force on the wall, tangential force, contacts, the
-                      // power the wall puts in, the energy in its springs, the power its
-                      // dashpot and friction take out (N, N, -, W, J, W)
-  double power_old, work;    // work: the wall's work on the ice so far, trapezoidal (J)
-  double dissipated;         // this rank's energy taken out by the dashpot and friction (J)
+  double local[5];        // this rank's: normal force on the wall, tangential force, contacts, the
+                          // energy in its springs, the power its dashpot and friction take out
+                          // (N, N, -, J, W)
+  double force_old[2];    // this rank's force on the floes along the axis and the wall (N)
+  double work;            // the wall's work on the ice so far, trapezoidal (J)
+  double dissipated;      // this rank's energy taken out by the dashpot and friction (J)
   double all[6];
   bigint all_step;
   void advance();

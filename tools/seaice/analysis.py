@@ -169,6 +169,15 @@ def stress_drop_sizes(y, min_drop=0.1):
     return np.array(out, float).reshape(-1, 2)
 
 
+def drop_figures(sizes):
+    """The figures of a run's stress_drop_sizes rows: drops (their number), drop_pa_median,
+    drop_pa_q25, drop_pa_q75 (the quartiles) and drop_pa_max of the falls (0 without drops)."""
+    fall = np.asarray(sizes, float).reshape(-1, 2)[:, 1]
+    q = np.percentile(fall, [25, 50, 75]) if len(fall) else np.zeros(3)
+    return dict(drops=len(fall), drop_pa_median=float(q[1]), drop_pa_q25=float(q[0]),
+                drop_pa_q75=float(q[2]), drop_pa_max=float(fall.max()) if len(fall) else 0.0)
+
+
 def stress_drops(y, min_drop=0.1):
     """The relative sizes (fall / start value) of the stress_drop_sizes of y."""
     d = stress_drop_sizes(y, min_drop)

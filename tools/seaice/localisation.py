@@ -135,8 +135,10 @@ def floe_strain_rate(x, y, u, v, r, box, periodic=(False, False), gap=10.0):
     that fits u_j - u_c = L (x_j - x_c) in the area-weighted least squares over the floe and
     the floes whose rims lie within `gap` (m) of its rim (neighbour_pairs: its touching
     neighbours for a small gap), about their area-weighted centre c; the minimum image along
-    a periodic axis of the box (lx, ly).  Floes with fewer than two neighbours, or neighbours
-    all in a line, get nan.  Returns a dict of per-floe arrays dudx, dudy, dvdx, dvdy, div,
+    a periodic axis of the box (lx, ly).  Floes with fewer than three neighbours (two give a
+    fit that noise in the direction across them blows up: in a compressed field those floes
+    held a tenth of the deformation on 1% of the floes), or with neighbours nearly in a line,
+    get nan.  Returns a dict of per-floe arrays dudx, dudy, dvdx, dvdy, div,
     shear, total (1/s; the conventions of strain_rate_field) and neighbours (their number)."""
     x, y, u, v, r = (np.asarray(a, float) for a in (x, y, u, v, r))
     n = len(x)
@@ -155,7 +157,8 @@ def floe_strain_rate(x, y, u, v, r, box, periodic=(False, False), gap=10.0):
            for q, fq in (("x", dx), ("y", dy))}
     det = cov["xx"] * cov["yy"] - cov["xy"] ** 2
     # a fit needs a spread in both directions: det against the squared spread's scale
-    ok = det > 1e-6 * (cov["xx"] + cov["yy"]) ** 2
+    count = np.bincount(i, minlength=n)
+    ok = (det > 1e-6 * (cov["xx"] + cov["yy"]) ** 2) & (count >= 3)
     out = {}
     with np.errstate(invalid="ignore", divide="ignore"):
         inv = (cov["yy"] / det, -cov["xy"] / det, cov["xx"] / det)
@@ -165,7 +168,7 @@ def floe_strain_rate(x, y, u, v, r, box, periodic=(False, False), gap=10.0):
     out["div"] = out["dudx"] + out["dvdy"]
     out["shear"] = np.hypot(out["dudx"] - out["dvdy"], out["dudy"] + out["dvdx"])
     out["total"] = np.hypot(out["div"], out["shear"])
-    out["neighbours"] = np.bincount(i, minlength=n)
+    out["neighbours"] = count
     return out
 
 
@@ -343,7 +346,7 @@ def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15, gap
     window's field; its first frame's x, y (as gridded))."""
     strains = np.asarray(strains, float)
     out = {k: [] for k in ("strain", "half_share", "band_angle", "band_anisotropy",
-                           "band_width")}
+                           "band_width", "mean_total")}
     last = None
     k = int(np.searchsorted(strains, start))
     while k < len(frames) - 1:
@@ -378,7 +381,7 @@ def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15, gap
             fld, figs = floe_localisation(pos[0], pos[1], u, w, r, tuple(box), per, gap,
                                           spacing)
         out["strain"].append(strains[m])
-        for key in ("half_share", "band_angle", "band_anisotropy", "band_width"):
+        for key in ("half_share", "band_angle", "band_anisotropy", "band_width", "mean_total"):
             out[key].append(figs[key])
         last = (fld, pos)
         k = m
@@ -387,15 +390,23 @@ def run_record(frames, strains, period, cell=200.0, window=0.02, start=0.15, gap
 
 def summary(record):
     """Median half share, mean band angle (axial), median anisotropy and width of a
-    run_record (nan when empty)."""
+    run_record, the quartiles over its windows of the half share and the width
+    (half_share_q25, ..., band_width_q75), and the median of the mean deformation (per unit
+    imposed strain: about 1 where the ice takes up the imposed strain through its depth);
+    nan when empty."""
+    keys = ("half_share_q25", "half_share_q75", "band_width_q25", "band_width_q75")
     if len(record["strain"]) == 0:
         return dict(half_share=math.nan, band_angle=math.nan, band_anisotropy=math.nan,
-                    band_width=math.nan, windows=0)
+                    band_width=math.nan, mean_total=math.nan, windows=0,
+                    **{k: math.nan for k in keys})
+    q = {f"{k}_q{p}": float(np.nanpercentile(record[k], p))
+         for k in ("half_share", "band_width") for p in (25, 75)}
     return dict(half_share=float(np.nanmedian(record["half_share"])),
                 band_angle=_circular_mean_angle(record["band_angle"]),
                 band_anisotropy=float(np.nanmedian(record["band_anisotropy"])),
                 band_width=float(np.nanmedian(record["band_width"])),
-                windows=len(record["strain"]))
+                mean_total=float(np.nanmedian(record["mean_total"])),
+                windows=len(record["strain"]), **q)
 
 
 CELLS = (100.0, 200.0, 400.0)  # coarse-graining cells of a run's figures (m): D_max / 2 to 2 D_max
@@ -405,7 +416,9 @@ GAPS = (10.0, 100.0, 200.0)  # per-floe neighbourhoods (m): touching neighbours 
 def run_figures(frames, strains, period, start, window=0.02, cells=CELLS, gaps=GAPS, main=200.0,
                 main_gap=10.0):
     """The localisation figures of a run for its figures dict: per cell size c, loc_half_c,
-    loc_angle_c, loc_aniso_c, loc_width_c (the summary of run_record from `start`), and loc_*
+    loc_angle_c, loc_aniso_c, loc_width_c (the summary of run_record from `start`; with the
+    quartiles over the windows loc_half_q25_c, loc_half_q75_c, loc_width_q25_c,
+    loc_width_q75_c), and loc_*
     without the suffix for the `main` cell; per neighbourhood gap g of the per-floe rates the
     same as loc_half_fg, ... and floe_loc_* for `main_gap`.  Returns (figures, the main cell's
     last window (field, positions) or None, the main gap's)."""
@@ -415,7 +428,12 @@ def run_figures(frames, strains, period, start, window=0.02, cells=CELLS, gaps=G
         rec, lw = run_record(frames, strains, period, c, window, start, g)
         s = summary(rec)
         figs.update({"loc_half" + tag: s["half_share"], "loc_angle" + tag: s["band_angle"],
-                     "loc_aniso" + tag: s["band_anisotropy"], "loc_width" + tag: s["band_width"]})
+                     "loc_aniso" + tag: s["band_anisotropy"], "loc_width" + tag: s["band_width"],
+                     "loc_half_q25" + tag: s["half_share_q25"],
+                     "loc_half_q75" + tag: s["half_share_q75"],
+                     "loc_width_q25" + tag: s["band_width_q25"],
+                     "loc_width_q75" + tag: s["band_width_q75"],
+                     "loc_mean" + tag: s["mean_total"]})
         if tag in (f"_{main:g}", f"_f{main_gap:g}"):
             pre = "loc_" if g is None else "floe_loc_"
             figs.update({pre + "half": s["half_share"], pre + "angle": s["band_angle"],

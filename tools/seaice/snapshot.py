@@ -153,7 +153,10 @@ def strain_panels(output, panels, dpi=55):
         for ax, (fld, label) in zip(row[1:], fields):
             e = np.where(fld["ice"], fld["total"], np.nan)
             pos = e[np.isfinite(e) & (e > 0)]
-            norm = (LogNorm(vmin=max(pos.min(), pos.max() * 1e-3), vmax=pos.max())
+            # colours from the 2nd to the 99.5th percentile: a few floes' rates are far
+            # out (the per-floe fit of a floe with few neighbours)
+            top = np.percentile(pos, 99.5) if len(pos) else 1.0
+            norm = (LogNorm(vmin=max(np.percentile(pos, 2), top * 1e-3), vmax=top)
                     if len(pos) else None)
             half = (0.5 * fld["dx"], 0.5 * fld["dy"])
             ext = (fld["xc"].min() - half[0] + offset[0], fld["xc"].max() + half[0] + offset[0],

@@ -119,14 +119,17 @@ class TestFloeStrainRate(unittest.TestCase):
         self.assertTrue(np.allclose(f["div"], -2 * rate, rtol=1e-9))
         self.assertTrue(np.allclose(f["shear"], 0.0, atol=1e-9 * rate))
 
-    def test_a_floe_alone_or_in_a_line_has_no_rate(self):
-        # floe 0 alone; floe 1 has two neighbours at right angles (a fit: u = x, v = y gives
-        # div 2); floes 2 and 3 each see only floe 1, a line
-        x, y = np.array([0.0, 500.0, 530.0, 500.0]), np.array([0.0, 500.0, 500.0, 530.0])
-        f = loc.floe_strain_rate(x, y, x, y, np.full(4, 12.0), (1000.0, 1000.0), gap=10.0)
-        self.assertEqual(list(f["neighbours"]), [0, 2, 1, 1])
+    def test_a_floe_with_fewer_than_three_neighbours_has_no_rate(self):
+        # floe 0 alone; floe 1 has three neighbours (a fit: u = x, v = y gives div 2); floes 2,
+        # 3, 4 each see only floe 1; with floe 4 gone, floe 1 has two and no rate either
+        x = np.array([0.0, 500.0, 530.0, 500.0, 470.0])
+        y = np.array([0.0, 500.0, 500.0, 530.0, 500.0])
+        f = loc.floe_strain_rate(x, y, x, y, np.full(5, 12.0), (1000.0, 1000.0), gap=10.0)
+        self.assertEqual(list(f["neighbours"]), [0, 3, 1, 1, 1])
         self.assertAlmostEqual(f["div"][1], 2.0)
-        self.assertTrue(np.isnan(f["total"][[0, 2, 3]]).all())
+        self.assertTrue(np.isnan(f["total"][[0, 2, 3, 4]]).all())
+        f = loc.floe_strain_rate(x[:4], y[:4], x[:4], y[:4], np.full(4, 12.0), (1000.0, 1000.0))
+        self.assertTrue(np.isnan(f["total"]).all())
 
     def test_half_share_over_floes_of_unequal_area(self):
         # rates 3, 1, 1 on areas 1, 1, 2: rate times area 3 + 1 + 2, half of it on the first
@@ -193,6 +196,9 @@ class TestRecord(unittest.TestCase):
         self.assertAlmostEqual(s["half_share"], f / 2, delta=0.1 * f / 2)
         self.assertAlmostEqual(abs(s["band_angle"]), 90.0, delta=1.0)
         self.assertAlmostEqual(s["band_width"], w * (1 - f), delta=0.15 * w)
+        # the mean deformation per unit imposed strain: 10 m over the band's 400 m per 0.02,
+        # on f of the ice: 1.25 f
+        self.assertAlmostEqual(s["mean_total"], 10.0 / w / 0.02 * f, delta=0.2 * 1.25 * f)
 
 
 class TestThickness(unittest.TestCase):
@@ -213,6 +219,13 @@ class TestDrops(unittest.TestCase):
         self.assertTrue(np.allclose(d, [[2.0, 1.0], [3.0, 2.0]]))
         self.assertTrue(np.allclose(analysis.stress_drops(y, 0.1), [0.5, 2.0 / 3.0]))
         self.assertEqual(analysis.stress_drop_sizes([1.0, 2.0], 0.1).shape, (0, 2))
+        f = analysis.drop_figures(d)
+        self.assertEqual(f["drops"], 2)
+        self.assertAlmostEqual(f["drop_pa_median"], 1.5)
+        self.assertAlmostEqual(f["drop_pa_q25"], 1.25)
+        self.assertAlmostEqual(f["drop_pa_q75"], 1.75)
+        self.assertAlmostEqual(f["drop_pa_max"], 2.0)
+        self.assertEqual(analysis.drop_figures(np.zeros((0, 2)))["drop_pa_max"], 0.0)
 
 
 if __name__ == "__main__":
