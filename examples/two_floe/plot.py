@@ -20,6 +20,8 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  failure against the closed forms, the map
                                                  over E and sigma_t / E (regime.toml's sweep)
   python3 plot.py --branches CSV [CSV ...]       thickness exponents per sigma_t / E
+  python3 plot.py --resolution-table CSV         a resolution sweep's table, Richardson on
+                                                 its three finest (resolution_map.toml)
   python3 plot.py --grids                        writes regime.toml, branches.toml,
                                                  thickness_flat.toml, resolution_map.toml:
                                                  each case at its quasi_static_speed
@@ -490,6 +492,28 @@ def fit_alpha(rows, confidence=0.95):
     return to_alpha(m), to_alpha(m + half), to_alpha(m - half), n, m, m - half, m + half
 
 
+def print_resolution(csv):
+    """A resolution sweep's table (rows, particle size d, peak, first break, post-failure
+    level, CPU) and Richardson's extrapolation to d -> 0 on its three finest"""
+    t = lammpsio.read_csv(csv)
+    ok = t["status"] == "ok"
+    rows = np.array(t["rows"][ok], float)
+    d = 0.5 / (1 + (rows - 1) * math.sin(math.pi / 3))
+    order = np.argsort(rows)
+    print("| rows (d, m) | peak (kPa) | against the finest | first break | broken at the peak | "
+          "post-failure level (Pa) | CPU (s) |")
+    print("|---|---|---|---|---|---|---|")
+    pk = np.array(t["peak"][ok], float)
+    for i in order:
+        print(f"| {rows[i]:.0f} ({d[i]:.3f}) | {pk[i] / 1e3:.1f} | {pk[i] / pk[order[-1]] - 1:+.1%} | "
+              f"{t['first_break_at'][ok][i]} | {float(t['nbroken_at_peak'][ok][i]):.0f} | "
+              f"{float(t['level'][ok][i]):.0f} | {float(t['cpu_s'][ok][i]):.0f} |")
+    fine = order[-3:]
+    r = analysis.richardson(d[fine], pk[fine])
+    print(f"Richardson on rows {', '.join(f'{rows[i]:.0f}' for i in fine)}: f0 = {r['f0'] / 1e3:.1f} "
+          f"kPa, order {r['p']:.3f}, error band {r['err'] / 1e3:.1f} kPa")
+
+
 def plot_regime(csv, kic=1.285e6):
     """regime.png and a table: the peak and the first failure's stress over the buckling
     stress against s = sigma_t h / F_b (both branches and their crossover from the closed
@@ -667,6 +691,9 @@ def main():
         return
     if "--regime" in sys.argv:
         plot_regime(sys.argv[sys.argv.index("--regime") + 1])
+        return
+    if "--resolution-table" in sys.argv:
+        print_resolution(sys.argv[sys.argv.index("--resolution-table") + 1])
         return
     if "--branches" in sys.argv:
         for csv in sys.argv[sys.argv.index("--branches") + 1:]:
