@@ -294,6 +294,10 @@ def figures(run="."):
     fig["K_implied"] = fig["force_peak"] / scene["hmin"] ** 1.5
     fig["nbroken"] = len(brk)
     fig["nbroken_at_peak"] = float(t["v_nbroken"][int(np.argmax(stress))])
+    # the largest stress with every bond intact: the buckle's peak, where the record's maximum
+    # can be the transient of a first break (10 rows, README: Resolution)
+    intact = np.asarray(t["v_nbroken"]) == 0
+    fig["peak_intact"] = float(np.max(np.asarray(stress)[intact])) if intact.any() else float("nan")
     if brk:
         x0 = brk[0][1]
         fig["first_break_x"] = x0
