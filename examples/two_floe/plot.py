@@ -393,12 +393,6 @@ def weak_tests(run):
              f"amplitude {fig.get('buckle_first_break', math.nan):.3g} h_min < {WEAK_BUCKLE}")]
 
 
-def report(tests):
-    for name, good, detail in tests:
-        print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
-    return all(good for _, good, _ in tests)
-
-
 def check(run=".", plain=None):
     """plot.py --check [--plain DIR]: the plain run in RUN_DIR and the variants whose folders
     are there (refreeze/: in.refreeze, rows4/: in.rows4, weak/: in.weak); refreeze/ and rows4/
@@ -421,7 +415,7 @@ def check(run=".", plain=None):
     if not tests:
         print(f"FAIL nothing to check: no stress.txt in {run} or its variants' folders")
         return False
-    return report(tests)
+    return analysis.report(tests)
 
 
 def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
