@@ -50,6 +50,11 @@ CHUTE = {
     "floe hertz": {"style": "floe", "normal": "hertz"},
     "floe simd no": {"style": "floe", "dissipation": "no", "simd": "no"},
     "floe+tally simd no": {"style": "floe", "dissipation": "yes", "simd": "no"},
+    # as users run them: floe_coulomb's defaults (zeta_t = zeta_n, the tally on) against gran
+    # with its tangential dashpot (the same law, in.chute -var tdamp yes)
+    "floe defaults": {"style": "floe", "dissipation": "yes", "tdamp": "yes"},
+    "gran tdamp": {"style": "gran", "tdamp": "yes"},
+    "floe defaults simd no": {"style": "floe", "dissipation": "yes", "tdamp": "yes", "simd": "no"},
 }
 FLOES = {
     "floe+tally": {"style": "floe", "dissipation": "yes"},
