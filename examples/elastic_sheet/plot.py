@@ -14,7 +14,6 @@ elastic rise (stress against strain, 20-60% of the peak), the theory with the in
 that E_eff, and the dominant wavelength of the deflection (compute seaice/buckling) at the
 first sample where the buckle is 5% of the thickness high.
 """
-import json
 import math
 import os
 import sys
@@ -100,16 +99,9 @@ def plot_sweep(csv):
 def main():
     if "--sweep" in sys.argv:
         plot_sweep(sys.argv[sys.argv.index("--sweep") + 1])
-        return
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    fig = figures(args[0] if args else ".")
-    if "--json" in sys.argv:
-        print(json.dumps(fig))
-        return
-    print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items()))
-    if "--check" in sys.argv:
-        sys.exit(0 if check(fig) else 1)
+        return 0
+    return analysis.figures_main(sys.argv[1:], figures, check)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

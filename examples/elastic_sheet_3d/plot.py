@@ -14,7 +14,6 @@ The wavelength is compute seaice/buckling's dominant wavelength along x (average
 the first record where the buckle is 5% of the thickness high; its spread over the y strips
 is printed beside it.
 """
-import json
 import math
 import os
 import sys
@@ -68,15 +67,8 @@ def check(fig):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    fig = figures(args[0] if args else ".")
-    if "--json" in sys.argv:
-        print(json.dumps(fig))
-        return
-    print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items()))
-    if "--check" in sys.argv:
-        sys.exit(0 if check(fig) else 1)
+    return analysis.figures_main(sys.argv[1:], figures, check)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

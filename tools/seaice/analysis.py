@@ -1,6 +1,7 @@
 """Figures of stress records (peak, post-failure level) and power-law fits with confidence
 intervals (Student t quantiles computed here: numpy only)."""
 
+import json
 import math
 
 import numpy as np
@@ -401,3 +402,18 @@ def report(tests):
         print(f"{'ok  ' if good else 'FAIL'} {name}: {detail}")
         ok = ok and bool(good)
     return ok
+
+
+def figures_main(argv, figures, check):
+    """an example's `plot.py [RUN] [--json | --check]`: the figures of the run in RUN (default
+    the current folder); --json prints them as JSON, otherwise they are printed and --check
+    returns 1 when a check fails (the exit code)"""
+    args = [a for a in argv if not a.startswith("--")]
+    fig = figures(args[0] if args else ".")
+    if "--json" in argv:
+        print(json.dumps(fig))
+        return 0
+    print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items()))
+    if "--check" in argv:
+        return 0 if check(fig) else 1
+    return 0

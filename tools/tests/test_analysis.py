@@ -308,5 +308,18 @@ class ReportTest(unittest.TestCase):
                          ["ok   ratio: 1.200 in [1.0, 1.5]", "ok   a: x", "FAIL b: 1.600 in [1.0, 1.5]"])
 
 
+    def test_figures_main(self):
+        figs = lambda run: {"ratio": 1.2, "run": 1.0 if run == "here" else 0.0}
+        for argv, code, text in [(["here", "--check"], 1, "ratio = 1.2  run = 1\nFAIL"),
+                                 (["--json"], 0, '{"ratio": 1.2, "run": 0.0}'),
+                                 (["here"], 0, "ratio = 1.2  run = 1\n")]:
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                got = analysis.figures_main(
+                    argv, figs, lambda f: analysis.report([analysis.in_band("r", (2, 3), f["ratio"])]))
+            self.assertEqual(got, code)
+            self.assertTrue(out.getvalue().startswith(text), out.getvalue())
+
+
 if __name__ == "__main__":
     unittest.main()
