@@ -25,6 +25,10 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
   python3 plot.py --grids                        writes regime.toml, branches.toml,
                                                  thickness_flat.toml, resolution_map.toml:
                                                  each case at its quasi_static_speed
+  python3 plot.py --ridge DIR [--json]           in.ridge's run in DIR (its ridge/ folder): W/dPE,
+                                                 the drag's share, the ridge's shape; writes
+                                                 ridge.png and ridge_snapshots.png (the stages)
+  python3 plot.py --ridge-table CSV              the ridge sweep's table (ridge.toml)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -34,7 +38,7 @@ RUN_DIR (default .) holds the run's stress.txt, broken.dump, snap.dump and floes
 unless the run shows what the experiment is about (tolerances below, printed with the
 figures): an elastic rise, a peak reached with every bond intact, a post-failure drop of more
 than 100x, and the energy ledger (ledger.txt) closing with the driven edges' work; and of the
-variants run beside it (in.refreeze, in.rows4, in.weak: check()).  With --json: prints the run's figures as JSON (what the
+variants run beside it (in.refreeze, in.rows4, in.weak, in.ridge: check()).  With --json: prints the run's figures as JSON (what the
 sweeps' analyze step records): peak stress (Pa) and the shortening there (m), the post-failure
 level and drop ratio, the peak force per metre (N/m), the failure strain (peak shortening over
 the length of the two floes), the K_Ic the peak implies (F_peak / h_min^1.5), broken bonds and
@@ -69,6 +73,12 @@ ROWS_TOL = 0.12         # 4 rows' peak above 3 rows' by less than this (flat end
                         # 4 and 5 rows was +18%)
 WEAK_BUCKLE = 0.01      # weak bonds (in.weak, sigma_t = 3e4 Pa): the first bond breaks at the
                         # contact with the thinner floe's buckle below this fraction of h_min
+RIDGE_NEAR = 12.0      # m: the ridge's snapshots show this much either side of its keel
+RIDGE_BIN = 1.0        # the ridge's outline in bins of this many particle diameters
+RIDGE_LEDGER_TOL = 0.05  # in.ridge: the ledger's total within this fraction of the work (its
+                         # failures are violent; the tallies' error is first order in dt:
+                         # measured 2.7% on the short variant)
+RIDGE_STAGES = (0.0, 0.05, 0.25, 0.5, 0.75, 1.0)   # and these fractions of the shortening
 FAILURE_NEAR = 1.0     # m: a first break this close to the floe-floe contact (or an outer
                        # edge) is "at the contact" ("at the edge"), else "inside"
 
@@ -393,11 +403,146 @@ def weak_tests(run):
              f"amplitude {fig.get('buckle_first_break', math.nan):.3g} h_min < {WEAK_BUCKLE}")]
 
 
+def ridge_frame(frame, scene, width):
+    """ridge_shape of one snap.dump frame, the level ice being the thicker floe's up to its
+    end at the start (xhi1: it is held at its outer edge) and the thinner sheet's beyond"""
+    level = lambda a, b: lambda x: np.where(x < scene["xhi1"], a, b)
+    return analysis.ridge_shape(frame["x"], frame["y"], frame["radius"], width,
+                                level(scene["freeboard1"], scene["freeboard2"]),
+                                level(scene["draft1"], scene["draft2"]))
+
+
+def packing_porosity(frame, scene, width):
+    """ridge_shape's porosity measure on the thicker floe's outer third in one frame (the first:
+    the intact packing's own porosity), whole bins only"""
+    x, y, r = frame["x"], frame["y"], frame["radius"]
+    outer = x < scene["xlo1"] + (scene["xhi1"] - scene["xlo1"]) / 3
+    c, top, bot, area = analysis.ridge_profile(x[outer], y[outer], r[outer], width)
+    return float(1 - area[1:-1].sum() / ((top - bot)[1:-1] * width).sum())
+
+
+def ridge_figures(run):
+    """in.ridge's figures (run: its ridge/ folder): W/dPE (ridging_energy), every ledger share
+    (work_share_*), the closure, and the shape of the last frame (ridge_frame, in bins of
+    RIDGE_BIN particle diameters), with the keel and sail of compute seaice/ridge at the end
+    (the highest and deepest particle: a piece thrown clear counts there)"""
+    led = lammpsio.read_avetime(os.path.join(run, "ledger.txt"))
+    scene = build.read_include(os.path.join(run, "floes.in"))
+    e = analysis.ridging_energy(led)
+    b = analysis.ledger_budget(led)
+    fig = {k: v for k, v in e.items() if k != "band"}
+    fig["ratio_lo"], fig["ratio_hi"] = e["band"]
+    fig["ledger_closure"] = b["closure"]
+    for label, share in b["shares"].items():
+        fig["work_share_" + "_".join("".join(c if c.isalnum() else " " for c in label).split())] = share
+    t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
+    fig["shortening"] = float(t["v_shortening"][-1])
+    fig["nbroken"] = float(t["v_nbroken"][-1])
+    fig["sail_max_particle"], fig["keel_max_particle"] = (float(t["c_ridge[1]"][-1]),
+                                                           float(t["c_ridge[2]"][-1]))
+    frames = snapshot.read_dump(os.path.join(run, "snap.dump"))
+    shape = ridge_frame(frames[-1][1], scene, RIDGE_BIN * scene["diameter"])
+    shape["porosity_level"] = packing_porosity(frames[0][1], scene, RIDGE_BIN * scene["diameter"])
+    for k, v in shape.items():
+        if isinstance(v, tuple):
+            fig[k + "_left"], fig[k + "_right"] = v
+        else:
+            fig[k] = v
+    fig["hmin"], fig["h_thick"] = scene["hmin"], scene["h1"]
+    return fig, led, t, frames, scene
+
+
+def plot_ridge(run):
+    """plot.py --ridge DIR: the figures, ridge.png (work, potential energy and the ridge's
+    height and depth against shortening) and ridge_snapshots.png (the stages)"""
+    fig, led, t, frames, scene = ridge_figures(run)
+    if "--json" in sys.argv:
+        print(json.dumps(fig))
+        return
+    print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items()))
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    s = np.asarray(led["v_shortening"])
+    col = lambda k: np.asarray(led[f"c_led[{k}]"]) - led[f"c_led[{k}]"][0]
+    steps = np.array([fr[0] for fr in frames])
+    s_frames = np.interp(steps, t["TimeStep"], t["v_shortening"])
+    def shape(frame):  # NaN before the ridge forms
+        try:
+            return ridge_frame(frame, scene, RIDGE_BIN * scene["diameter"])
+        except ValueError:
+            return dict(sail=math.nan, keel=math.nan, width=math.nan)
+
+    shapes = [shape(fr[1]) for fr in frames]
+    f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
+    a1.plot(s, col(16) / 1e3, "k-", label="edges' work W")
+    a1.plot(s, (col(6) + col(7)) / 1e3, "tab:blue", label="potential energy gain dPE")
+    a1.plot(s, col(8) / 1e3, "tab:red", label="drag")
+    a1.set_xlabel("shortening (m)")
+    a1.set_ylabel("energy (kJ/m)")
+    a1.legend(fontsize=8)
+    a1.set_title(f"W/dPE = {fig['ratio']:.3g} at the end ({fig['ratio_lo']:.3g}-"
+                 f"{fig['ratio_hi']:.3g} over the last quarter)", fontsize=9)
+    a2.plot(s_frames, [sh["sail"] for sh in shapes], "tab:orange", label="sail height")
+    a2.plot(s_frames, [sh["keel"] for sh in shapes], "tab:blue", label="keel depth")
+    a2.plot(s_frames, [sh["width"] for sh in shapes], "k--", lw=0.8, label="ridge width")
+    a2.set_xlabel("shortening (m)")
+    a2.set_ylabel("m")
+    a2.legend(fontsize=8)
+    f.tight_layout()
+    f.savefig("ridge.png", dpi=120)
+    picks = sorted({int(np.argmin(abs(s_frames - q * s_frames[-1]))) for q in RIDGE_STAGES})
+    xr = fig["x_ridge"]
+    ally = np.concatenate([frames[k][1]["y"] for k in picks])
+    titles = [f"shortening {s_frames[k]:.1f} m: sail {shapes[k]['sail']:.2f} m, keel "
+              f"{shapes[k]['keel']:.2f} m, width {shapes[k]['width']:.1f} m" for k in picks]
+    snapshot.panel(frames, picks, "ridge_snapshots.png", titles=titles,
+                   xlim=(xr - RIDGE_NEAR, xr + RIDGE_NEAR), ylim=(ally.min() - 0.3, ally.max() + 0.3))
+    print("wrote ridge.png and ridge_snapshots.png")
+
+
+def print_ridge_table(csv):
+    """plot.py --ridge-table CSV: the ridge sweep (ridge.toml) as the README's table"""
+    rows = lammpsio.read_csv(csv)
+    print("| h (m) | mu | W/dPE end (last quarter) | second half | (W - drag)/dPE | drag share | "
+          "sail (m) | keel (m) | keel/sail | sail angle | keel angle | porosity (level ice) | "
+          "width (m) | closure | CPU (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        if r.get("status") != "ok":
+            print(f"| {r['h_thin']} | {r['mu']} | {r.get('status')} |")
+            continue
+        g = lambda k: float(r[k])
+        print(f"| {r['h_thin']} | {r['mu']} | {g('ratio'):.2f} ({g('ratio_lo'):.2f}-{g('ratio_hi'):.2f}) | "
+              f"{g('incremental'):.2f} | {g('ratio_nodrag'):.2f} | {g('drag_share'):.1%} | "
+              f"{g('sail'):.2f} | {g('keel'):.2f} | {g('keel_over_sail'):.2f} | "
+              f"{g('sail_angle'):.0f} | {g('keel_angle'):.0f} | {g('porosity'):.2f} "
+              f"({g('porosity_level'):.2f}) | {g('width'):.1f} | {g('ledger_closure'):.1e} | "
+              f"{g('cpu_s'):.0f} |")
+
+
+def ridge_tests(run):
+    """in.ridge (ridge/): the sheet broke, the ridging work over the potential-energy gain is
+    finite and above 1 (the work feeds the potential energy and every dissipation, all >= 0,
+    and the kinetic and elastic energy left), and the ledger closes within RIDGE_LEDGER_TOL of
+    the work"""
+    fig = ridge_figures(run)[0]
+    r = fig["ratio"]
+    return [("ridge: W/dPE is finite and above 1", math.isfinite(r) and r > 1.0,
+             f"W/dPE = {r:.4g} (W {fig['work']:.4g}, dPE {fig['dpe']:.4g} J/m)"),
+            ("ridge: the energy ledger closes with the edges' work",
+             fig["ledger_closure"] < RIDGE_LEDGER_TOL,
+             f"total within {fig['ledger_closure']:.2g} of the work < {RIDGE_LEDGER_TOL}"),
+            ("ridge: the sheet broke", fig["nbroken"] > 0, f"{fig['nbroken']:.0f} bonds broken")]
+
+
 def check(run=".", plain=None):
     """plot.py --check [--plain DIR]: the plain run in RUN_DIR and the variants whose folders
     are there (refreeze/: in.refreeze, rows4/: in.rows4, weak/: in.weak); refreeze/ and rows4/
     are compared with the plain run, RUN_DIR's own or DIR's"""
-    sub = {k: os.path.join(run, k) for k in ("refreeze", "rows4", "weak")}
+    sub = {k: os.path.join(run, k) for k in ("refreeze", "rows4", "weak", "ridge")}
     has = {k: os.path.exists(os.path.join(d, "stress.txt")) for k, d in sub.items()}
     here = os.path.exists(os.path.join(run, "stress.txt"))
     tests = check_run(figures(run)[0]) if here else []
@@ -412,6 +557,8 @@ def check(run=".", plain=None):
         tests += rows_tests(figures(sub["rows4"])[0], fig)
     if has["weak"]:
         tests += weak_tests(sub["weak"])
+    if has["ridge"]:
+        tests += ridge_tests(sub["ridge"])
     if not tests:
         print(f"FAIL nothing to check: no stress.txt in {run} or its variants' folders")
         return False
@@ -704,6 +851,12 @@ def main():
     if "--resolution" in sys.argv:
         rest = sys.argv[sys.argv.index("--resolution") + 1:]
         plot_resolution(rest[:-2], rest[-2], rest[-1])
+        return
+    if "--ridge" in sys.argv:
+        plot_ridge(sys.argv[sys.argv.index("--ridge") + 1])
+        return
+    if "--ridge-table" in sys.argv:
+        print_ridge_table(sys.argv[sys.argv.index("--ridge-table") + 1])
         return
     if "--same" in sys.argv:
         rest = [a for a in sys.argv[sys.argv.index("--same") + 1:] if not a.startswith("--")]

@@ -298,6 +298,112 @@ def ledger_budget(table, prefix="c_led"):
                 closure=float(np.abs(total - total[0]).max() / work[-1]))
 
 
+def ridging_energy(table, prefix="c_led", tail=0.25):
+    """The ridging work over the potential-energy gain, W/dPE, from a fix ave/time record of
+    compute seaice/energy's vector with its first column the shortening (ledger_budget's
+    table): W is the work put in (value 16), dPE the change of the gravitational plus buoyancy
+    potential (6 + 7) since the first row.  A dict: ratio (W / dPE at the end), band (the
+    smallest and largest W / dPE over the last `tail` of the shortening: how much the ratio
+    still moves), incremental (dW / dPE over the second half of the shortening), ratio_nodrag
+    ((W - drag) / dPE at the end, the drag being value 8), work, dpe and drag (J; J/m in 2d)
+    at the end, and drag_share (drag / W)."""
+    col = lambda k: np.asarray(table[f"{prefix}[{k}]"], float)
+    s = np.asarray(table[list(table)[1]], float)
+    work, drag = col(16) - col(16)[0], col(8) - col(8)[0]
+    dpe = col(6) + col(7) - col(6)[0] - col(7)[0]
+    if not (work[-1] > 0 and dpe[-1] > 0):
+        raise ValueError(f"W/dPE needs work and a potential-energy gain, got W = {work[-1]:.4g} "
+                         f"and dPE = {dpe[-1]:.4g}")
+    late = (s >= s[-1] - tail * (s[-1] - s[0])) & (dpe > 0)
+    r = work[late] / dpe[late]
+    half = int(np.argmax(s >= 0.5 * (s[0] + s[-1])))
+    dd = dpe[-1] - dpe[half]
+    return dict(ratio=float(work[-1] / dpe[-1]), band=(float(r.min()), float(r.max())),
+                incremental=float((work[-1] - work[half]) / dd) if dd > 0 else math.nan,
+                ratio_nodrag=float((work[-1] - drag[-1]) / dpe[-1]), work=float(work[-1]),
+                dpe=float(dpe[-1]), drag=float(drag[-1]), drag_share=float(drag[-1] / work[-1]))
+
+
+def ridge_profile(x, y, r, width, sea_level=0.0):
+    """The side-view outline of a pile of disks (centres x, y, radii r) in bins of `width`
+    along x: per bin with a disk centre in it, the bin's centre, the top (the highest disk top),
+    the bottom (the lowest disk bottom), both relative to the sea level, and the disks' area
+    (each disk counted in its centre's bin).  Returns (centres, top, bottom, area), arrays."""
+    x, y, r = (np.asarray(v, float) for v in (x, y, r))
+    k = np.floor((x - x.min()) / width).astype(int)
+    n = int(k.max()) + 1
+    top, bottom, area = np.full(n, -np.inf), np.full(n, np.inf), np.zeros(n)
+    np.maximum.at(top, k, y + r - sea_level)
+    np.minimum.at(bottom, k, y - r - sea_level)
+    np.add.at(area, k, np.pi * r * r)
+    used = area > 0
+    centres = x.min() + (np.arange(n) + 0.5) * width
+    return centres[used], top[used], bottom[used], area[used]
+
+
+def _finite_mean(values):
+    """the mean of the finite values, nan when there is none"""
+    v = [a for a in values if math.isfinite(a)]
+    return float(np.mean(v)) if v else math.nan
+
+
+def _flank_angle(x, z, i, foot, step):
+    """The slope angle (degrees) of a pile's outline z(x) from its extreme at index i to the
+    first bin on the side `step` (+1 or -1) where z reaches `foot` (an array: the foot's
+    height per bin): a least-squares line through the bins between, both ends included"""
+    j = i
+    while 0 <= j + step < len(z) and z[j] > foot[j]:
+        j += step
+    lo, hi = min(i, j), max(i, j)
+    if hi - lo < 1:
+        return math.nan
+    slope = np.polyfit(x[lo:hi + 1], z[lo:hi + 1], 1)[0]
+    return float(math.degrees(math.atan(abs(slope))))
+
+
+def ridge_shape(x, y, r, width, freeboard, draft, sea_level=0.0):
+    """A side-view ridge's shape from its disks (centres x, y, radii r) with ridge_profile's
+    outline in bins of `width`: the level ice around it has the given freeboard and draft (m;
+    numbers, or functions of x giving them at the bins' centres, where the level ice differs
+    from place to place).  The ridge is the run of adjacent bins where the ice reaches deeper
+    than the level ice's draft or higher than its freeboard, by more than the disks' median
+    radius, that holds the most ice (the disks' area; a piece thrown clear is a run of its
+    own).  A dict:
+    sail (the highest top above the sea level) and keel (the deepest bottom below it), m;
+    keel_over_sail; sail_angle and keel_angle (degrees, the mean of the two flanks' angles,
+    each a least-squares line from the extreme to the foot, where the outline reaches the
+    level ice), and sail_angles, keel_angles (the flanks' own, left and right); width (m, of
+    the ridge's bins); porosity, 1 - the disks' area over the area between the outline's top
+    and bottom, over the ridge's bins; x_ridge (the keel's x)."""
+    c, top, bot, area = ridge_profile(x, y, r, width, sea_level)
+    tol = float(np.median(r))
+    freeboard = np.broadcast_to(freeboard(c) if callable(freeboard) else freeboard, c.shape)
+    draft = np.broadcast_to(draft(c) if callable(draft) else draft, c.shape)
+    deformed = (bot < -draft - tol) | (top > freeboard + tol)
+    if not deformed.any():
+        raise ValueError("no ridge: the ice is nowhere deeper or higher than the level ice")
+    runs, start = [], None  # (lo, hi) of each run of adjacent deformed bins
+    for k in range(len(c) + 1):
+        inside = k < len(c) and deformed[k] and (start is None or c[k] - c[k - 1] < 1.5 * width)
+        if start is not None and not inside:
+            runs.append((start, k - 1))
+            start = None
+        if start is None and k < len(c) and deformed[k]:
+            start = k
+    lo, hi = max(runs, key=lambda run: area[run[0]:run[1] + 1].sum())
+    ridge = slice(lo, hi + 1)
+    i_keel = lo + int(np.argmin(bot[ridge]))
+    i_sail = lo + int(np.argmax(top[ridge]))
+    sail_angles = tuple(_flank_angle(c, top, i_sail, freeboard + tol, s) for s in (-1, 1))
+    keel_angles = tuple(_flank_angle(c, -bot, i_keel, draft + tol, s) for s in (-1, 1))
+    sail, keel = float(max(top[i_sail], 0.0)), float(max(-bot[i_keel], 0.0))
+    envelope = float(np.sum((top[ridge] - bot[ridge]) * width))
+    return dict(sail=sail, keel=keel, keel_over_sail=keel / sail if sail > 0 else math.nan,
+                sail_angle=_finite_mean(sail_angles), keel_angle=_finite_mean(keel_angles),
+                sail_angles=sail_angles, keel_angles=keel_angles, width=float((hi - lo + 1) * width),
+                porosity=float(1.0 - np.sum(area[ridge]) / envelope), x_ridge=float(c[i_keel]))
+
+
 def first_failure_by_strip(t, x, y, ylo, width, nstrips):
     """Where and when each strip along the ridge line failed first, from the broken bonds'
     times t and midpoints (x, y): the box's y extent [ylo, ylo + width) in `nstrips` equal

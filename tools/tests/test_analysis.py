@@ -242,6 +242,85 @@ class LedgerBudget(unittest.TestCase):
         self.assertAlmostEqual(b["closure"], 0.001)
 
 
+class RidgingEnergy(unittest.TestCase):
+    def test_ratio_band_and_drag(self):
+        # the work grows as 10 s, the potential as 2 s but for a bump of 0.2 at s = 0.8, the
+        # drag as 0.5 s: W/dPE 5 at the end, 8 / 1.8 at the bump's record (the band's low end)
+        s = np.linspace(0.0, 1.0, 11)
+        t = {"v_shortening": s}
+        t.update({f"c_led[{k}]": np.zeros(11) for k in range(1, 17)})
+        t["c_led[16]"] = 10 * s
+        t["c_led[6]"], t["c_led[7]"] = 1.0 + s, 3.0 + s
+        t["c_led[6]"][8] += 0.2
+        t["c_led[8]"] = 0.5 * s
+        e = analysis.ridging_energy(t)
+        self.assertAlmostEqual(e["ratio"], 5.0)
+        self.assertAlmostEqual(e["ratio_nodrag"], 4.75)
+        self.assertAlmostEqual(e["drag_share"], 0.05)
+        self.assertAlmostEqual(e["incremental"], 5.0)
+        self.assertAlmostEqual(e["band"][0], 8.0 / 1.8)
+        self.assertAlmostEqual(e["band"][1], 5.0)
+        self.assertAlmostEqual(e["dpe"], 2.0)
+
+    def test_no_potential_gain_is_an_error(self):
+        t = {"v_shortening": np.arange(3.0)}
+        t.update({f"c_led[{k}]": np.zeros(3) for k in range(1, 17)})
+        t["c_led[16]"] = np.arange(3.0)
+        with self.assertRaisesRegex(ValueError, "dPE = 0"):
+            analysis.ridging_energy(t)
+
+
+class RidgeShape(unittest.TestCase):
+    def pile(self, d=0.05):
+        """disks of diameter d on a square grid (porosity 1 - pi/4) filling level ice from
+        -0.9 to 0.1 m, a sail of 1 m with 30-degree flanks and a keel of 4 m with 45-degree
+        flanks, both centred at x = 0, from x = -15 to 15 m"""
+        xs = np.arange(-15.0, 15.0, d) + d / 2
+        zs = np.arange(-6.0, 2.0, d) + d / 2
+        X, Z = np.meshgrid(xs, zs)
+        top = np.maximum(0.1, 1.0 - np.abs(X) * math.tan(math.radians(30)))
+        bottom = np.minimum(-0.9, -4.0 + np.abs(X))
+        inside = (Z + d / 2 <= top) & (Z - d / 2 >= bottom)
+        return X[inside], Z[inside], np.full(inside.sum(), d / 2)
+
+    def test_triangular_pile(self):
+        x, z, r = self.pile()
+        s = analysis.ridge_shape(x, z, r, 0.1, freeboard=0.1, draft=0.9)
+        self.assertAlmostEqual(s["sail"], 1.0, delta=0.06)  # a disk below the line
+        self.assertAlmostEqual(s["keel"], 4.0, delta=0.06)
+        self.assertAlmostEqual(s["keel_over_sail"], 4.0, delta=0.25)
+        for a in s["sail_angles"]:
+            self.assertAlmostEqual(a, 30.0, delta=2.0)
+        for a in s["keel_angles"]:
+            self.assertAlmostEqual(a, 45.0, delta=2.0)
+        self.assertAlmostEqual(s["porosity"], 1 - math.pi / 4, delta=0.03)
+        self.assertAlmostEqual(s["x_ridge"], 0.0, delta=0.2)
+        # the keel's flanks reach the level draft at |x| = 3.1 m, the sail's at 1.56 m
+        self.assertAlmostEqual(s["width"], 6.2, delta=0.5)
+        # a piece thrown clear, deeper than the keel but with less ice, is not the ridge
+        x2, z2, r2 = (np.append(v, w) for v, w in ((x, [12.0, 12.05]), (z, [-5.0, -5.0]),
+                                                   (r, [0.025, 0.025])))
+        s2 = analysis.ridge_shape(x2, z2, r2, 0.1, freeboard=0.1, draft=0.9)
+        self.assertAlmostEqual(s2["keel"], s["keel"])
+        self.assertAlmostEqual(s2["x_ridge"], s["x_ridge"])
+        with self.assertRaisesRegex(ValueError, "no ridge"):
+            analysis.ridge_shape(x[z > -0.9], z[z > -0.9], r[z > -0.9], 0.2, 2.0, 2.0)
+        # the level ice as functions of x: thicker left of x = -2 m, so that the keel's left
+        # flank ends there, 1.1 m deep
+        s3 = analysis.ridge_shape(x, z, r, 0.1, freeboard=lambda c: np.where(c < -2, 0.3, 0.1),
+                                  draft=lambda c: np.where(c < -2, 2.5, 0.9))
+        self.assertAlmostEqual(s3["keel"], s["keel"])
+        self.assertAlmostEqual(s3["width"], 3.1 + 2.0, delta=0.3)
+
+    def test_profile(self):
+        c, top, bottom, area = analysis.ridge_profile([0.1, 0.15, 1.3], [0.0, 1.0, -2.0],
+                                                      [0.05, 0.05, 0.1], 0.5)
+        np.testing.assert_allclose(c, [0.35, 1.35])
+        np.testing.assert_allclose(top, [1.05, -1.9])
+        np.testing.assert_allclose(bottom, [-0.05, -2.1])
+        np.testing.assert_allclose(area, [2 * math.pi * 0.0025, math.pi * 0.01])
+
+
 class TestFirstFailureByStrip(unittest.TestCase):
     def test_each_strip_keeps_its_earliest_break(self):
         # 4 strips of 1 m over y in [2, 6); strip 3 never breaks; y = 6.5 wraps to strip 0

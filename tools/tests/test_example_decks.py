@@ -29,6 +29,8 @@ WORDS = {
                              "refreeze": "yes", "images": "yes", "ends": "lattice", "part": "first",
                              "length_thick": "12.0"},
     "two_floe/in.refreeze": {"refreeze": "no"},
+    "two_floe/in.ridge": {"length": "30.0", "length_thick": "10.0", "edge": "guided",
+                          "cd": "0.004"},
     "two_floe_3d/in.two_floe_3d": {"h_thick": "0.8", "lateral": "free", "crit": "plastic",
                                    "images": "no", "ledger": "no"},
     "compression/in.compression": {"name": "test"},
