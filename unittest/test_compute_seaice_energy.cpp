@@ -41,7 +41,8 @@ enum {
   WALL_WORK,
   WALL_ELASTIC,
   WALL_DISSIPATED,
-  NVALUES = WALL_DISSIPATED
+  RIDGE_REDISTRIBUTED,
+  NVALUES = RIDGE_REDISTRIBUTED
 };
 
 // a 2d side-view box of hex-packed, bonded disks (d = 0.25 m); the regions are given by
@@ -291,7 +292,7 @@ TEST_F(Ledger, PushedWallOscillatingOnAFloeKeepsTheTotal)
 // in at 1 m/s with a dashpot, ylo sliding along +x at 0.5 m/s with friction (0.5 m below the
 // lowest floe), yhi pushed down with 2e5 N (damped, as a mass of 1e6 kg), xlo fixed; pair
 // ridge among the floes
-std::string walled_scene()
+std::string walled_scene(const std::string &style = "pair_style ridge\n")
 {
   return "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
          "comm_modify vel yes\nboundary f f p\nneighbor 5.0 bin\n"
@@ -300,8 +301,9 @@ std::string walled_scene()
          "region field block -2 2 -2 2 -0.5 0.5\ncreate_atoms 1 region field\n"
          "variable d atom 50+10*sin(7*id)\nset group all diameter v_d\n"
          "set group all d_thickness 1.0\nvariable m atom 916*PI*(v_d/2)^2\n"
-         "set group all mass v_m\nvelocity all set 0 -0.3 0 units box\n"
-         "pair_style ridge\npair_coeff * * 2e7 0.185 0.4 1285e3\n"
+         "set group all mass v_m\nvelocity all set 0 -0.3 0 units box\n" +
+         style +
+         "pair_coeff * * 2e7 0.185 0.4 1285e3\n"
          "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
          "fix xlo all seaice/wall xlo -160 2e7\n"
          "fix xhi all seaice/wall xhi 160 2e7 vel -1.0 zeta 0.2\n"
@@ -330,6 +332,29 @@ TEST_F(Ledger, PlaneWallsCloseTheLedger)
     rel[k] = worst / work;
   }
   EXPECT_LT(rel[0], 5e-3);    // measured 1.7e-3 and 8.7e-4 of the 38 MJ put in
+  EXPECT_LT(rel[1], 0.7 * rel[0]);
+}
+
+TEST_F(Ledger, RedistributingFloesBetweenPlaneWallsCloseTheLedger)
+{
+  // the walled scene with redistribute yes: the floes that thicken shrink, which unloads their
+  // contacts, the walls' springs and their rotation; value 20 counts it, and the total stays
+  // as close as without redistribution, falling with dt
+  double rel[2];
+  for (int k = 0; k < 2; k++) {
+    double e0;
+    const double worst = largest_change(
+        walled_scene("pair_style ridge redistribute yes\ncompute rp all pair ridge\n"),
+        2e-3 / (1 << k), 60.0, "c_led[17] c_led[20] c_rp[7]", e0);
+    const double work = led(WALL_WORK);
+    ASSERT_GT(work, 5.0 * e0) << "the walls did little work";
+    ASSERT_GT(eval("c_rp[7]"), 100.0) << "little area redistributed";
+    // without value 20 the total would be off by it: more than five times the closure
+    // (measured 4.4e5 J, 1.3% of the work, 6.7 and 13 times the closure)
+    EXPECT_GT(std::fabs(led(RIDGE_REDISTRIBUTED)), 5.0 * worst);
+    rel[k] = worst / work;
+  }
+  EXPECT_LT(rel[0], 5e-3);    // measured 2.0e-3 and 9.8e-4 of the 34 MJ put in
   EXPECT_LT(rel[1], 0.7 * rel[0]);
 }
 

@@ -25,8 +25,8 @@ no failure without ridging, failures with it; the stress without ridging above S
 times the stress of every run with it at the same strain; the fraction of failed contacts
 falling with K_Ic (these within each kind of run: walls, redistribution); with redistribute
 yes the ice volume kept to the dump's precision (VOLUME_TOL), the overlap below that of the
-same run without, thicker ice; without it the energy ledger's total within LEDGER_TOL of the
-walls' work.  Runs that are not there yet are left out of the comparisons.
+same run without, thicker ice; with and without it the energy ledger's total within
+LEDGER_TOL of the walls' work.  Runs that are not there yet are left out of the comparisons.
 """
 import os
 import sys
@@ -43,7 +43,9 @@ STRAINS = (0.05, 0.1, 0.2, 0.3, 0.45)
 VOLUME_TOL = 1e-8       # relative change of the ice volume with redistribute (dumps: 10 digits)
 WINDOW = 0.02           # of strain: the displacements of the deformation field
 SAME_TOL = 1e-6         # --same: another rank count, to round-off (of each column's range)
-LEDGER_TOL = 0.01       # the ledger's total within this fraction of the walls' work
+LEDGER_TOL = 5e-3       # the ledger's total within this fraction of the walls' work (CI variants
+                        # measured 3.6e-4 to 2.1e-3; with redistribute 7.6e-4, 2.5e-2 without
+                        # pair ridge's redistribute tally)
 
 
 def figures(kic, folder, name):
@@ -127,7 +129,7 @@ def check(runs):
     for k in sorted({kind(r[0]) for r in runs}):
         ok &= check_kind([r for r in runs if kind(r[0]) == k])
     for fig, *_ in runs:
-        if "ledger_closure" in fig and not fig["redistribute"]:
+        if "ledger_closure" in fig:
             ok &= sweep.say(fig["ledger_closure"] < LEDGER_TOL,
                             f"{label(fig)}: the energy ledger closes with the walls' work, "
                             f"total within {fig['ledger_closure']:.2g} of {fig['wall_work']:.4g} J "

@@ -112,6 +112,7 @@ void ComputeSeaiceEnergy::compute_vector()
     local[RIDGE_INTACT] = p->pvector[0];
     local[RIDGE_FAILED] = p->pvector[1] - p->pvector[5];
     local[RIDGE_RELEASED] = p->pvector[5];
+    local[RIDGE_REDISTRIBUTED] = p->pvector[7];
   }
   if (state) {
     local[BOND_DAMPING] = state->edamp;
@@ -138,7 +139,7 @@ void ComputeSeaiceEnergy::compute_vector()
   }
 
   // the energy of the particles and what the mechanisms took out, less what was put in
-  values[TOTAL] =
-      values[WALL_ELASTIC] + values[WALL_DISSIPATED] - values[WORK_IN] - values[WALL_WORK];
+  values[TOTAL] = values[WALL_ELASTIC] + values[WALL_DISSIPATED] + values[RIDGE_REDISTRIBUTED] -
+                  values[WORK_IN] - values[WALL_WORK];
   for (int k = TOTAL + 1; k < WORK_IN; k++) values[TOTAL] += values[k];
 }

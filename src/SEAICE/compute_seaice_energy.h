@@ -41,6 +41,7 @@ class ComputeSeaiceEnergy : public Compute {
     WALL_WORK,
     WALL_ELASTIC,
     WALL_DISSIPATED,
+    RIDGE_REDISTRIBUTED,
     NVALUES
   };
 

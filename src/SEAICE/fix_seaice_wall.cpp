@@ -198,6 +198,14 @@ void FixSeaiceWall::post_force(int /*vflag*/)
   }
 }
 
+double FixSeaiceWall::spring_energy(int i, double r, double h) const
+{
+  if (!(atom->mask[i] & groupbit)) return 0.0;
+  const double now = pos + vnormal * update->dt * static_cast<double>(update->ntimestep - pos_step);
+  const double delta = r - side * (atom->x[i][axis] - now);
+  return (delta > 0.0) ? 0.5 * youngs * h * delta * delta : 0.0;
+}
+
 void FixSeaiceWall::reduce()
 {
   if (all_step == update->ntimestep) return;

@@ -35,6 +35,10 @@ class FixSeaiceWall : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // the energy k_n delta^2 / 2 of the spring of local floe i against the wall at this step's
+  // position, were its radius r and its thickness h (0 for a floe not in the group)
+  double spring_energy(int i, double r, double h) const;
+
  private:
   int axis;                  // 0: x, 1: y
   double side;               // +1: the wall closes the low side (pushes towards +axis), -1: high

@@ -18,6 +18,7 @@
 #include "error.h"
 #include "fix.h"
 #include "fix_neigh_history.h"
+#include "fix_seaice_wall.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
@@ -58,17 +59,18 @@ struct PairRidge::Pairwise {
 /* ---------------------------------------------------------------------- */
 
 PairRidge::PairRidge(LAMMPS *lmp)
-    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 7, "SEAICE_RIDGE_HEAT",
+    : PairSeaiceContact(lmp, "ridge", "NEIGH_HISTORY_RIDGE", NHISTORY, 8, 8, "SEAICE_RIDGE_HEAT",
                         "ridge_heat_intact", "ridge_heat_failed"),
       thickness_name("thickness"), ithickness(-1), rho_w(1000.0), gravity(9.81), persist(0),
-      toughness(nullptr), nmax(0), hall(nullptr), redistribute(0), gained(nullptr),
-      reverse_area(false)
+      toughness(nullptr), nmax(0), hall(nullptr), redistribute(0), gained(nullptr), rold(nullptr),
+      hold(nullptr), reverse_area(false)
 {
   Seaice::require_si(lmp, "Pair ridge");
   comm_forward = 2;    // the thickness (and the radius, with redistribute)
   coeff_arrays = {&youngs, &poisson, &friction, &toughness, &zeta_n, &zeta_t};
-  // the dissipated and released energies, the failures so far, the area redistributed
-  counters = {0, 1, 4, 5, 6};
+  // the dissipated and released energies, the failures so far, the area redistributed and the
+  // energy its radius changes released
+  counters = {0, 1, 4, 5, 6, 7};
   overlap_note = "an intact contact this deep fails at once where K_Ic > 0 (its force is "
                  "capped) and slides; with K_Ic = 0 it ejects the particles";
 }
@@ -77,6 +79,8 @@ PairRidge::~PairRidge()
 {
   memory->destroy(hall);
   memory->destroy(gained);
+  memory->destroy(rold);
+  memory->destroy(hold);
 }
 
 /* ----------------------------------------------------------------------
@@ -167,6 +171,11 @@ void PairRidge::init_style()
   if (allbad)
     error->all(FLERR, "Pair ridge: " + std::to_string(allbad) + " floes have a thickness d_" +
                           thickness_name + " <= 0");
+
+  // redistribute: the plane walls whose springs a floe's new radius and thickness change
+  walls.clear();
+  for (int n = 0; n < modify->nfix; n++)
+    if (auto w = dynamic_cast<FixSeaiceWall *>(modify->fix[n])) walls.push_back(w);
 
   PairSeaiceContact::init_style();
 }
@@ -363,8 +372,14 @@ void PairRidge::refresh_thickness()
     memory->destroy(hall);
     memory->create(hall, nmax, "pair:hall");
     memory->destroy(gained);
+    memory->destroy(rold);
+    memory->destroy(hold);
   }
-  if (redistribute && !gained) memory->create(gained, nmax, "pair:gained");
+  if (redistribute && !gained) {
+    memory->create(gained, nmax, "pair:gained");
+    memory->create(rold, nmax, "pair:rold");
+    memory->create(hold, nmax, "pair:hold");
+  }
   double *h = atom->dvector[ithickness];
   for (int i = 0; i < atom->nlocal; i++) hall[i] = h[i];
   SeaiceCompat::forward_comm(comm, this);
@@ -564,7 +579,8 @@ template <int EVFLAG> void PairRidge::eval()
    for thickness at constant volume, r^2 h, so that the sum of pi r^2 h is kept to round-off
    (h from the rounded new radius); the mass stays, the moment of inertia m r^2 / 2 follows the
    radius.  At most half a floe's area goes in one step (a larger gain is cut there and
-   counted as it went).  Then the new radii and thicknesses to the ghosts.
+   counted as it went).  Then the new radii and thicknesses to the ghosts, and the energy the
+   change released (released_energy()).
 ------------------------------------------------------------------------- */
 
 void PairRidge::redistribute_areas()
@@ -575,6 +591,9 @@ void PairRidge::redistribute_areas()
     reverse_area = false;
   }
   double *radius = atom->radius, *h = atom->dvector[ithickness];
+  const int nall = atom->nlocal + atom->nghost;
+  std::copy(radius, radius + nall, rold);
+  std::copy(hall, hall + nall, hold);
   double area = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(gained[i] > 0.0)) continue;
@@ -588,6 +607,61 @@ void PairRidge::redistribute_areas()
   }
   pvector[6] += area;
   SeaiceCompat::forward_comm(comm, this);
+  pvector[7] += released_energy();
+}
+
+/* ----------------------------------------------------------------------
+   redistribute: the energy that the step's new radii and thicknesses took out of the scene at
+   the positions of now, old (rold, hold) less new (radius, hall): the springs of the touching
+   pairs with a changed floe (the normal one of an intact contact, k_n = E h_min on the
+   overlap; the tangential or slip spring, k_t on the stored spring), the rotation of each
+   changed floe (m r^2 / 4 omega^2 at its omega) and the springs of the plane walls it
+   touches.  On an energy step the pairs' share also leaves the pair energy, which is then that
+   of the springs after the step.
+------------------------------------------------------------------------- */
+
+double PairRidge::released_energy()
+{
+  double *radius = atom->radius, *rmass = atom->rmass, **omega = atom->omega, **x = atom->x;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  double floes = 0.0, springs = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (radius[i] == rold[i]) continue;
+    floes +=
+        0.25 * rmass[i] * (rold[i] * rold[i] - radius[i] * radius[i]) * omega[i][2] * omega[i][2];
+    for (FixSeaiceWall *w : walls)
+      floes += w->spring_energy(i, rold[i], hold[i]) - w->spring_energy(i, radius[i], hall[i]);
+  }
+  auto energy = [&](const TypeLaw &l, double ri, double rj, double hi, double hj, double r,
+                    const double *hist) {
+    double kn, kt;
+    law(l, hi, hj, kn, kt);
+    const double overlap = ri + rj - r;
+    double e = 0.5 * kt * (hist[0] * hist[0] + hist[1] * hist[1]);
+    if (std::fabs(hist[3]) < 0.5 && overlap > 0.0) e += 0.5 * kn * overlap * overlap;
+    return e;
+  };
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    int *touch = fix_history->firstflag[i];
+    double *allhist = fix_history->firstvalue[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!touch[jj] || (radius[i] == rold[i] && radius[j] == rold[j])) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      const double r = sqrt(dx * dx + dy * dy);
+      if (r >= rold[i] + rold[j]) continue;    // apart (a persisting failed pair)
+      const TypeLaw &l = type_law(type[i], type[j]);
+      const double *hist = &allhist[NHISTORY * jj];
+      const double share = (force->newton_pair || j < nlocal) ? 1.0 : 0.5;
+      springs += share * (energy(l, rold[i], rold[j], hold[i], hold[j], r, hist) -
+                          energy(l, radius[i], radius[j], hall[i], hall[j], r, hist));
+    }
+  }
+  if (eflag_global) eng_vdwl -= springs;
+  return floes + springs;
 }
 
 /* ----------------------------------------------------------------------
@@ -712,5 +786,5 @@ void PairRidge::read_restart_settings(FILE *fp)
 
 double PairRidge::memory_usage()
 {
-  return PairSeaiceContact::memory_usage() + (redistribute ? 2 : 1) * nmax * sizeof(double);
+  return PairSeaiceContact::memory_usage() + (redistribute ? 4 : 1) * nmax * sizeof(double);
 }

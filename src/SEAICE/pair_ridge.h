@@ -17,6 +17,7 @@ PairStyle(ridge,PairRidge);
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -53,9 +54,12 @@ class PairRidge : public PairSeaiceContact {
   // redistribute yes: the overlap area a failed pair gains each step leaves the thinner floe's
   // area for its thickness (each floe keeps its volume and mass)
   int redistribute;
-  double *gained;       // area each local and ghost floe gives up this step (m^2)
-  bool reverse_area;    // reverse comm carries gained, not the heat tally
+  double *gained;         // area each local and ghost floe gives up this step (m^2)
+  double *rold, *hold;    // the radii and thicknesses before the step's change
+  bool reverse_area;      // reverse comm carries gained, not the heat tally
+  std::vector<class FixSeaiceWall *> walls;
   void redistribute_areas();
+  double released_energy();
 
   void scan(const std::function<void(const Touch &)> &visit) override;
   double size_of(int i) const override { return hall[i]; }

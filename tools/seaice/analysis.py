@@ -268,7 +268,8 @@ LEDGER_TERMS = (("post-failure sliding", (12,)), ("released at failure", (15,)),
                 ("drag", (8,)), ("potential (gravity, buoyancy)", (6, 7)),
                 ("bonds' elastic energy", (4,)), ("contacts' elastic energy", (5,)),
                 ("kinetic energy", (2, 3)), ("plane walls' springs", (18,)),
-                ("plane walls' dashpots and friction", (19,)))
+                ("plane walls' dashpots and friction", (19,)),
+                ("redistribute's radius changes", (20,)))
 
 
 def ledger_budget(table, prefix="c_led"):
