@@ -101,6 +101,12 @@ target_compile_options(seaice_styles PRIVATE -fno-math-errno)
 # no fused multiply-adds: the contact kernels compiled for AVX-512 (chosen at run time) then
 # give the same results, bit for bit, as the ones for any x86-64
 target_compile_options(seaice_styles PRIVATE -ffp-contract=off)
+# floe_coulomb's contact loops select with masks where a contact slides or a particle is frozen:
+# without traps (the package never reads the floating-point exception flags) the compiler may
+# compute both sides and select, and so vectorise them for AVX2 and SSE2 too, not only for
+# AVX-512 (whose masks make the selects safe); the values are the same
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/SEAICE/pair_floe_coulomb.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-trapping-math)
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)

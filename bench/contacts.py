@@ -55,6 +55,8 @@ CHUTE = {
     "floe defaults": {"style": "floe", "dissipation": "yes", "tdamp": "yes"},
     "gran tdamp": {"style": "gran", "tdamp": "yes"},
     "floe defaults simd no": {"style": "floe", "dissipation": "yes", "tdamp": "yes", "simd": "no"},
+    "floe defaults simd avx2": {"style": "floe", "dissipation": "yes", "tdamp": "yes",
+                                "simd": "avx2"},
 }
 FLOES = {
     "floe+tally": {"style": "floe", "dissipation": "yes"},
@@ -134,9 +136,10 @@ def main():
     base = names[0]
     for s in names:
         mw, mc = statistics.median(wall[s]), statistics.median(cpu[s])
-        ratio = statistics.median(c / b for c, b in zip(cpu[s], cpu[base]))
+        ratios = [c / b for c, b in zip(cpu[s], cpu[base])]
         print(f"  {s:16s} {mw:7.2f} ns wall, {mc:7.2f} ns CPU, {s}/{base} (CPU, median of pairs)"
-              f" {ratio:.2f}   (CPU all: {', '.join(f'{t:.2f}' for t in cpu[s])})")
+              f" {statistics.median(ratios):.2f} (min {min(ratios):.2f}, max {max(ratios):.2f})"
+              f"   (CPU all: {', '.join(f'{t:.2f}' for t in cpu[s])})")
     if all(contact[s] for s in names):
         print("per contact and step (CPU; the deck's mean number of contacts over its thermo rows):")
         for s in names:

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 using namespace SeaiceTest;
@@ -70,14 +71,49 @@ std::string packing3d(const std::string &diameter)
 
 class FloeCoulomb : public Fixture {};
 
+// the kernels: for any processor (simd no), AVX2 (simd avx2) and the widest the processor has
+// (simd yes: AVX-512 where it has it); a kernel the processor lacks is skipped
+const char *const kernels[] = {"no", "avx2", "yes"};
+
+bool kernel_runs(const std::string &simd)
+{
+  if (simd == "avx2") return LAMMPS_NS::Seaice::have_avx2();
+  if (simd == "yes") return LAMMPS_NS::Seaice::have_avx512();
+  return true;
+}
+
+// a deck with every pair_style floe_coulomb line given the kernel's simd keyword
+std::string with_kernel(const std::string &text, const std::string &simd)
+{
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("pair_style floe_coulomb", 0) == 0) line += " simd " + simd;
+    out += line + "\n";
+  }
+  return out;
+}
+
+// the tests against closed forms, run with each kernel
+class FloeCoulombKernel : public Fixture, public ::testing::WithParamInterface<const char *> {
+ protected:
+  void SetUp() override
+  {
+    if (!kernel_runs(GetParam())) GTEST_SKIP() << "this processor lacks the kernel";
+    Fixture::SetUp();
+  }
+  void deck(const std::string &text) { Fixture::deck(with_kernel(text, GetParam())); }
+};
+INSTANTIATE_TEST_SUITE_P(Kernels, FloeCoulombKernel, ::testing::ValuesIn(kernels));
+
 // ---------------------------------------------------------------- against gran/hooke/history
 
 // same packing, same steps: forces, torques, positions agree to round-off
 void compare_with_gran(const std::string &base, const std::string &ours, const std::string &gran,
-                       int steps)
+                       int steps, const std::string &simd)
 {
   auto a = make_lammps(MPI_COMM_WORLD), b = make_lammps(MPI_COMM_WORLD);
-  run_deck(a, base + ours);
+  run_deck(a, base + with_kernel(ours, simd));
   run_deck(b, base + gran);
   for (int s = 0; s <= steps; s += 20) {
     const std::string run = "run " + std::to_string(s == 0 ? 0 : 20) + "\n";
@@ -88,14 +124,25 @@ void compare_with_gran(const std::string &base, const std::string &ours, const s
       double scale = 0.0;
       for (double q : vb) scale = std::max(scale, std::fabs(q));
       for (size_t i = 0; i < va.size(); i++)
-        ASSERT_NEAR(va[i], vb[i], 1e-10 * scale) << name << "[" << i << "] step " << s;
+        ASSERT_NEAR(va[i], vb[i], 1e-10 * scale)
+            << name << "[" << i << "] step " << s << ", simd " << simd;
     }
   }
   delete a;
   delete b;
 }
 
-TEST(FloeCoulombVsGran, PolydisperseFrictional2D)
+// with each kernel
+class FloeCoulombVsGran : public ::testing::TestWithParam<const char *> {
+ protected:
+  void SetUp() override
+  {
+    if (!kernel_runs(GetParam())) GTEST_SKIP() << "this processor lacks the kernel";
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Kernels, FloeCoulombVsGran, ::testing::ValuesIn(kernels));
+
+TEST_P(FloeCoulombVsGran, PolydisperseFrictional2D)
 {
   // 2d: k_n = E w, k_t = k_n 2(1-nu)/(2-nu); no damping, so no mass mapping is needed
   const double e = 2e5, nu = 0.3, kn = e, kt = kn * 2 * (1 - nu) / (2 - nu);
@@ -103,10 +150,10 @@ TEST(FloeCoulombVsGran, PolydisperseFrictional2D)
                     "pair_style floe_coulomb\npair_coeff * * 2e5 0.3 0.4 0.0\n",
                     "pair_style gran/hooke/history " + num(kn) + " " + num(kt) +
                         " 0 0 0.4 1 limit_damping\npair_coeff * *\n",
-                    100);
+                    100, GetParam());
 }
 
-TEST(FloeCoulombVsGran, MonodisperseDamped2D)
+TEST_P(FloeCoulombVsGran, MonodisperseDamped2D)
 {
   // equal masses m: m_eff = m/2, gran's gamma = 2 zeta sqrt(k / m_eff) (1/s)
   const double e = 2e5, nu = 0.25, kn = e, kt = kn * 2 * (1 - nu) / (2 - nu);
@@ -116,10 +163,10 @@ TEST(FloeCoulombVsGran, MonodisperseDamped2D)
                     "pair_style gran/hooke/history " + num(kn) + " " + num(kt) + " " +
                         num(2 * zn * sqrt(kn / meff)) + " " + num(2 * zt * sqrt(kt / meff)) +
                         " 0.5 1 limit_damping\npair_coeff * *\n",
-                    100);
+                    100, GetParam());
 }
 
-TEST(FloeCoulombVsGran, MonodisperseDamped3D)
+TEST_P(FloeCoulombVsGran, MonodisperseDamped3D)
 {
   // 3d linear: k_n = pi E R_ij / 2 with R_ij = r for equal spheres
   const double e = 1e5, nu = 0.3, r = 0.5, kn = 0.5 * PI * e * r, kt = kn * 2 * (1 - nu) / (2 - nu);
@@ -129,10 +176,10 @@ TEST(FloeCoulombVsGran, MonodisperseDamped3D)
                     "pair_style gran/hooke/history " + num(kn) + " " + num(kt) + " " +
                         num(2 * zn * sqrt(kn / meff)) + " " + num(2 * zn * sqrt(kt / meff)) +
                         " 0.5 1 limit_damping\npair_coeff * *\n",
-                    100);
+                    100, GetParam());
 }
 
-TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
+TEST_P(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
 {
   // normal hertz: F_n = 4/3 E* sqrt(R* delta) delta, k_t = 8 G* sqrt(R* delta), as
   // gran/hertz/history with Kn = 4/3 E*, Kt = 8 G* (no damping: the dampers differ)
@@ -142,22 +189,23 @@ TEST(FloeCoulombVsGran, HertzPolydisperseFrictional3D)
   compare_with_gran(base, "pair_style floe_coulomb normal hertz\npair_coeff * * 1e5 0.3 0.5 0.0\n",
                     "pair_style gran/hertz/history " + num(4.0 / 3.0 * estar) + " " +
                         num(8 * gstar) + " 0 0 0.5 1 limit_damping\npair_coeff * *\n",
-                    100);
+                    100, GetParam());
 }
 
-// ---------------------------------------------------------------- the AVX-512 kernels
+// ---------------------------------------------------------------- the vector kernels
 
-// the vector kernels (simd yes, where the processor has AVX-512) give the same bits as the
-// kernels for any x86-64 (simd no): forces, torques, motion and the dissipated energies
+// the vector kernels (simd yes: AVX-512 where the processor has it; simd avx2) give the same
+// bits as the kernels for any x86-64 (simd no): forces, torques, motion and the dissipated
+// energies
 void compare_simd(const std::string &base, const std::string &style, const std::string &coeffs,
-                  int steps)
+                  int steps, const std::string &simd)
 {
   // one instance after the other (the plugin's styles are in one instance at a time): the
   // values at each checkpoint
   std::vector<std::vector<double>> seen[2];
   for (int pass = 0; pass < 2; pass++) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
-    run_deck(lmp, base + style + (pass == 0 ? " simd yes\n" : " simd no\n") + coeffs +
+    run_deck(lmp, base + style + " simd " + (pass == 0 ? simd : "no") + "\n" + coeffs +
                       "compute e all pair floe_coulomb\n"
                       "thermo_style custom step pe c_e[1] c_e[2]\n");
     for (int s = 0; s <= steps; s += 25) {
@@ -172,29 +220,40 @@ void compare_simd(const std::string &base, const std::string &style, const std::
   for (size_t k = 0; k < seen[0].size(); k++) {
     ASSERT_EQ(seen[0][k].size(), seen[1][k].size());
     for (size_t i = 0; i < seen[0][k].size(); i++)
-      ASSERT_EQ(seen[0][k][i], seen[1][k][i])
-          << style << ": checkpoint " << k / 6 << ", value " << k % 6 << " [" << i << "]";
+      ASSERT_EQ(seen[0][k][i], seen[1][k][i]) << style << " simd " << simd << ": checkpoint "
+                                              << k / 6 << ", value " << k % 6 << " [" << i << "]";
   }
 }
 
-TEST(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)
+class FloeCoulombSimd : public ::testing::TestWithParam<const char *> {
+ protected:
+  void SetUp() override
+  {
+    if (!kernel_runs(GetParam())) GTEST_SKIP() << "this processor lacks the kernel";
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Kernels, FloeCoulombSimd, ::testing::Values("avx2", "yes"));
+
+TEST_P(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)
 {
-  if (!LAMMPS_NS::Seaice::have_avx512()) GTEST_SKIP() << "this processor has no AVX-512";
   const std::string poly2d = packing2d(20, "0.9+0.2*(0.5+0.5*sin(7.3*id))");
   const std::string poly3d = packing3d("0.95+0.1*sin(7.3*id)");
   // damped, frictional, the tally; one type pair frictionless (mu = 0 inside the frictional
   // kernel); undamped; frictionless; 3d linear and Hertz
   compare_simd(poly2d, "pair_style floe_coulomb dissipation yes",
-               "pair_coeff * * 2e5 0.3 0.4 0.3 0.2\npair_coeff 1 2 2e5 0.3 0.0 0.3 0.2\n", 150);
+               "pair_coeff * * 2e5 0.3 0.4 0.3 0.2\npair_coeff 1 2 2e5 0.3 0.0 0.3 0.2\n", 150,
+               GetParam());
   compare_simd(poly2d, "pair_style floe_coulomb dissipation no", "pair_coeff * * 2e5 0.3 0.4 0.0\n",
-               150);
-  compare_simd(poly2d, "pair_style floe_coulomb", "pair_coeff * * 2e5 0.3 0.0 0.3\n", 150);
-  compare_simd(poly3d, "pair_style floe_coulomb", "pair_coeff * * 1e5 0.3 0.5 0.2\n", 150);
+               150, GetParam());
+  compare_simd(poly2d, "pair_style floe_coulomb", "pair_coeff * * 2e5 0.3 0.0 0.3\n", 150,
+               GetParam());
+  compare_simd(poly3d, "pair_style floe_coulomb", "pair_coeff * * 1e5 0.3 0.5 0.2\n", 150,
+               GetParam());
   compare_simd(poly3d, "pair_style floe_coulomb normal hertz dissipation yes",
-               "pair_coeff * * 1e5 0.3 0.5 0.2 0.1\n", 150);
+               "pair_coeff * * 1e5 0.3 0.5 0.2 0.1\n", 150, GetParam());
 }
 
-TEST_F(FloeCoulomb, HertzNormalForceAndEnergy)
+TEST_P(FloeCoulombKernel, HertzNormalForceAndEnergy)
 {
   const double e = 1e6, nu = 0.25, r1 = 0.5, r2 = 0.3, overlap = 0.01;
   deck("units si\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
@@ -249,7 +308,7 @@ std::string sliding_block(double mu, double vx)
          num(vx) + " 0 0\n";
 }
 
-TEST_F(FloeCoulomb, SlidingBlockDeceleratesAtMuG)
+TEST_P(FloeCoulombKernel, SlidingBlockDeceleratesAtMuG)
 {
   const double mu = 0.3, v0 = 2.0, g = 9.81;
   deck(sliding_block(mu, v0));
@@ -264,7 +323,7 @@ TEST_F(FloeCoulomb, SlidingBlockDeceleratesAtMuG)
   EXPECT_LT(std::fabs(eval("vx[2]")), 1e-4);
 }
 
-TEST_F(FloeCoulomb, AtTheCoulombLimitOnEveryStepOfSliding)
+TEST_P(FloeCoulombKernel, AtTheCoulombLimitOnEveryStepOfSliding)
 {
   // while the block slides, single() reports the Coulomb limit on every step (the capped
   // spring read back gives mu F_n only to round-off).  Undamped once settled: single() sees the
@@ -284,7 +343,7 @@ TEST_F(FloeCoulomb, AtTheCoulombLimitOnEveryStepOfSliding)
   }
 }
 
-TEST_F(FloeCoulomb, StickSlipAtMuFn)
+TEST_P(FloeCoulombKernel, StickSlipAtMuFn)
 {
   // a horizontal pull ramping at 2000 N/s: sliding starts when it reaches mu m g
   const double mu = 0.4, m = 785.0, g = 9.81;
@@ -314,7 +373,7 @@ TEST_F(FloeCoulomb, StickSlipAtMuFn)
 
 // ---------------------------------------------------------------- restitution
 
-TEST_F(FloeCoulomb, RestitutionOfHeadOnCollision)
+TEST_P(FloeCoulombKernel, RestitutionOfHeadOnCollision)
 {
   // linear spring-dashpot that never pulls: the contact ends when the force reaches zero,
   // at omega_d t* = pi - atan(2 zeta sqrt(1-zeta^2) / (1 - 2 zeta^2)); e = -v(t*)/v0
@@ -342,7 +401,7 @@ TEST_F(FloeCoulomb, RestitutionOfHeadOnCollision)
 
 // ---------------------------------------------------------------- energy, Newton, single
 
-TEST_F(FloeCoulomb, DissipationClosesTheEnergyBudget)
+TEST_P(FloeCoulombKernel, DissipationClosesTheEnergyBudget)
 {
   // KE (translation + rotation of disks, I = m r^2 / 2) + elastic + dissipated = constant
   auto budget = [&](double dt) {
@@ -376,7 +435,7 @@ TEST_F(FloeCoulomb, DissipationClosesTheEnergyBudget)
   EXPECT_LT(err2, 0.7 * err1) << "not converging: " << err1 << " -> " << err2;
 }
 
-TEST_F(FloeCoulomb, DissipationNoSkipsTheTallyOnly)
+TEST_P(FloeCoulombKernel, DissipationNoSkipsTheTallyOnly)
 {
   // the same forces with and without the tally; without it, nothing is counted
   std::vector<double> f[2];
@@ -396,7 +455,7 @@ TEST_F(FloeCoulomb, DissipationNoSkipsTheTallyOnly)
   EXPECT_EQ(f[0], f[1]);
 }
 
-TEST_F(FloeCoulomb, NewtonsThirdLaw)
+TEST_P(FloeCoulombKernel, NewtonsThirdLaw)
 {
   for (const char *newton : {"on", "off"}) {
     delete lmp;
@@ -416,7 +475,7 @@ TEST_F(FloeCoulomb, NewtonsThirdLaw)
   }
 }
 
-TEST_F(FloeCoulomb, SingleEqualsCompute)
+TEST_P(FloeCoulombKernel, SingleEqualsCompute)
 {
   // two disks, one sliding past the other with spin: single() gives what compute() applied
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
@@ -449,7 +508,7 @@ TEST_F(FloeCoulomb, SingleEqualsCompute)
   EXPECT_GT(nslide, 0);    // it did reach the Coulomb limit
 }
 
-TEST_F(FloeCoulomb, MixingOfUnlikeTypes)
+TEST_P(FloeCoulombKernel, MixingOfUnlikeTypes)
 {
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
        "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 2 box\n"
@@ -471,7 +530,7 @@ struct Coeffs {
   double e, nu, mu, zn, zt;
 };
 
-class FloeCoulombMixing : public FloeCoulomb {
+class FloeCoulombMixing : public FloeCoulombKernel {
  protected:
   const double overlap = 0.1, dt = 1e-3;
   double meff = 0.0;
@@ -521,31 +580,33 @@ class FloeCoulombMixing : public FloeCoulomb {
   }
 };
 
+INSTANTIATE_TEST_SUITE_P(Kernels, FloeCoulombMixing, ::testing::ValuesIn(kernels));
+
 const std::string unlike = "pair_coeff 1 1 1e5 0.1 0.3 0.1 0.05\n"
                            "pair_coeff 2 2 4e5 0.4 0.6 0.5 0.25\n";
 // the documented rule: E, nu harmonic means, mu the smaller, zeta_n, zeta_t arithmetic means
 const Coeffs mixed = {2 * 1e5 * 4e5 / 5e5, 2 * 0.1 * 0.4 / 0.5, 0.3, 0.3, 0.15};
 
-TEST_F(FloeCoulombMixing, MixedDampersAndStiffness)
+TEST_P(FloeCoulombMixing, MixedDampersAndStiffness)
 {
   two_disks(unlike, 0.05, 0.01);
   expect_setup(mixed, 0.05, 0.01, "mixed");
 }
 
-TEST_F(FloeCoulombMixing, MixedPoissonRatioInTheTangentialSpring)
+TEST_P(FloeCoulombMixing, MixedPoissonRatioInTheTangentialSpring)
 {
   two_disks(unlike, 0.0, 0.001);
   expect_setup(mixed, 0.0, 0.001, "mixed, setup");
   expect_spring(mixed, 0.001, "mixed");
 }
 
-TEST_F(FloeCoulombMixing, MixedFrictionIsTheSmaller)
+TEST_P(FloeCoulombMixing, MixedFrictionIsTheSmaller)
 {
   two_disks(unlike, 0.05, 1.0);
   expect_sliding(mixed, 0.05, "mixed");
 }
 
-TEST_F(FloeCoulombMixing, ExplicitPairCoeffOverridesTheMixing)
+TEST_P(FloeCoulombMixing, ExplicitPairCoeffOverridesTheMixing)
 {
   const Coeffs own = {2e5, 0.3, 0.5, 0.2, 0.1};
   const std::string coeffs = unlike + "pair_coeff 1 2 2e5 0.3 0.5 0.2 0.1\n";
@@ -560,7 +621,7 @@ TEST_F(FloeCoulombMixing, ExplicitPairCoeffOverridesTheMixing)
   expect_setup({2e5, 0.3, 0.5, 0.2, 0.2}, 0.05, 0.01, "pair_coeff 1 2 without zeta_t");
 }
 
-TEST_F(FloeCoulomb, FrictionlessContactIsNormalOnly)
+TEST_P(FloeCoulombKernel, FrictionlessContactIsNormalOnly)
 {
   // mu = 0: disks sliding and spinning past each other feel only the normal force
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
@@ -576,7 +637,7 @@ TEST_F(FloeCoulomb, FrictionlessContactIsNormalOnly)
   EXPECT_EQ(gather("omega", 3)[2], 3.0);
 }
 
-TEST_F(FloeCoulomb, WidthScalesTheStiffness)
+TEST_P(FloeCoulombKernel, WidthScalesTheStiffness)
 {
   deck("units si\ndimension 2\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
        "region box block -10 10 -10 10 -0.5 0.5\ncreate_box 1 box\n"
@@ -681,7 +742,7 @@ TEST_F(FloeCoulomb, DataFileRoundTrip)
 
 // ---------------------------------------------------------------- bonded pairs
 
-TEST_F(FloeCoulomb, BondedPairFeelsOnlyTheBond)
+TEST_P(FloeCoulombKernel, BondedPairFeelsOnlyTheBond)
 {
   // special_bonds lj 0: a bonded pair is not in the pair's neighbor list; once the bond is
   // deleted the two touch as a fresh contact (zero tangential history)
@@ -710,9 +771,9 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("keyword 'colour'", deck("pair_style floe_coulomb colour 1"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("pair_style floe_coulomb width -1"));
   EXPECT_LMP_ERROR("heat value 'maybe'", deck("pair_style floe_coulomb heat maybe"));
-  EXPECT_LMP_ERROR("simd value 'fast': must be yes or no",
+  EXPECT_LMP_ERROR("simd value 'fast': must be yes, no or avx2",
                    deck("pair_style floe_coulomb simd fast"));
-  EXPECT_LMP_ERROR("simd needs yes or no", deck("pair_style floe_coulomb simd"));
+  EXPECT_LMP_ERROR("simd needs yes, no or avx2", deck("pair_style floe_coulomb simd"));
   EXPECT_LMP_ERROR("normal 'soft': must be hooke or hertz",
                    deck("pair_style floe_coulomb normal soft"));
   EXPECT_LMP_ERROR("heat yes needs dissipation yes",

@@ -85,8 +85,20 @@ void PairFloeCoulomb::settings(int narg, char **arg)
         error->all(FLERR, "Illegal pair_style floe_coulomb normal '" + std::string(arg[iarg + 1]) +
                               "': must be hooke or hertz");
       iarg += 2;
-    } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0 ||
-               strcmp(arg[iarg], "simd") == 0) {
+    } else if (strcmp(arg[iarg], "simd") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Illegal pair_style floe_coulomb: simd needs yes, no or avx2");
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        simd = 1;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        simd = 0;
+      else if (strcmp(arg[iarg + 1], "avx2") == 0)
+        simd = 2;
+      else
+        error->all(FLERR, "Illegal pair_style floe_coulomb simd value '" +
+                              std::string(arg[iarg + 1]) + "': must be yes, no or avx2");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0) {
       if (iarg + 1 >= narg)
         error->all(FLERR, std::string("Illegal pair_style floe_coulomb: ") + arg[iarg] +
                               " needs yes or no");
@@ -98,10 +110,8 @@ void PairFloeCoulomb::settings(int narg, char **arg)
                               arg[iarg + 1] + "': must be yes or no");
       if (strcmp(arg[iarg], "heat") == 0)
         heat = flag;
-      else if (strcmp(arg[iarg], "dissipation") == 0)
-        dissipation = flag;
       else
-        simd = flag;
+        dissipation = flag;
       iarg += 2;
     } else
       error->all(FLERR, "Illegal pair_style floe_coulomb keyword '" + std::string(arg[iarg]) + "'");
@@ -237,10 +247,16 @@ SEAICE_AVX512_TARGET void PairFloeCoulomb::eval_avx512()
 {
   eval<1, DIM, HERTZ, DAMP, FRIC, TALLY>();
 }
+
+template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY>
+SEAICE_AVX2_TARGET void PairFloeCoulomb::eval_avx2()
+{
+  eval<2, DIM, HERTZ, DAMP, FRIC, TALLY>();
+}
 #endif
 
 template <int DIM, int HERTZ>
-PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, bool vector)
+PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, int vector)
 {
 #define SEAICE_KERNELS(name)                                                                       \
   {                                                                                                \
@@ -252,7 +268,9 @@ PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, boo
   static const Eval generic[8] = SEAICE_KERNELS(eval_generic);
 #ifdef SEAICE_AVX512
   static const Eval avx512[8] = SEAICE_KERNELS(eval_avx512);
-  if (vector) return avx512[4 * damp + 2 * fric + tally];
+  static const Eval avx2[8] = SEAICE_KERNELS(eval_avx2);
+  if (vector == 1) return avx512[4 * damp + 2 * fric + tally];
+  if (vector == 2) return avx2[4 * damp + 2 * fric + tally];
 #endif
 #undef SEAICE_KERNELS
   (void)vector;
@@ -265,7 +283,13 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
   // the features of this scene and step: dampers, friction, the dissipation tally (not in a
   // run's setup, which does not advance the springs)
   const int damp = any_damped, fric = any_friction, tally = dissipation && !update->setupflag;
-  const bool vector = simd && Seaice::have_avx512();
+  // the kernels: AVX-512 (simd yes, where the processor has it), else AVX2 (simd yes or avx2,
+  // where it has that), else those for any processor
+  int vector = 0;
+  if (simd == 1 && Seaice::have_avx512())
+    vector = 1;
+  else if (simd && Seaice::have_avx2())
+    vector = 2;
   Eval eval;
   if (domain->dimension == 2)
     eval = kernel<2, 0>(damp, fric, tally, vector);
@@ -472,6 +496,105 @@ SEAICE_AVX512_TARGET void pair_codes_avx512(const double *xr, const int *pi, con
   }
 }
 #pragma GCC diagnostic pop
+
+// the packed records {x, y, z, r} of 4 atoms as x, y, z, r vectors (AVX2), lane k for atoms[k]
+SEAICE_AVX2_TARGET inline __attribute__((always_inline)) void
+load_packed4(const double *xr, const int *atoms, __m256d &vx, __m256d &vy, __m256d &vz, __m256d &vr)
+{
+  const __m256d t0 = _mm256_loadu_pd(xr + 4 * atoms[0]), t1 = _mm256_loadu_pd(xr + 4 * atoms[1]);
+  const __m256d t2 = _mm256_loadu_pd(xr + 4 * atoms[2]), t3 = _mm256_loadu_pd(xr + 4 * atoms[3]);
+  // u0 = x0 x1 z0 z1, u1 = y0 y1 r0 r1, u2 and u3 the same of atoms 2 and 3
+  const __m256d u0 = _mm256_unpacklo_pd(t0, t1), u1 = _mm256_unpackhi_pd(t0, t1);
+  const __m256d u2 = _mm256_unpacklo_pd(t2, t3), u3 = _mm256_unpackhi_pd(t2, t3);
+  vx = _mm256_permute2f128_pd(u0, u2, 0x20);
+  vz = _mm256_permute2f128_pd(u0, u2, 0x31);
+  vy = _mm256_permute2f128_pd(u1, u3, 0x20);
+  vr = _mm256_permute2f128_pd(u1, u3, 0x31);
+}
+
+// 4 pairs' "apart" (rsq >= radsum^2, false for NaN) as bits 0-3 (AVX2)
+template <int DIM>
+SEAICE_AVX2_TARGET inline __attribute__((always_inline)) int apart4(const double *xr, const int *pi,
+                                                                    const int *pj)
+{
+  __m256d xi, yi, zi, ri, xj, yj, zj, rj;
+  load_packed4(xr, pi, xi, yi, zi, ri);
+  load_packed4(xr, pj, xj, yj, zj, rj);
+  const __m256d dx = _mm256_sub_pd(xi, xj), dy = _mm256_sub_pd(yi, yj);
+  __m256d rsq = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+  if (DIM == 3) {
+    const __m256d dz = _mm256_sub_pd(zi, zj);
+    rsq = _mm256_add_pd(rsq, _mm256_mul_pd(dz, dz));
+  }
+  const __m256d radsum = _mm256_add_pd(ri, rj);
+  return _mm256_movemask_pd(_mm256_cmp_pd(rsq, _mm256_mul_pd(radsum, radsum), _CMP_GE_OQ));
+}
+
+// for each set of 8 bits, the places of its set bits in order (a list compressed by lookup)
+struct Compress8 {
+  alignas(32) int lanes[256][8];
+  constexpr Compress8() : lanes()
+  {
+    for (int bits = 0; bits < 256; bits++)
+      for (int k = 0, n = 0; k < 8; k++)
+        if (bits & (1 << k)) lanes[bits][n++] = k;
+  }
+};
+constexpr Compress8 compress8;
+
+// appends q + (the places of bits' set bits) to list (room for 8 more entries)
+SEAICE_AVX2_TARGET inline __attribute__((always_inline)) void append8(unsigned bits, int q,
+                                                                      int *list, int &n)
+{
+  const __m256i k = _mm256_load_si256((const __m256i *)compress8.lanes[bits]);
+  _mm256_storeu_si256((__m256i *)(list + n), _mm256_add_epi32(k, _mm256_set1_epi32(q)));
+  n += __builtin_popcount(bits);
+}
+
+// the codes of a chunk's pairs (as pair_code() makes them), 8 pairs at a time, from the packed
+// atoms (the same operations in the same order as pair_code(), so the same bits); and the
+// lists of the touching pairs and of the contacts that begin or end, as
+// touching_pairs_avx512() makes them
+template <int DIM>
+SEAICE_AVX2_TARGET void pair_codes_avx2(const double *xr, const int *pi, const int *pj,
+                                        const int *state, int m, int *code, int *touching, int &n,
+                                        int *changed, int &nchange)
+{
+  n = nchange = 0;
+  const __m256i lanebit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
+  int q = 0;
+  for (; q + 8 <= m; q += 8) {
+    const int apart =
+        apart4<DIM>(xr, pi + q, pj + q) | (apart4<DIM>(xr, pi + q + 4, pj + q + 4) << 4);
+    const __m256i ap =
+        _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(apart), lanebit), lanebit);
+    const __m256i st = _mm256_loadu_si256((const __m256i *)(state + q));
+    const __m256i bonded = _mm256_cmpeq_epi32(_mm256_and_si256(st, two), two);
+    const __m256i now = _mm256_andnot_si256(_mm256_or_si256(ap, bonded), one);
+    const __m256i c = _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(st, one), 1), now);
+    _mm256_storeu_si256((__m256i *)(code + q), c);
+    // touching: bit 0; begin or end: code 1 or 2
+    const __m256i ch = _mm256_or_si256(_mm256_cmpeq_epi32(c, one), _mm256_cmpeq_epi32(c, two));
+    append8((unsigned)_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(now, one))), q,
+            touching, n);
+    append8((unsigned)_mm256_movemask_ps(_mm256_castsi256_ps(ch)), q, changed, nchange);
+  }
+  for (; q < m; q++) {
+    const int i = pi[q], j = pj[q];
+    double rsq = 0.0;
+    for (int d = 0; d < DIM; d++) {
+      const double dd = xr[4 * i + d] - xr[4 * j + d];
+      rsq += dd * dd;
+    }
+    const int c = pair_code(rsq, xr[4 * i + 3] + xr[4 * j + 3], state[q]);
+    code[q] = c;
+    touching[n] = q;
+    n += c & 1;
+    changed[nchange] = q;
+    nchange += (c == 1) | (c == 2);
+  }
+}
 #endif
 
 }    // namespace
@@ -516,7 +639,7 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
   int **firsttouch = fix_history->firstflag;
   double **firstshear = fix_history->firstvalue;
   const double step = dt;
-  const double *xr = nullptr;    // the atoms packed as {x, y, z, r} (AVX-512)
+  const double *xr = nullptr;    // the atoms packed as {x, y, z, r} (vector kernels)
   if (VEC) {
     const int nall = atom->nlocal + atom->nghost;
     packed.resize(4 * (size_t)nall);
@@ -544,10 +667,13 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
     // that begin (code 1) or end (2: separated or bonded)
     int n = 0, nchange = 0;
 #ifdef SEAICE_AVX512
-    if constexpr (VEC) {
+    if constexpr (VEC == 1) {
       pair_codes_avx512<DIM>(xr, pi + p0, pj + p0, state + p0, m, code);
       touching_pairs_avx512(code, m, touching, n, changed, nchange);
-    } else
+    } else if constexpr (VEC == 2)
+      pair_codes_avx2<DIM>(xr, pi + p0, pj + p0, state + p0, m, code, touching, n, changed,
+                           nchange);
+    else
 #endif
       for (int q = 0; q < m; q++) {    // (one loop without branches)
         const int p = p0 + q, i = pi[p], j = pj[p];
@@ -586,9 +712,9 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
       shear[0] = shear[1] = shear[2] = 0.0;
     }
     if (n == 0) continue;
-    // AVX-512: the block padded to whole vectors with copies of its last pair (computed and
+    // AVX-512, AVX2: the block padded to whole vectors with copies of its last pair (computed and
     // not used), so that no pair goes through a scalar remainder of the vector loop
-    const int npad = VEC ? (n + 7) & ~7 : n;
+    const int npad = (VEC == 1) ? (n + 7) & ~7 : (VEC == 2) ? (n + 3) & ~3 : n;
     for (int k = n; k < npad; k++) touching[k] = touching[n - 1];
 
     for (int k = 0; k < npad; k++) {

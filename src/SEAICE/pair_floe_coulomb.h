@@ -37,7 +37,8 @@ class PairFloeCoulomb : public PairSeaiceContact {
   int dissipation;                  // tally the dissipated energy at all
   int hertz;                        // 3d Hertz-Mindlin instead of the linear contact
   bool any_damped, any_friction;    // features of the scene's type pairs (init_one())
-  int simd;                         // use the AVX-512 kernels where the processor has them
+  int simd;                         // kernels: 0 for any processor, 1 the widest the processor
+                                    // has (AVX-512, AVX2), 2 AVX2 where it has it
   int freeze_group_bit;
   // the neighbor list as flat arrays of pairs p (flatten_pairs())
   std::vector<int> pair_i, pair_j;    // the two atoms
@@ -45,7 +46,7 @@ class PairFloeCoulomb : public PairSeaiceContact {
   std::vector<int> pair_state;        // bit 0: touching (the history fix's flag, mirrored),
                                       // bit 1: joined by a bond
   bool pairs_made;                    // the arrays exist (flatten_pairs() remakes them)
-  std::vector<double> packed;         // the atoms as {x, y, z, r} (the AVX-512 kernels)
+  std::vector<double> packed;         // the atoms as {x, y, z, r} (the vector kernels)
   bigint bonds_broken_seen;           // beam bonds broken when they were last flagged
 
   void scan(const std::function<void(const Touch &)> &visit) override;
@@ -55,14 +56,15 @@ class PairFloeCoulomb : public PairSeaiceContact {
   void mark_bonded();
 
   // the kernel, specialised for the features a scene uses (chosen in compute()), for any
-  // processor and for AVX-512
+  // processor (VEC 0), for AVX-512 (1) and for AVX2 (2)
   template <int VEC, int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval();
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_generic();
 #ifdef SEAICE_AVX512
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_avx512();
+  template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_avx2();
 #endif
   using Eval = void (PairFloeCoulomb::*)();
-  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally, bool vector);
+  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally, int vector);
   template <int DIM, int HERTZ, int DAMP>
   static void law(const TypeLaw &, double, double, double, double, Seaice::ContactLaw &);
   template <int DIM> void law(int, int, double, double, double, double, Seaice::ContactLaw &) const;

@@ -35,6 +35,9 @@
 #define SEAICE_AVX512 1
 #define SEAICE_AVX512_TARGET                                                                       \
   __attribute__((target("avx512f,avx512cd,avx512vl,avx512bw,avx512dq,avx2,fma,bmi,bmi2")))
+// and for AVX2 (x86-64 processors since about 2013 without AVX-512: 4 doubles per register;
+// no FMA, so that no build flag can fuse its products)
+#define SEAICE_AVX2_TARGET __attribute__((target("avx2,bmi,bmi2")))
 #endif
 
 namespace LAMMPS_NS {
@@ -50,6 +53,18 @@ namespace Seaice {
         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx2") &&
         __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
         __builtin_cpu_supports("bmi2");
+    return yes;
+#else
+    return false;
+#endif
+  }
+
+  // this processor runs the AVX2 kernels
+  inline bool have_avx2()
+  {
+#ifdef SEAICE_AVX512
+    static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("bmi") &&
+                            __builtin_cpu_supports("bmi2");
     return yes;
 #else
     return false;
