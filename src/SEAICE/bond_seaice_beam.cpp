@@ -12,6 +12,13 @@
    hand-over of bonds in the state fix (fix_seaice_beam_state.cpp).
 ------------------------------------------------------------------------- */
 
+// the 3d bond loop's vector arguments and results (v4d, v8d, seaice_beam.h) never cross a call
+// (the kernels are inlined into the loops compiled for them), so GCC's note on their calling
+// convention without AVX does not apply
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 #include "bond_seaice_beam.h"
 
 #include "atom.h"
@@ -28,6 +35,7 @@
 #include "seaice_beam.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "seaice_contact.h"
 #include "seaice_stability.h"
 #include "update.h"
 
@@ -42,6 +50,17 @@
 using namespace LAMMPS_NS;
 using namespace SeaiceBeam;
 using Ref = FixSeaiceBeamState;
+
+// x86-64: the 3d bond loop again, compiled for AVX2 and for AVX-512 and chosen at run time
+#ifdef SEAICE_AVX512
+#define SEAICE_BEAM_AVX2 __attribute__((target("avx2")))
+#define SEAICE_BEAM_V512 v4d
+static bool have_avx2()
+{
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
 
 /* ---------------------------------------------------------------------- */
 
@@ -677,8 +696,10 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
   state->clear_counts();
   std::vector<int> broken_n;
   const bool breaking = any_breaking && !update->setupflag;
-  const int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
-                  ((evflag || ledger) ? 1 : 0);
+  int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
+            ((evflag || ledger) ? 1 : 0);
+  // the loop compiled for AVX-512 or AVX2 where the processor has them
+  if (eval_wide(key, broken_n)) key = 16;
   switch (key) {
     // clang-format off
     case 0: eval<3, 0, 0, 0>(broken_n); break;
@@ -696,7 +717,8 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
     case 12: eval<2, 1, 0, 0>(broken_n); break;
     case 13: eval<2, 1, 0, 1>(broken_n); break;
     case 14: eval<2, 1, 1, 0>(broken_n); break;
-    default: eval<2, 1, 1, 1>(broken_n); break;
+    case 15: eval<2, 1, 1, 1>(broken_n); break;
+    default: break;
       // clang-format on
   }
   state->finish_counts();
@@ -724,8 +746,90 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
    the smallest strength: no criterion, elastic or plastic, is met below that), then by breaks()
 ------------------------------------------------------------------------- */
 
-template <int DIM, int DAMP, int BREAK, int EVFLAG>
-void BondSeaiceBeam::eval(std::vector<int> &broken_n)
+/* ----------------------------------------------------------------------
+   L bonds of the 3d bond list in the L lanes of V (double, v2d, v4d, v8d): the same
+   operations as for one, lane by lane, so the same results; finish() then takes them in order
+------------------------------------------------------------------------- */
+
+template <class V, int DAMP, int BREAK, int EVFLAG, class F>
+SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish)
+{
+  constexpr int L = sizeof(V) / sizeof(double);
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, **rot = state->rot;
+  const Item *it[L];
+  const double *xa[L], *xb[L], *va[L], *vb[L], *wa[L], *wb[L], *ra[L], *rb[L], *dir[L], *li[L];
+  for (int j = 0; j < L; j++) {
+    it[j] = &items[nb[j]];
+    const int a = it[j]->a, b = it[j]->b;
+    xa[j] = x[a];
+    xb[j] = x[b];
+    va[j] = v[a];
+    vb[j] = v[b];
+    wa[j] = omega[a];
+    wb[j] = omega[b];
+    ra[j] = rot[a];
+    rb[j] = rot[b];
+    dir[j] = &dirs[12 * (size_t)nb[j]];
+    li[j] = &chords[2 * (size_t)nb[j]];
+  }
+  // the lanes p[j][c] of the L bonds
+  auto gather = [&](const double *const *p, int c) SEAICE_LAMBDA_INLINE -> V {
+    if constexpr (L == 1)
+      return p[0][c];
+    else if constexpr (L == 2)
+      return V{p[0][c], p[1][c]};
+    else if constexpr (L == 4)
+      return V{p[0][c], p[1][c], p[2][c], p[3][c]};
+    else
+      return V{p[0][c], p[1][c], p[2][c], p[3][c], p[4][c], p[5][c], p[6][c], p[7][c]};
+  };
+  auto member = [&](double Item::*m) SEAICE_LAMBDA_INLINE -> V {
+    const double *p[L];
+    for (int j = 0; j < L; j++) p[j] = &(it[j]->*m);
+    return gather(p, 0);
+  };
+  struct {
+    V l0, ka, c1, c2, ktw, cax, cbx, ctx;
+  } k = {member(&Item::l0),  member(&Item::ka),  member(&Item::c1),  member(&Item::c2),
+         member(&Item::ktw), member(&Item::cax), member(&Item::cbx), member(&Item::ctx)};
+  V lv[2], dv[12], rav[9], rbv[9], dd[3], vr[3], wav[3], wbv[3];
+  for (int c = 0; c < 2; c++) lv[c] = gather(li, c);
+  for (int c = 0; c < 12; c++) dv[c] = gather(dir, c);
+  for (int c = 0; c < 9; c++) {
+    rav[c] = gather(ra, c);
+    rbv[c] = gather(rb, c);
+  }
+  for (int c = 0; c < 3; c++) {
+    dd[c] = gather(xb, c) - gather(xa, c);
+    vr[c] = gather(vb, c) - gather(va, c);
+    wav[c] = gather(wa, c);
+    wbv[c] = gather(wb, c);
+  }
+  OutT<V> ov;
+  beam3<V, DAMP, BREAK, EVFLAG>(k, lv, dv, dd, rav, rbv, vr, wav, wbv, ov);
+  for (int j = 0; j < L; j++) {
+    Out o;
+    for (int c = 0; c < 3; c++) {
+      o.fa[c] = ov.fa[c][j];
+      o.ta[c] = ov.ta[c][j];
+      o.tb[c] = ov.tb[c][j];
+    }
+    if (EVFLAG) {
+      o.energy = ov.energy[j];
+      if (DAMP) o.dissip = ov.dissip[j];
+    }
+    if (BREAK) {
+      o.axial = ov.axial[j];
+      o.moment2 = ov.moment2[j];
+      o.shear2 = ov.shear2[j];
+      o.twist = ov.twist[j];
+    }
+    finish(nb[j], *it[j], o, false);
+  }
+}
+
+template <class V, int DIM, int DAMP, int BREAK, int EVFLAG>
+SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double **f = atom->f, **torque = atom->torque;
@@ -739,7 +843,7 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
   Out o;
 
   // after the kernel: the breaking check, then the forces and tallies
-  auto finish = [&](int n, const Item &it, const Out &o, bool planar) {
+  auto finish = [&](int n, const Item &it, const Out &o, bool planar) SEAICE_LAMBDA_INLINE {
     const int a = it.a, b = it.b, type = bondlist[n][2];
     if (BREAK && mode[type] != NEVER) {
       // |N|/A + |M| c/I >= smin/2, or |V|/A + |T| c/J >= tau_c/2, without square roots
@@ -802,7 +906,9 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
 
   double length2 = 0.0;     // the squared lengths summed: inf or NaN when a position is
   double stretch = -1.0;    // L^2 - (2 L0)^2 at most: > 0 when a bond is twice its length
-  int pending = -1;         // 3d: a bond waiting for a second one, to compute both at once
+  // 3d: bonds wait until there are L of them, to be computed at once in the L lanes of V
+  constexpr int L = sizeof(V) / sizeof(double);
+  int pending[L], npending = 0;
   chords.resize(2 * (size_t)nbondlist);
   double *li0 = chords.data();
   const int BLOCK = 256;
@@ -841,61 +947,14 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       }
       if (it.a < 0) continue;
       const int a = it.a, b = it.b;
-#if SEAICE_PAIRS
       if (DIM == 3) {
-        if (pending < 0) {
-          pending = n;
-          continue;
+        pending[npending++] = n;
+        if (npending == L) {
+          beam_lanes<V, DAMP, BREAK, EVFLAG>(pending, finish);
+          npending = 0;
         }
-        // two bonds in the two lanes of v2d: the same operations as for one, lane by lane
-        const Item &i0 = items[pending];
-        const int a0 = i0.a, b0 = i0.b;
-        const double *l0 = &chords[2 * (size_t)pending];
-        const double *d0 = &dirs[(size_t)stride * pending], *d1 = &dirs[(size_t)stride * n];
-        struct {
-          v2d l0, ka, c1, c2, ktw, cax, cbx, ctx;
-        } k2 = {{i0.l0, it.l0},   {i0.ka, it.ka},   {i0.c1, it.c1},   {i0.c2, it.c2},
-                {i0.ktw, it.ktw}, {i0.cax, it.cax}, {i0.cbx, it.cbx}, {i0.ctx, it.ctx}};
-        const v2d li2[2] = {{l0[0], li[0]}, {l0[1], li[1]}};
-        v2d dir2[12], ra2[9], rb2[9], dd2[3], vr2[3], wa2[3], wb2[3];
-        for (int c = 0; c < 12; c++) dir2[c] = v2d{d0[c], d1[c]};
-        for (int c = 0; c < 9; c++) {
-          ra2[c] = v2d{rot[a0][c], rot[a][c]};
-          rb2[c] = v2d{rot[b0][c], rot[b][c]};
-        }
-        for (int c = 0; c < 3; c++) {
-          dd2[c] = v2d{x[b0][c] - x[a0][c], x[b][c] - x[a][c]};
-          vr2[c] = v2d{v[b0][c] - v[a0][c], v[b][c] - v[a][c]};
-          wa2[c] = v2d{omega[a0][c], omega[a][c]};
-          wb2[c] = v2d{omega[b0][c], omega[b][c]};
-        }
-        OutT<v2d> o2;
-        beam3<v2d, DAMP, BREAK, EVFLAG>(k2, li2, dir2, dd2, ra2, rb2, vr2, wa2, wb2, o2);
-        Out o1;
-        for (int lane = 0; lane < 2; lane++) {
-          for (int c = 0; c < 3; c++) {
-            o.fa[c] = o2.fa[c][lane];
-            o.ta[c] = o2.ta[c][lane];
-            o.tb[c] = o2.tb[c][lane];
-          }
-          if (EVFLAG) {
-            o.energy = o2.energy[lane];
-            if (DAMP) o.dissip = o2.dissip[lane];
-          }
-          if (BREAK) {
-            o.axial = o2.axial[lane];
-            o.moment2 = o2.moment2[lane];
-            o.shear2 = o2.shear2[lane];
-            o.twist = o2.twist[lane];
-          }
-          if (lane == 0) o1 = o;
-        }
-        finish(pending, i0, o1, false);
-        finish(n, it, o, false);
-        pending = -1;
         continue;
       }
-#endif
       const bool planar = (DIM == 2 && x[a][2] == x[b][2]);
       if (DIM == 2 && !planar) {
         // a 2d bond out of the plane (atoms displaced in z by hand): the 3d kernel, turns about z
@@ -911,12 +970,12 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
       finish(n, it, o, planar);
     }
   }
-  if (pending >= 0) {    // the last one alone
-    const Item &it = items[pending];
+  for (int p = 0; p < npending; p++) {    // the last ones, one by one
+    const Item &it = items[pending[p]];
     beam_kernel<3, DAMP, BREAK, EVFLAG>(
-        it, &chords[2 * (size_t)pending], &dirs[(size_t)stride * pending], x[it.a], x[it.b],
+        it, &chords[2 * (size_t)pending[p]], &dirs[(size_t)stride * pending[p]], x[it.a], x[it.b],
         rot[it.a], rot[it.b], v[it.a], v[it.b], omega[it.a], omega[it.b], o);
-    finish(pending, it, o, false);
+    finish(pending[p], it, o, false);
   }
   // a position gone to inf or NaN (the run blew up): stop now, naming the atom
   if (!std::isfinite(length2)) Seaice::check_finite(lmp, "Bond seaice_beam");
@@ -930,6 +989,78 @@ void BondSeaiceBeam::eval(std::vector<int> &broken_n)
                                    Seaice::gnum(chords[2 * n] / it.l0) + " times its length " +
                                    Seaice::gnum(it.l0) + " m");
     }
+}
+
+// the bond list loop as any x86-64 (and any other processor) runs it: 3d bonds in pairs
+template <int DIM, int DAMP, int BREAK, int EVFLAG>
+void BondSeaiceBeam::eval(std::vector<int> &broken_n)
+{
+#if defined(__GNUC__)
+  eval_lanes<v2d, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+#else
+  eval_lanes<double, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+#endif
+}
+
+#ifdef SEAICE_BEAM_AVX2
+// 3d, compiled for AVX2 (without FMA: the same roundings), 4 bonds at once
+template <int DAMP, int BREAK, int EVFLAG>
+SEAICE_BEAM_AVX2 void BondSeaiceBeam::eval3_avx2(std::vector<int> &broken_n)
+{
+  eval_lanes<v4d, 3, DAMP, BREAK, EVFLAG>(broken_n);
+}
+
+// 3d, compiled for AVX-512 (the contraction of products into FMAs is off for this file: the
+// same roundings), SEAICE_BEAM_LANES512 bonds at once
+template <int DAMP, int BREAK, int EVFLAG>
+SEAICE_AVX512_TARGET void BondSeaiceBeam::eval3_avx512(std::vector<int> &broken_n)
+{
+  eval_lanes<SEAICE_BEAM_V512, 3, DAMP, BREAK, EVFLAG>(broken_n);
+}
+template <int DAMP, int BREAK, int EVFLAG>
+SEAICE_AVX512_TARGET void BondSeaiceBeam::eval2_avx512(std::vector<int> &broken_n)
+{
+  eval_lanes<v2d, 2, DAMP, BREAK, EVFLAG>(broken_n);
+}
+#endif
+
+// the 3d loop compiled for the vector units of this processor, if any: false if none
+bool BondSeaiceBeam::eval_wide(int key, std::vector<int> &broken_n)
+{
+#ifdef SEAICE_BEAM_AVX2
+  if (key >= 8 && Seaice::have_avx512()) {
+    switch (key) {
+      // clang-format off
+      case 8: eval2_avx512<0, 0, 0>(broken_n); break;
+      case 9: eval2_avx512<0, 0, 1>(broken_n); break;
+      case 10: eval2_avx512<0, 1, 0>(broken_n); break;
+      case 11: eval2_avx512<0, 1, 1>(broken_n); break;
+      case 12: eval2_avx512<1, 0, 0>(broken_n); break;
+      case 13: eval2_avx512<1, 0, 1>(broken_n); break;
+      case 14: eval2_avx512<1, 1, 0>(broken_n); break;
+      default: eval2_avx512<1, 1, 1>(broken_n); break;
+        // clang-format on
+    }
+    return true;
+  }
+  if (key < 8 && (Seaice::have_avx512() || have_avx2())) {
+    const bool wide = Seaice::have_avx512();
+    switch (key) {
+      // clang-format off
+      case 0: wide ? eval3_avx512<0, 0, 0>(broken_n) : eval3_avx2<0, 0, 0>(broken_n); break;
+      case 1: wide ? eval3_avx512<0, 0, 1>(broken_n) : eval3_avx2<0, 0, 1>(broken_n); break;
+      case 2: wide ? eval3_avx512<0, 1, 0>(broken_n) : eval3_avx2<0, 1, 0>(broken_n); break;
+      case 3: wide ? eval3_avx512<0, 1, 1>(broken_n) : eval3_avx2<0, 1, 1>(broken_n); break;
+      case 4: wide ? eval3_avx512<1, 0, 0>(broken_n) : eval3_avx2<1, 0, 0>(broken_n); break;
+      case 5: wide ? eval3_avx512<1, 0, 1>(broken_n) : eval3_avx2<1, 0, 1>(broken_n); break;
+      case 6: wide ? eval3_avx512<1, 1, 0>(broken_n) : eval3_avx2<1, 1, 0>(broken_n); break;
+      default: wide ? eval3_avx512<1, 1, 1>(broken_n) : eval3_avx2<1, 1, 1>(broken_n); break;
+        // clang-format on
+    }
+    return true;
+  }
+#endif
+  return false;
 }
 
 /* ---------------------------------------------------------------------- */

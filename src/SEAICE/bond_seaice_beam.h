@@ -96,6 +96,12 @@ class BondSeaiceBeam : public Bond {
   void make_item(int, Item &, double *);
   void make_items();
   template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval(std::vector<int> &);
+  bool eval_wide(int, std::vector<int> &);
+  template <int DAMP, int BREAK, int EVFLAG> void eval3_avx2(std::vector<int> &);
+  template <int DAMP, int BREAK, int EVFLAG> void eval3_avx512(std::vector<int> &);
+  template <int DAMP, int BREAK, int EVFLAG> void eval2_avx512(std::vector<int> &);
+  template <class V, int DIM, int DAMP, int BREAK, int EVFLAG> void eval_lanes(std::vector<int> &);
+  template <class V, int DAMP, int BREAK, int EVFLAG, class F> void beam_lanes(const int *, F &);
   void beam(int, int, int, const double *, bool, SeaiceBeam::Beam &);
   bool breaks(int, const SeaiceBeam::Beam &) const;
   double utilisation(int, const SeaiceBeam::Beam &, bool) const;

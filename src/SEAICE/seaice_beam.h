@@ -76,18 +76,27 @@ namespace SeaiceBeam {
     return bm.kb * (2.0 - bm.phi);
   }
 
-  // the vector operations on double, or on two bonds at once (v2d, GCC vector extensions)
-  template <class T> inline void cross(const T *a, const T *b, T *c)
+#if defined(__GNUC__)
+#define SEAICE_INLINE inline __attribute__((always_inline))
+#define SEAICE_LAMBDA_INLINE __attribute__((always_inline))
+#else
+#define SEAICE_INLINE inline
+#define SEAICE_LAMBDA_INLINE
+#endif
+
+  // the vector operations on double, or on several bonds at once (V, GCC vector extensions);
+  // always inlined, so that a kernel compiled for wider vector units gets them in its own code
+  template <class T> SEAICE_INLINE void cross(const T *a, const T *b, T *c)
   {
     c[0] = a[1] * b[2] - a[2] * b[1];
     c[1] = a[2] * b[0] - a[0] * b[2];
     c[2] = a[0] * b[1] - a[1] * b[0];
   }
-  template <class T> inline T dot(const T *a, const T *b)
+  template <class T> SEAICE_INLINE T dot(const T *a, const T *b)
   {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   }
-  template <class T> inline void rotate(const T *r, const T *v, T *out)    // out = R v
+  template <class T> SEAICE_INLINE void rotate(const T *r, const T *v, T *out)    // out = R v
   {
     for (int k = 0; k < 3; k++)
       out[k] = r[3 * k] * v[0] + r[3 * k + 1] * v[1] + r[3 * k + 2] * v[2];
@@ -105,18 +114,18 @@ namespace SeaiceBeam {
     return std::fabs(a);
   }
 #if defined(__GNUC__)
-#define SEAICE_PAIRS 1
+  // lanes of 2 (SSE2, any x86-64), 4 (AVX2) and 8 (AVX-512) bonds
   typedef double v2d __attribute__((vector_size(16)));
-  inline v2d vmax(v2d a, v2d b)
+  typedef double v4d __attribute__((vector_size(32)));
+  typedef double v8d __attribute__((vector_size(64)));
+  template <class V> SEAICE_INLINE V vmax(V a, V b)
   {
     return (a < b) ? b : a;
   }
-  inline v2d vabs(v2d a)
+  template <class V> SEAICE_INLINE V vabs(V a)
   {
     return (a < 0.0) ? -a : a;
   }
-#else
-#define SEAICE_PAIRS 0
 #endif
 
   /* ----------------------------------------------------------------------
@@ -138,13 +147,8 @@ namespace SeaiceBeam {
   };
   using Out = OutT<double>;
 
-#if defined(__GNUC__)
-#define SEAICE_INLINE inline __attribute__((always_inline))
-#else
-#define SEAICE_INLINE inline
-#endif
-
-  // the 3d beam: d = x_b - x_a, vr = v_b - v_a; T = double, or v2d for two bonds at once
+  // the 3d beam: d = x_b - x_a, vr = v_b - v_a; T = double, or v2d, v4d, v8d for 2, 4 or 8
+  // bonds at once
   template <class T, int DAMP, int LOADS, int ENERGY, class K>
   SEAICE_INLINE void beam3(const K &k, const T *li, const T *dir, const T *d, const T *ra,
                            const T *rb, const T *vr, const T *wa, const T *wb, OutT<T> &o)
