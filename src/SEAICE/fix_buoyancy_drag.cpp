@@ -26,6 +26,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -553,12 +554,12 @@ void FixBuoyancyDrag::side_view()
   double *radius = atom->radius;
   double *rmass = atom->rmass;
   int *mask = atom->mask;
-  const int nlocal = atom->nlocal;
-  const double dt = update->dt;
+  const int nlocal = atom->nlocal, bit = groupbit, up = vert;
+  const double dt = update->dt, level = sea_level;
   const double wg = rho_w * gravity;
-  const bool translational = (cd > 0.0 || clin > 0.0);
+  const bool translational = (cd > 0.0 || clin > 0.0), rotational = (crot > 0.0);
+  const double quad = 0.5 * rho_w * cd, lin = clin, turn = crot * rho_w;
   const double icoef = Seaice::default_inertia(dim);
-  const double vref_area = (dim == 2) ? 2.0 : MY_PI;
   double e1 = 0.0, e2 = 0.0;
   auto tally = [&](double fd, double va, double h) {
     e1 -= fd * (va + 0.5 * h);
@@ -566,53 +567,89 @@ void FixBuoyancyDrag::side_view()
   };
 
   double sum = 0.0;    // of heights, velocities and forces: inf or NaN if any is
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    sum += x[i][vert] + v[i][0] + v[i][1] + v[i][2] + f[i][0] + f[i][1] + f[i][2];
-    const double r = radius[i];
-    const double depth = r - (x[i][vert] - sea_level);
-    if (depth <= 0.0) continue;    // dry: neither buoyancy nor water drag
+  double fb_sum = 0.0, fd_sum[3] = {0.0, 0.0, 0.0};
+  // one loop per dimension (D, a constant), for currents that are the same for every particle
+  // (their values in registers) and for per-atom currents: flow(i, u) gives particle i's
+  auto loop = [&](auto dc, auto flow) {
+    constexpr int D = decltype(dc)::value;
+    const double vref_area = (D == 2) ? 2.0 : MY_PI;
+    for (int i = 0; i < nlocal; i++) {
+      if (!(mask[i] & bit)) continue;
+      double *vi = v[i], *fi = f[i];
+      sum += x[i][up] + vi[0] + vi[1] + vi[2] + fi[0] + fi[1] + fi[2];
+      const double r = radius[i];
+      const double depth = r - (x[i][up] - level);
+      if (depth <= 0.0) continue;    // dry: neither buoyancy nor water drag
 
-    const double vsub = submerged_volume(dim, r, depth);
-    const double fb = wg * vsub;
-    f[i][vert] += fb;
-    fsum[0] += fb;
+      // submerged_volume(D, r, depth), and of the whole particle
+      const double vfull = (D == 2) ? MY_PI * r * r : 4.0 / 3.0 * MY_PI * r * r * r;
+      const double vsub = (depth >= 2.0 * r) ? vfull : submerged_volume(D, r, depth);
+      const double fb = wg * vsub;
+      fi[up] += fb;
+      fb_sum += fb;
 
-    const double frac = vsub / submerged_volume(dim, r, 2.0 * r);
-    const double m = rmass[i];
-    if (translational) {
-      // submerged projected area: the fraction of the full cross-section 2r (2d) or pi r^2 (3d)
-      const double area = frac * vref_area * r * (dim == 2 ? 1.0 : r);
-      double vrel[3], speed2 = 0.0;
-      for (int k = 0; k < dim; k++) {
-        vrel[k] = v[i][k] - flow_at(current, k, i);
-        speed2 += vrel[k] * vrel[k];
+      const double frac = vsub / vfull;
+      const double m = rmass[i];
+      if (translational) {
+        // submerged projected area: the fraction of the full cross-section 2r (2d) or pi r^2 (3d)
+        const double area = frac * vref_area * r * (D == 2 ? 1.0 : r);
+        double u[3], vrel[3], speed2 = 0.0;
+        flow(i, u);
+        for (int k = 0; k < D; k++) {
+          vrel[k] = vi[k] - u[k];
+          speed2 += vrel[k] * vrel[k];
+        }
+        const double c = quad * area * sqrt(speed2) + lin * area;
+        const double a = dt / m, g = 1.0 / (1.0 + a * c);
+        for (int k = 0; k < D; k++) {
+          const double fd = implicit_drag(a, g, vi[k], fi[k], c * u[k], c);
+          tally(fd, vi[k], 0.5 * a * (fi[k] + fd));
+          fi[k] += fd;
+          fd_sum[k] += fd;
+        }
       }
-      const double c = 0.5 * rho_w * cd * area * sqrt(speed2) + clin * area;
-      const double a = dt / m, g = 1.0 / (1.0 + a * c);
-      for (int k = 0; k < dim; k++) {
-        const double u = flow_at(current, k, i);
-        const double fd = implicit_drag(a, g, v[i][k], f[i][k], c * u, c);
-        tally(fd, v[i][k], 0.5 * a * (f[i][k] + fd));
-        f[i][k] += fd;
-        fsum[1 + k] += fd;
+      if (rotational) {
+        const double inertia = icoef * m * r * r;
+        const double r4 = r * r * r * r * (D == 2 ? 1.0 : r);
+        const int k0 = (D == 2) ? 2 : 0;
+        double *wi = omega[i], *ti = torque[i];
+        double w2 = 0.0;
+        for (int k = k0; k < 3; k++) w2 += wi[k] * wi[k];
+        const double c = turn * frac * r4 * sqrt(w2);
+        const double a = dt / inertia, g = 1.0 / (1.0 + a * c);
+        for (int k = k0; k < 3; k++) {
+          const double td = implicit_drag(a, g, wi[k], ti[k], 0.0, c);
+          tally(td, wi[k], 0.5 * a * (ti[k] + td));
+          ti[k] += td;
+        }
       }
     }
-    if (crot > 0.0) {
-      const double inertia = icoef * m * r * r;
-      const double r4 = r * r * r * r * (dim == 2 ? 1.0 : r);
-      const int k0 = (dim == 2) ? 2 : 0;
-      double w2 = 0.0;
-      for (int k = k0; k < 3; k++) w2 += omega[i][k] * omega[i][k];
-      const double c = crot * rho_w * frac * r4 * sqrt(w2);
-      const double a = dt / inertia, g = 1.0 / (1.0 + a * c);
-      for (int k = k0; k < 3; k++) {
-        const double td = implicit_drag(a, g, omega[i][k], torque[i][k], 0.0, c);
-        tally(td, omega[i][k], 0.5 * a * (torque[i][k] + td));
-        torque[i][k] += td;
-      }
-    }
+  };
+  bool uniform = true;
+  for (int k = 0; k < dim; k++)
+    if (current.style[k] == ATOM) uniform = false;
+  const double u0 = current.value[0], u1 = current.value[1], u2 = current.value[2];
+  auto same = [=](int, double *u) {
+    u[0] = u0;
+    u[1] = u1;
+    u[2] = u2;
+  };
+  auto each = [&](int i, double *u) {
+    for (int k = 0; k < 3; k++) u[k] = flow_at(current, k, i);
+  };
+  if (dim == 2) {
+    if (uniform)
+      loop(std::integral_constant<int, 2>(), same);
+    else
+      loop(std::integral_constant<int, 2>(), each);
+  } else {
+    if (uniform)
+      loop(std::integral_constant<int, 3>(), same);
+    else
+      loop(std::integral_constant<int, 3>(), each);
   }
+  fsum[0] += fb_sum;
+  for (int k = 0; k < dim; k++) fsum[1 + k] += fd_sum[k];
   if (!std::isfinite(sum)) check_finite();
   finish_tally(e1, e2);
 }
