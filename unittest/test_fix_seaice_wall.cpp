@@ -122,6 +122,93 @@ TEST_F(Wall, PushedWallSettlesWhereTheIceHoldsItsForce)
   EXPECT_NEAR(eval("f_w[6]"), 0.0, 1e-8);
 }
 
+// a column of n floes of radius r, h = 1 m along x, touching, from x = 0 (pair ridge, K_Ic
+// = 0, damped), a fixed damped wall at x = 0; the caller adds the other wall
+std::string column(int n, double r)
+{
+  std::string d = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                  "comm_modify vel yes\nboundary f p p\nneighbor 1.0 bin\n"
+                  "region box block -10 " +
+                  num(2 * r * n + 50) +
+                  " -50 50 -0.5 0.5\ncreate_box 1 box\n"
+                  "fix th all property/atom d_thickness\n";
+  for (int i = 0; i < n; i++) d += "create_atoms 1 single " + num(r * (2 * i + 1)) + " 0 0\n";
+  return d + "set group all diameter " + num(2 * r) + "\nset group all d_thickness 1.0\n" +
+         "set group all mass " + num(RHO * PI * r * r) +
+         "\npair_style ridge\npair_coeff * * 2e7 0.185 0.4 0 0.5\n"
+         "fix 2d all enforce2d\nfix wl all seaice/wall xlo 0.0 2e7 zeta 0.5\n"
+         "timestep 0.005\n";
+}
+
+TEST_F(Wall, ServoWallHoldsItsForceOnASpringColumn)
+{
+  // n floes in a row between a fixed wall and a servo wall that holds F: at rest every
+  // contact carries F, the wall springs E h and the floe contacts E h_min overlap by F / (E h),
+  // so the servo wall stands at 2 n r - (n + 1) F / (E h); it starts 2 m away, out of contact
+  // (it closes at vmax), and holds F whatever the gain up to its stability limit (1, its own
+  // dashpot counted in the stiffness)
+  const int n = 4;
+  const double r = 10.0, F = 3e5, k = E * 1.0;
+  for (double gain : {0.05, 1.0}) {
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(column(n, r) + "fix nve all nve/sphere disc\nfix wr all seaice/wall xhi " +
+         num(2 * n * r + 2.0) + " 2e7 zeta 0.3 servo " + num(F) + " vmax 0.5 gain " + num(gain) +
+         "\nthermo_style custom step f_wr f_wr[3] f_wr[6]\nrun 30000\n");
+    EXPECT_NEAR(eval("f_wr"), F, 1e-6 * F) << gain;
+    EXPECT_NEAR(eval("f_wr[3]"), 2 * n * r - (n + 1) * F / k, 1e-6) << gain;
+    EXPECT_NEAR(eval("f_wr[6]"), 0.0, 1e-8) << gain;
+    EXPECT_NEAR(eval("f_wl"), F, 1e-6 * F) << gain;
+  }
+}
+
+TEST_F(Wall, ServoWallCarryingAFloePushesTheColumnThroughIt)
+{
+  // the same column with its last floe glued to the servo wall (carry): the ice's force on
+  // that floe is the wall's; at rest it stands at r - F / k + (n - 1)(2 r - F / k), the plane
+  // (placed 5 m beyond it, touching none) moves with it; a carried floe has the wall's
+  // velocity (not the one it was given) and does not turn.  The gain is below the limit that
+  // the contact's dashpot sets (2 / (1 + 2 beta), beta = gamma_n / (k_n dt) = 17 here)
+  const int n = 4;
+  const double r = 10.0, F = 3e5, k = E * 1.0;
+  deck(column(n, r) + "group glued id " + std::to_string(n) +
+       "\ngroup free subtract all glued\nfix nve free nve/sphere disc\n"
+       "velocity glued set 0 0.3 0\nfix wr free seaice/wall xhi " +
+       num(2 * n * r + 5.0) + " 2e7 servo " + num(F) +
+       " vmax 0.5 gain 0.02 mass 1e7 carry glued\n"
+       "thermo_style custom step f_wr f_wr[3]\nrun 30000\n");
+  const double xc = r - F / k + (n - 1) * (2 * r - F / k);
+  EXPECT_NEAR(eval("f_wr"), F, 1e-6 * F);
+  EXPECT_NEAR(eval("x[" + std::to_string(n) + "]"), xc, 1e-6);
+  EXPECT_NEAR(eval("f_wr[3]"), xc + r + 5.0, 1e-6);
+  EXPECT_EQ(eval("vy[" + std::to_string(n) + "]"), 0.0);
+  EXPECT_EQ(gather("omega", 3)[3 * (n - 1) + 2], 0.0);
+  EXPECT_NEAR(eval("f_wl"), F, 1e-6 * F);
+}
+
+TEST_F(Wall, ServoWallThroughRestart)
+{
+  // the servo's state is the wall's position and velocity: a run cut by a restart file goes on
+  // as the uncut run (positions and the wall to round-off)
+  const int n = 4;
+  const double r = 10.0;
+  const std::string servo = "fix nve all nve/sphere disc\nfix wr all seaice/wall xhi 82.0 2e7 "
+                            "servo 3e5 vmax 0.5\nthermo_style custom step f_wr[3] f_wr[6]\n";
+  deck(column(n, r) + servo + "run 400\n");
+  const double pos = eval("f_wr[3]"), x4 = eval("x[4]");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck(column(n, r) + servo + "run 200\nrun 0\nwrite_restart test_servo.restart\n");
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  deck("read_restart test_servo.restart\nfix th all property/atom d_thickness\n"
+       "neighbor 1.0 bin\nfix 2d all enforce2d\nfix wl all seaice/wall xlo 0.0 2e7 zeta 0.5\n" +
+       servo + "run 200\n");
+  EXPECT_NEAR(eval("f_wr[3]"), pos, 1e-9);
+  EXPECT_NEAR(eval("x[4]"), x4, 1e-9);
+  remove("test_servo.restart");
+}
+
 TEST_F(Wall, PositionThroughRestart)
 {
   const double r = 10.0, h = 1.0;
@@ -152,6 +239,12 @@ TEST_F(Wall, Errors)
   EXPECT_LMP_ERROR("vel needs a value", deck("fix w all seaice/wall xlo 0 2e7 vel"));
   EXPECT_LMP_ERROR("force -1: must be > 0", deck("fix w all seaice/wall xlo 0 2e7 force -1"));
   EXPECT_LMP_ERROR("mass 0: must be > 0", deck("fix w all seaice/wall xlo 0 2e7 mass 0"));
+  EXPECT_LMP_ERROR("servo: needs vmax", deck("fix w all seaice/wall xlo 0 2e7 servo 1e5"));
+  EXPECT_LMP_ERROR("gain 1.5: must be > 0 and <= 1",
+                   deck("fix w all seaice/wall xlo 0 2e7 servo 1e5 vmax 1 gain 1.5"));
+  EXPECT_LMP_ERROR("force and servo exclude each other",
+                   deck("fix w all seaice/wall xlo 0 2e7 servo 1e5 vmax 1 force 1e5"));
+  EXPECT_LMP_ERROR("carry rows: no such group", deck("fix w all seaice/wall xlo 0 2e7 carry rows"));
   EXPECT_LMP_ERROR("requires a per-atom floe thickness.*d_hh",
                    deck("fix w all seaice/wall xlo 0 2e7 thickness hh\nrun 0"));
 }

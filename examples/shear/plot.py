@@ -12,14 +12,17 @@ its extension axis at +45.
 
 Each DIR (default .) is a run folder (stress_NAME.dat, final_NAME.dump, pairs_NAME.dump,
 flags_NAME.dump, field.data.in of in.shear) or a folder of run folders (a sweep's kic.runs).
-K_Ic is read from NAME = k<K_Ic>[_plane][_redist] or from the folder name kic=<K_Ic>.  Without
+K_Ic is read from NAME = k<K_Ic>[_plane|_servo][_redist] or from the folder name kic=<K_Ic>.  Without
 --check: writes shear_stress.png, snapshots.png, localisation.png, drops.png and the figures as CSV (--csv, default shear.csv) into the
 current folder.  With --json: the figures of the one run in DIR.  With --check: exits 1 unless
 the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
 failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
 the intact (load-bearing) contacts' major axis of the jammed run (K_Ic = 0) within ANGLE_TOL
 of the compression axis (-45 degrees), with an anisotropy of at least MIN_ANISOTROPY; without
-redistribution the energy ledger's total in the shear within LEDGER_TOL of the walls' work.  The
+redistribution the energy ledger's total in the shear within LEDGER_TOL of the walls' work; with
+the servo (wall = servo) the normal stress over the steady part within SERVO_TOL of its target
+and the field sheared through its depth (the mean deformation per floe per unit imposed shear
+strain at least MIN_INSIDE).  The
 other axes are printed, not checked: the failed contacts' is not along the compression axis
 in the full runs (README), and the intact contacts' of a ridging short variant is chaotic (the
 same run on three builds that differ only in the round-off of fix buoyancy/drag gave -32, -34
@@ -40,6 +43,12 @@ MIN_ANISOTROPY = 0.05   # measured on the short variants: 0.078 (K_Ic = 0), 0.15
 STEADY = 0.5            # the steady part of the record: the last half of the shear strain
 WINDOW = 0.02           # of shear strain: the displacements of the deformation field
 LEDGER_TOL = 0.01       # the ledger's total within this fraction of the walls' work
+SERVO_TOL = 0.25        # the servo's normal stress (steady median) off its target, at most: the
+                        # short variant at 2 m/s measured 0.86 of it (without the servo's
+                        # integral, 0.37 of a 3e3 Pa target; the rows at a fixed distance do not
+                        # hold one at all)
+MIN_INSIDE = 0.3        # mean deformation per floe over the imposed shear, with the servo's rows
+                        # (planes with friction: 0.002-0.005 in the full runs, README)
 
 
 def figures(kic, folder, name):
@@ -58,7 +67,8 @@ def figures(kic, folder, name):
     steady = gamma >= STEADY * gamma[-1]
     tags = name.split("_")[1:]
     sizes = analysis.stress_drop_sizes(tau[gamma > 0.02], 0.1)
-    fig = dict(kic=kic, wall="plane" if "plane" in tags else "rows",
+    wall = "plane" if "plane" in tags else ("servo" if "servo" in tags else "rows")
+    fig = dict(kic=kic, wall=wall,
                redistribute=int("redist" in tags), floes=len(final["x"]),
                gamma_end=float(gamma[-1]),
                tau_steady=float(np.median(tau[steady])), tau_peak=float(tau.max()),
@@ -66,6 +76,13 @@ def figures(kic, folder, name):
                failed_fraction_steady=float(np.nanmedian(ffail[steady])),
                contacts_end=int(ncont[-1]), failures=int(t["c_rp[5]"][-1]),
                **analysis.drop_figures(sizes))
+    fig["ratio_steady"] = fig["tau_steady"] / fig["sigma_steady"] if fig["sigma_steady"] else np.nan
+    if "v_target" in t and wall == "servo":  # the servo's normal stress, and its rows' distance
+        target = float(t["v_target"][-1])
+        fig.update(sigma_target=target, sigma_held=fig["sigma_steady"] / target,
+                   sigma_q25=float(np.percentile(sigma[steady], 25)),
+                   sigma_q75=float(np.percentile(sigma[steady], 75)),
+                   gap_change=float(t["v_ytop"][-1] / t["v_ytop"][0] - 1))
     for what, sel in (("failed", flag == 1), ("intact", flag == 0)):
         _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
         fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,
@@ -120,6 +137,16 @@ def check_kind(runs):
                             f"K_Ic {fig['kic']:.4g}: the energy ledger closes with the walls' "
                             f"work in the shear, total within {fig['ledger_closure']:.2g} of "
                             f"{fig['wall_work']:.4g} J (< {LEDGER_TOL:g})")
+    for fig, *_ in runs:
+        if "sigma_held" in fig:
+            ok &= sweep.say(abs(fig["sigma_held"] - 1) < SERVO_TOL,
+                            f"{label(fig)}: the servo holds the normal stress, "
+                            f"{fig['sigma_steady']:.4g} Pa against {fig['sigma_target']:.4g} "
+                            f"(within {SERVO_TOL:g})")
+            ok &= sweep.say(fig["loc_mean_f10"] >= MIN_INSIDE,
+                            f"{label(fig)}: its rows shear the field through its depth, mean "
+                            f"deformation per floe {fig['loc_mean_f10']:.3g} of the imposed "
+                            f"(>= {MIN_INSIDE:g})")
     for fig, *_ in zero:
         ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
     for fig, *_ in ridged:

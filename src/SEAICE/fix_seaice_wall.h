@@ -22,13 +22,15 @@ namespace LAMMPS_NS {
 // moves at constant velocity: elastic normal spring k_n = E h_i per floe (Granular.jl's
 // frictionless linear wall), an optional dashpot, optional Coulomb friction regularised by a
 // tangential dashpot (to drive shear); or pushed by a constant force instead of moving at a
-// constant velocity (Granular.jl's normal-stress wall)
+// constant velocity (Granular.jl's normal-stress wall), or moved by a servo to hold a normal
+// force; optionally carrying a group of floes glued to it (a rough wall)
 class FixSeaiceWall : public Fix {
  public:
   FixSeaiceWall(class LAMMPS *, int, char **);
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void initial_integrate(int) override;
   void post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -46,12 +48,16 @@ class FixSeaiceWall : public Fix {
   bigint pos_step;           // the step pos belongs to
   double vnormal, vslide;    // the wall's velocity along its axis and along the other (m/s)
   double youngs, zeta, mu;
-  double push, wall_mass;    // force keyword: the wall pushed towards the field (N), its mass
+  double push, wall_mass;      // force keyword: the wall pushed towards the field (N), its mass
+  double servo, gain, vmax;    // servo keyword: the normal force the wall's motion holds (N),
+                               // the fraction of the error it corrects per step, its top speed
+  double vservo;    // the servo's integral: its velocity inwards without this step's error (m/s)
+  int carry, carrybit;    // the group of floes glued to the wall (-1: none)
   std::string thickness_name;
   int ithickness;
-  double local[5];        // this rank's: normal force on the wall, tangential force, contacts, the
-                          // energy in its springs, the power its dashpot and friction take out
-                          // (N, N, -, J, W)
+  double local[6];        // this rank's: normal force on the wall, tangential force, contacts, the
+                          // energy in its springs, the power its dashpot and friction take out,
+                          // the stiffness of its contacts (N, N, -, J, W, N/m)
   double force_old[2];    // this rank's force on the floes along the axis and the wall (N)
   double work;            // the wall's work on the ice so far, trapezoidal (J)
   double dissipated;      // this rank's energy taken out by the dashpot and friction (J)

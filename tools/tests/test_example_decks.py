@@ -41,6 +41,7 @@ WORDS = {
                        "field": "@field --periodic x --walls none",
                        "wall_stress": "1e5"},  # 0 takes the compaction's stress: -skiprun has none
     "shear/in.shear_plane": {"wall": "rows"},
+    "shear/in.shear_servo": {"wall": "rows"},
     "uniaxial/in.uniaxial": {"name": "test", "dist": "powerlaw", "wall": "plane",
                              "redistribute": "yes", "field": "@field --periodic y --walls none"},
     "uniaxial/in.uniaxial_plane": {"wall": "rows"},
