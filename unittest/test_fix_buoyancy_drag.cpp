@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 using namespace SeaiceTest;
 
@@ -412,6 +413,56 @@ TEST_F(BuoyancyDrag, PlanViewThinFloeFollowsCurrentStably)
   }
 }
 
+// integrate yes: the fix moves its floes itself, the drag in the final half kick's pass; the
+// same bits as fix nve/sphere disc + the drag in post_force + fix enforce2d, on a field of
+// 144 floes in contact (floe_coulomb), with a per-atom current (and with uniform flows)
+std::string plan_field(const std::string &integrator, const std::string &current)
+{
+  std::string d = "units si\ndimension 2\natom_style sphere\natom_modify map array\n"
+                  "comm_modify vel yes\nboundary p p p\nneighbor 2.0 bin\n"
+                  "region box block 0 114 0 114 -0.5 0.5\ncreate_box 1 box\n";
+  for (int i = 0; i < 12; i++)
+    for (int j = 0; j < 12; j++)
+      d += "create_atoms 1 single " + num(9.5 * i + 4.75 + 0.3 * std::sin(1.3 * (i + 12 * j))) +
+           " " + num(9.5 * j + 4.75) + " 0\n";
+  d += "fix th all property/atom d_thickness\n"
+       "variable d atom 9.6+0.6*sin(7.3*id)\nset group all diameter v_d\n"
+       "variable m atom 916*PI*(v_d/2)^2*(1+0.2*cos(id))\nset group all mass v_m\n"
+       "variable h atom 1+0.2*cos(id)\nset group all d_thickness v_h\n"
+       "variable vx atom 0.8*sin(3.1*id)\nvariable vy atom 0.8*cos(2.3*id)\n"
+       "velocity all set v_vx v_vy 0\nvariable w atom 0.05*sin(1.7*id)\n"
+       "set group all omega 0 0 0.02\n"
+       "pair_style floe_coulomb\npair_coeff * * 1e6 0.3 0.3 0.1\n"
+       "variable ux atom 0.1+0.001*y\n" +
+       integrator + "\n" + "fix bd all buoyancy/drag plan current " + current + " 0.05 wind 5 -8" +
+       (integrator.empty() ? " integrate yes" : "") + "\n" +
+       (integrator.empty() ? "" : "fix 2d all enforce2d\n") + "timestep 0.01\n";
+  return d;
+}
+
+TEST(BuoyancyDragIntegrate, SameBitsAsNveSphereAndTheDrag)
+{
+  for (const char *current : {"v_ux", "0.1"}) {
+    std::vector<std::vector<double>> seen[2];
+    for (int pass = 0; pass < 2; pass++) {
+      auto lmp = make_lammps(MPI_COMM_WORLD);
+      run_deck(lmp, plan_field(pass == 0 ? "fix nve all nve/sphere disc" : "", current));
+      for (int s = 0; s < 4; s++) {
+        run_deck(lmp, "run " + std::to_string(s == 0 ? 0 : 100) + "\n");
+        for (const char *name : {"x", "v", "f", "omega", "torque"})
+          seen[pass].push_back(gather(lmp, name, 3));
+        seen[pass].push_back({eval(lmp, "f_bd"), eval(lmp, "f_bd[2]"), eval(lmp, "f_bd[3]")});
+      }
+      delete lmp;
+    }
+    ASSERT_EQ(seen[0].size(), seen[1].size());
+    for (size_t k = 0; k < seen[0].size(); k++)
+      for (size_t i = 0; i < seen[0][k].size(); i++)
+        ASSERT_EQ(seen[0][k][i], seen[1][k][i]) << "current " << current << ": checkpoint " << k / 6
+                                                << ", value " << k % 6 << " [" << i << "]";
+  }
+}
+
 // ---------------------------------------------------------------- restart
 
 TEST_F(BuoyancyDrag, RestartKeepsDissipatedEnergy)
@@ -555,6 +606,15 @@ TEST_F(BuoyancyDrag, ErrorsOnAtomStyleAndDimension)
 {
   deck("units si\natom_style atomic\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\n");
   EXPECT_LMP_ERROR("requires an atom style with radius", deck("fix bd all buoyancy/drag side"));
+}
+
+TEST_F(BuoyancyDrag, ErrorIntegrateWithAnotherIntegrator)
+{
+  deck(plan2d(10.0, 1.0, 3e5));
+  EXPECT_LMP_ERROR("integrate yes moves 1 atoms that fix nve",
+                   deck("fix bd all buoyancy/drag plan integrate yes\nrun 0"));
+  EXPECT_LMP_ERROR("'integrate' is only valid with 'plan'",
+                   deck("fix bds all buoyancy/drag side integrate yes"));
 }
 
 TEST_F(BuoyancyDrag, ErrorPlanIn3D)

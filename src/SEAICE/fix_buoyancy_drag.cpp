@@ -13,6 +13,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
@@ -88,6 +89,7 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
   ca_skin = 2.5e-4;
   draft_fraction = 0.9;
   thickness_name = "thickness";
+  integrate = false;
 
   auto need = [&](int iarg, int n) {
     if (iarg + n >= narg)
@@ -149,6 +151,14 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
       iarg += 2;
     } else if (strcmp(key, "current") == 0) {
       iarg = parse_flow(current, iarg, narg, arg);
+    } else if (strcmp(key, "integrate") == 0) {
+      only(key, PLAN);
+      need(iarg, 1);
+      if (strcmp(arg[iarg + 1], "yes") != 0 && strcmp(arg[iarg + 1], "no") != 0)
+        error->all(FLERR, std::string("Illegal fix buoyancy/drag integrate value '") +
+                              arg[iarg + 1] + "': must be yes or no");
+      integrate = strcmp(arg[iarg + 1], "yes") == 0;
+      iarg += 2;
     } else if (strcmp(key, "wind") == 0) {
       only(key, PLAN);
       iarg = parse_flow(wind, iarg, narg, arg);
@@ -180,6 +190,7 @@ FixBuoyancyDrag::FixBuoyancyDrag(LAMMPS *lmp, int narg, char **arg)
   extvector = 1;
   restart_global = 1;
   dynamic_group_allow = 1;
+  time_integrate = integrate ? 1 : 0;
   for (double &v : fsum) v = 0.0;
   for (double &v : vec_all) v = 0.0;
   make_grid(current, "current");
@@ -202,7 +213,7 @@ FixBuoyancyDrag::~FixBuoyancyDrag()
 
 int FixBuoyancyDrag::setmask()
 {
-  return POST_FORCE;
+  return integrate ? INITIAL_INTEGRATE | FINAL_INTEGRATE : POST_FORCE;
 }
 
 /* ----------------------------------------------------------------------
@@ -357,6 +368,24 @@ void FixBuoyancyDrag::init()
   if (drag && !(update->dt > 0.0))
     error->all(FLERR, "Fix buoyancy/drag: the timestep is " + Seaice::gnum(update->dt) +
                           " s: its implicit drag needs a timestep > 0 (set one with 'timestep')");
+
+  // integrate yes: this fix moves its floes, no other fix may
+  if (integrate) {
+    if (utils::strmatch(update->integrate_style, "^respa"))
+      error->all(FLERR, "Fix buoyancy/drag plan integrate yes does not support run_style respa");
+    for (int n = 0; n < modify->nfix; n++) {
+      Fix *other = modify->fix[n];
+      if (other == this || !other->time_integrate) continue;
+      int both = 0, all = 0;
+      for (int i = 0; i < atom->nlocal; i++)
+        if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) both++;
+      MPI_Allreduce(&both, &all, 1, MPI_INT, MPI_SUM, world);
+      if (all)
+        error->all(FLERR, "Fix buoyancy/drag " + std::string(id) + " integrate yes moves " +
+                              std::to_string(all) + " atoms that fix " + other->id + " (" +
+                              other->style + ") moves too: leave that fix out for them");
+    }
+  }
 
   // another buoyancy/drag fix of the same view earlier in the list that acts on some of the
   // same atoms counts their buoyancy (side) or drag (plan) twice
@@ -527,7 +556,49 @@ void FixBuoyancyDrag::post_force(int /*vflag*/)
   if (mode == SIDE)
     side_view();
   else
-    plan_view();
+    plan_view(false);
+}
+
+/* ----------------------------------------------------------------------
+   integrate yes (plan view): the floes' first half kick and drift, as fix nve/sphere disc
+   does them (the same arithmetic), in the plane: x, y and the spin about z
+------------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::initial_integrate(int /*vflag*/)
+{
+  double *__restrict x = atom->x ? atom->x[0] : nullptr;
+  double *__restrict v = atom->v ? atom->v[0] : nullptr;
+  const double *__restrict f = atom->f ? atom->f[0] : nullptr;
+  double *__restrict omega = atom->omega ? atom->omega[0] : nullptr;
+  const double *__restrict torque = atom->torque ? atom->torque[0] : nullptr;
+  const double *__restrict radius = atom->radius;
+  const double *__restrict rmass = atom->rmass;
+  const int *__restrict mask = atom->mask;
+  const int nlocal = atom->nlocal, bit = groupbit;
+  const double dtv = update->dt, dtf = 0.5 * update->dt * force->ftm2v, dtfrotate = dtf / 0.5;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & bit)) continue;
+    const double dtfm = dtf / rmass[i];
+    v[3 * i] += dtfm * f[3 * i];
+    v[3 * i + 1] += dtfm * f[3 * i + 1];
+    x[3 * i] += dtv * v[3 * i];
+    x[3 * i + 1] += dtv * v[3 * i + 1];
+    const double dtirotate = dtfrotate / (radius[i] * radius[i] * rmass[i]);
+    omega[3 * i + 2] += dtirotate * torque[3 * i + 2];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   integrate yes: the drag (as post_force would add it, from the forces of the step, all
+   fixes' included) and the final half kick in one pass over the floes
+------------------------------------------------------------------------- */
+
+void FixBuoyancyDrag::final_integrate()
+{
+  eval_flow(current, "current");
+  eval_flow(wind, "wind");
+  for (double &v : fsum) v = 0.0;
+  plan_view(true);
 }
 
 /* ----------------------------------------------------------------------
@@ -656,7 +727,7 @@ void FixBuoyancyDrag::side_view()
 
 /* ---------------------------------------------------------------------- */
 
-void FixBuoyancyDrag::plan_view()
+void FixBuoyancyDrag::plan_view(bool kick)
 {
   double **v = atom->v;
   double **f = atom->f;
@@ -678,10 +749,15 @@ void FixBuoyancyDrag::plan_view()
   const double turn_skin = (rho_w * co_skin + rho_a * ca_skin) / 5.0;
   const double turn_o = rho_w * co_form, turn_a = rho_a * ca_form;
 
+  // kick (integrate yes): then the final half kick of fix nve/sphere disc, with the drag
+  const double dtf = 0.5 * dt * force->ftm2v, dtfrotate = dtf / 0.5;
+
   double sum = 0.0;    // of velocities and forces: inf or NaN if any is
   // one loop for flows that are the same for every floe (their values in registers) and for
-  // per-atom flows: flow(i, uo, ua) gives floe i's current and wind
-  auto loop = [&](auto flow) {
+  // per-atom flows: flow(i, uo, ua) gives floe i's current and wind; KICK: with the final
+  // half kick
+  auto loop = [&](auto flow, auto kick_tag) {
+    constexpr bool KICK = decltype(kick_tag)::value;
     for (int i = 0; i < nlocal; i++) {
       if (!(mask[i] & bit)) continue;
       double *vi = v[i], *fi = f[i];
@@ -730,7 +806,21 @@ void FixBuoyancyDrag::plan_view()
         e2 -= td * (w + 1.5 * h);
         torque[i][2] = tq + td;
       }
+      if (KICK) {
+        const double dtfm = dtf / m;
+        vi[0] += dtfm * fi[0];
+        vi[1] += dtfm * fi[1];
+        const double dtirotate = dtfrotate / (r * r * m);
+        omega[i][2] += dtirotate * torque[i][2];
+      }
     }
+  };
+  // the loop for each flow, with or without the kick
+  auto run = [&](auto flow) {
+    if (kick)
+      loop(flow, std::true_type());
+    else
+      loop(flow, std::false_type());
   };
   bool uniform = true;
   for (int k = 0; k < 2; k++)
@@ -738,14 +828,14 @@ void FixBuoyancyDrag::plan_view()
   if (uniform) {
     const double uo0 = current.value[0], uo1 = current.value[1];
     const double ua0 = wind.value[0], ua1 = wind.value[1];
-    loop([=](int, double *uo, double *ua) {
+    run([=](int, double *uo, double *ua) {
       uo[0] = uo0;
       uo[1] = uo1;
       ua[0] = ua0;
       ua[1] = ua1;
     });
   } else {
-    loop([&](int i, double *uo, double *ua) {
+    run([&](int i, double *uo, double *ua) {
       for (int k = 0; k < 2; k++) {
         uo[k] = flow_at(current, k, i);
         ua[k] = flow_at(wind, k, i);

@@ -30,7 +30,9 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void initial_integrate(int) override;
   void post_force(int) override;
+  void final_integrate() override;
   double compute_scalar() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
@@ -67,6 +69,7 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   };
 
   int mode, dim, vert;
+  bool integrate;    // plan view: move the floes itself, the drag in the final half kick
   double sea_level, rho_w, rho_a, gravity;
   double cd, clin, crot;                                        // side view
   double co_form, co_skin, ca_form, ca_skin, draft_fraction;    // plan view
@@ -94,7 +97,7 @@ class FixBuoyancyDrag : public Fix, public Seaice::StableStepSource {
   // the water-line spring of a particle of radius r whose centre is u above the sea level
   double spring(double r, double u) const;
   void side_view();
-  void plan_view();
+  void plan_view(bool kick);
 };
 
 }    // namespace LAMMPS_NS
