@@ -752,12 +752,14 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
 ------------------------------------------------------------------------- */
 
 template <class V, int DAMP, int BREAK, int EVFLAG, class F>
-SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish)
+SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, double &length2,
+                                              double &stretch)
 {
   constexpr int L = sizeof(V) / sizeof(double);
   double **x = atom->x, **v = atom->v, **omega = atom->omega, **rot = state->rot;
   const Item *it[L];
-  const double *xa[L], *xb[L], *va[L], *vb[L], *wa[L], *wb[L], *ra[L], *rb[L], *dir[L], *li[L];
+  const double *xa[L], *xb[L], *va[L], *vb[L], *wa[L], *wb[L], *ra[L], *rb[L], *dir[L];
+  double *li[L];    // the chords: L and 1/L
   for (int j = 0; j < L; j++) {
     it[j] = &items[nb[j]];
     const int a = it[j]->a, b = it[j]->b;
@@ -793,14 +795,24 @@ SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish)
   } k = {member(&Item::l0),  member(&Item::ka),  member(&Item::c1),  member(&Item::c2),
          member(&Item::ktw), member(&Item::cax), member(&Item::cbx), member(&Item::ctx)};
   V lv[2], dv[12], rav[9], rbv[9], dd[3], vr[3], wav[3], wbv[3];
-  for (int c = 0; c < 2; c++) lv[c] = gather(li, c);
+  for (int c = 0; c < 3; c++) dd[c] = gather(xb, c) - gather(xa, c);
+  // the chords, as chord<3>(), and the checks of the lengths (see eval_lanes)
+  const V l2 = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
+  lv[0] = l2;
+  for (int j = 0; j < L; j++) lv[0][j] = sqrt(lv[0][j]);
+  lv[1] = 1.0 / lv[0];
+  for (int j = 0; j < L; j++) {
+    li[j][0] = lv[0][j];
+    li[j][1] = lv[1][j];
+    length2 += l2[j];
+    stretch = std::max(stretch, l2[j] - 4.0 * it[j]->l0 * it[j]->l0);
+  }
   for (int c = 0; c < 12; c++) dv[c] = gather(dir, c);
   for (int c = 0; c < 9; c++) {
     rav[c] = gather(ra, c);
     rbv[c] = gather(rb, c);
   }
   for (int c = 0; c < 3; c++) {
-    dd[c] = gather(xb, c) - gather(xa, c);
     vr[c] = gather(vb, c) - gather(va, c);
     wav[c] = gather(wa, c);
     wbv[c] = gather(wb, c);
@@ -913,11 +925,12 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
   double *li0 = chords.data();
   const int BLOCK = 256;
   for (int nblock = 0; nblock < nbondlist; nblock += BLOCK) {
-    // first the chord lengths of a block of bonds: their square roots and divisions,
+    // 2d: first the chord lengths of a block of bonds: their square roots and divisions,
     // independent from bond to bond, then do not hold up the rest of the kernel (in blocks,
-    // so that the block's constants are still in the cache for the kernel)
+    // so that the block's constants are still in the cache for the kernel).  3d: in the
+    // lanes (beam_lanes), where they come L at once
     const int nend = std::min(nbondlist, nblock + BLOCK);
-    for (int n = nblock; n < nend; n++) {
+    for (int n = nblock; DIM == 2 && n < nend; n++) {
       const Item &it = items[n];
       if (it.a < 0) {
         li0[2 * n] = 1.0;
@@ -929,7 +942,7 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
       length2 += li0[2 * n];
       stretch = std::max(stretch, li0[2 * n] - 4.0 * it.l0 * it.l0);
     }
-    for (int n = nblock; n < nend; n++) {    // as chord<3>(), on contiguous data
+    for (int n = nblock; DIM == 2 && n < nend; n++) {    // as chord<3>(), on contiguous data
       const double len = sqrt(li0[2 * n]);
       li0[2 * n] = len;
       li0[2 * n + 1] = 1.0 / len;
@@ -950,7 +963,7 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
       if (DIM == 3) {
         pending[npending++] = n;
         if (npending == L) {
-          beam_lanes<V, DAMP, BREAK, EVFLAG>(pending, finish);
+          beam_lanes<V, DAMP, BREAK, EVFLAG>(pending, finish, length2, stretch);
           npending = 0;
         }
         continue;
@@ -972,6 +985,10 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
   }
   for (int p = 0; p < npending; p++) {    // the last ones, one by one
     const Item &it = items[pending[p]];
+    double *li = &chords[2 * (size_t)pending[p]];
+    chord<3>(x[it.a], x[it.b], li);
+    length2 += li[0] * li[0];
+    stretch = std::max(stretch, li[0] * li[0] - 4.0 * it.l0 * it.l0);
     beam_kernel<3, DAMP, BREAK, EVFLAG>(
         it, &chords[2 * (size_t)pending[p]], &dirs[(size_t)stride * pending[p]], x[it.a], x[it.b],
         rot[it.a], rot[it.b], v[it.a], v[it.b], omega[it.a], omega[it.b], o);
@@ -983,7 +1000,7 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
   if (stretch > 0.0 && !update->setupflag)
     for (int n = 0; n < nbondlist; n++) {
       const Item &it = items[n];
-      if (it.a < 0 || !(chords[2 * n] > 2.0 * it.l0)) continue;
+      if (it.a < 0 || bondlist[n][2] <= 0 || !(chords[2 * n] > 2.0 * it.l0)) continue;
       step_check.blown_up(lmp, "bond " + std::to_string(atom->tag[it.a]) + "-" +
                                    std::to_string(atom->tag[it.b]) + " is " +
                                    Seaice::gnum(chords[2 * n] / it.l0) + " times its length " +

@@ -101,7 +101,8 @@ class BondSeaiceBeam : public Bond {
   template <int DAMP, int BREAK, int EVFLAG> void eval3_avx512(std::vector<int> &);
   template <int DAMP, int BREAK, int EVFLAG> void eval2_avx512(std::vector<int> &);
   template <class V, int DIM, int DAMP, int BREAK, int EVFLAG> void eval_lanes(std::vector<int> &);
-  template <class V, int DAMP, int BREAK, int EVFLAG, class F> void beam_lanes(const int *, F &);
+  template <class V, int DAMP, int BREAK, int EVFLAG, class F>
+  void beam_lanes(const int *, F &, double &, double &);
   void beam(int, int, int, const double *, bool, SeaiceBeam::Beam &);
   bool breaks(int, const SeaiceBeam::Beam &) const;
   double utilisation(int, const SeaiceBeam::Beam &, bool) const;
