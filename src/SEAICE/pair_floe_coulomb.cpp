@@ -32,7 +32,7 @@
 #include <cstring>
 #include <limits>
 
-#ifdef SEAICE_AVX512
+#if defined(SEAICE_AVX512) || defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
@@ -677,11 +677,22 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
 #endif
       for (int q = 0; q < m; q++) {    // (one loop without branches)
         const int p = p0 + q, i = pi[p], j = pj[p];
-        double rsq = 0.0;
-        for (int d = 0; d < DIM; d++) {
-          const double dd = x[3 * i + d] - x[3 * j + d];
-          rsq += dd * dd;
+#ifdef __SSE2__
+        // (x and y of each atom in one 16-byte load: rsq = (dx^2 + dy^2) + dz^2 as below)
+        const __m128d dxy = _mm_sub_pd(_mm_loadu_pd(x + 3 * i), _mm_loadu_pd(x + 3 * j));
+        const __m128d sq = _mm_mul_pd(dxy, dxy);
+        double rsq = _mm_cvtsd_f64(_mm_add_sd(sq, _mm_unpackhi_pd(sq, sq)));
+        if (DIM == 3) {
+          const double dz = x[3 * i + 2] - x[3 * j + 2];
+          rsq += dz * dz;
         }
+#else
+      double rsq = 0.0;
+      for (int d = 0; d < DIM; d++) {
+        const double dd = x[3 * i + d] - x[3 * j + d];
+        rsq += dd * dd;
+      }
+#endif
         const int c = pair_code(rsq, radius[i] + radius[j], state[p]);
         code[q] = c;
         touching[n] = q;
