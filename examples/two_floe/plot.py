@@ -28,7 +28,8 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
   python3 plot.py --ridge DIR [--json]           in.ridge's run in DIR (its ridge/ folder): W/dPE,
                                                  the drag's share, the ridge's shape; writes
                                                  ridge.png and ridge_snapshots.png (the stages)
-  python3 plot.py --ridge-table CSV              the ridge sweep's table (ridge.toml)
+  python3 plot.py --ridge-table CSV [KEY ...]    a ridge sweep's table (ridge.toml; the cases
+                                                 named by KEY, default h_thin mu)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -75,6 +76,8 @@ WEAK_BUCKLE = 0.01      # weak bonds (in.weak, sigma_t = 3e4 Pa): the first bond
                         # contact with the thinner floe's buckle below this fraction of h_min
 RIDGE_NEAR = 12.0      # m: the ridge's snapshots show this much either side of its keel
 RIDGE_BIN = 1.0        # the ridge's outline in bins of this many particle diameters
+BURST = 0.2            # in.ridge: a record with the stress above this fraction of the run's
+                       # peak is a burst (the sheet loaded to a new buckle, then broken)
 RIDGE_LEDGER_TOL = 0.05  # in.ridge: the ledger's total within this fraction of the work (its
                          # failures are violent; the tallies' error is first order in dt:
                          # measured 2.7% on the short variant)
@@ -430,12 +433,29 @@ def ridge_figures(run):
     scene = build.read_include(os.path.join(run, "floes.in"))
     e = analysis.ridging_energy(led)
     b = analysis.ledger_budget(led)
-    fig = {k: v for k, v in e.items() if k != "band"}
+    fig = {k: v for k, v in e.items() if k not in ("band", "incremental_band")}
     fig["ratio_lo"], fig["ratio_hi"] = e["band"]
+    fig["incremental_3rd_quarter"], fig["incremental_4th_quarter"] = e["incremental_band"]
     fig["ledger_closure"] = b["closure"]
+    # the shares of the whole run, and of the second half of the shortening (the ridging after
+    # the first failure and its release of elastic energy)
+    s = np.asarray(led["v_shortening"])
+    half = int(np.argmax(s >= 0.5 * (s[0] + s[-1])))
+    dw = b["work"][-1] - b["work"][half]
     for label, share in b["shares"].items():
-        fig["work_share_" + "_".join("".join(c if c.isalnum() else " " for c in label).split())] = share
+        key = "_".join("".join(c if c.isalnum() else " " for c in label).split())
+        fig["work_share_" + key] = share
+        fig["half_share_" + key] = float((b["terms"][label][-1] - b["terms"][label][half]) / dw)
     t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
+    # the second half's work done in bursts (records with the stress above BURST of the run's
+    # peak: the sheet loaded elastically to a new buckle), and W/dPE without them
+    stress = np.asarray(t["v_stress"])[:len(s)]
+    dw_rec = np.diff(b["work"][:len(stress)])
+    burst = (stress[1:] > BURST * stress.max())[half:]
+    fig["burst_share_half"] = float(dw_rec[half:][burst].sum() / dw)
+    fig["incremental_quiet"] = float((dw - dw_rec[half:][burst].sum()) / (
+        e["dpe"] - (led["c_led[6]"][half] + led["c_led[7]"][half] - led["c_led[6]"][0]
+                    - led["c_led[7]"][0])))
     fig["shortening"] = float(t["v_shortening"][-1])
     fig["nbroken"] = float(t["v_nbroken"][-1])
     fig["sail_max_particle"], fig["keel_max_particle"] = (float(t["c_ridge[1]"][-1]),
@@ -495,32 +515,41 @@ def plot_ridge(run):
     f.savefig("ridge.png", dpi=120)
     picks = sorted({int(np.argmin(abs(s_frames - q * s_frames[-1]))) for q in RIDGE_STAGES})
     xr = fig["x_ridge"]
-    ally = np.concatenate([frames[k][1]["y"] for k in picks])
+    # framed on the final ridge: the pieces the first failure throws deep are left out
+    keel, sail = max(fig["keel"], scene["draft1"]), max(fig["sail"], scene["freeboard1"])
     titles = [f"shortening {s_frames[k]:.1f} m: sail {shapes[k]['sail']:.2f} m, keel "
               f"{shapes[k]['keel']:.2f} m, width {shapes[k]['width']:.1f} m" for k in picks]
     snapshot.panel(frames, picks, "ridge_snapshots.png", titles=titles,
-                   xlim=(xr - RIDGE_NEAR, xr + RIDGE_NEAR), ylim=(ally.min() - 0.3, ally.max() + 0.3))
+                   xlim=(xr - RIDGE_NEAR, xr + RIDGE_NEAR), ylim=(-keel - 1.0, sail + 0.5))
     print("wrote ridge.png and ridge_snapshots.png")
 
 
-def print_ridge_table(csv):
-    """plot.py --ridge-table CSV: the ridge sweep (ridge.toml) as the README's table"""
-    rows = lammpsio.read_csv(csv)
-    print("| h (m) | mu | W/dPE end (last quarter) | second half | (W - drag)/dPE | drag share | "
-          "sail (m) | keel (m) | keel/sail | sail angle | keel angle | porosity (level ice) | "
-          "width (m) | closure | CPU (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+def print_ridge_table(csv, keys=("h_thin", "mu")):
+    """plot.py --ridge-table CSV [KEY ...]: a ridge sweep (ridge.toml, ridge_why.toml) as the
+    README's table, the cases named by the columns KEY"""
+    t = lammpsio.read_csv(csv)
+    rows = [{c: t[c][k] for c in t} for k in range(len(t["status"]))]
+    print(f"| {' | '.join(keys)} | W/dPE, 2nd half (3rd, 4th quarter) | without bursts "
+          "(bursts' share of W) | W/dPE, whole run | "
+          "friction / dPE, 2nd half | drag share: run, 2nd half | sail (m) | keel (m) | "
+          "keel/sail | sail, keel angle (deg) | porosity (packing) | width (m) | closure | "
+          "CPU (s) |")
+    print("|" + "---|" * (len(keys) + 13))
     for r in rows:
+        name = " | ".join(f"{r[k]:g}" if k in r and not isinstance(r[k], str) else
+                          str(r.get(k, "-")) for k in keys)
         if r.get("status") != "ok":
-            print(f"| {r['h_thin']} | {r['mu']} | {r.get('status')} |")
+            print(f"| {name} | {r.get('status')} |")
             continue
-        g = lambda k: float(r[k])
-        print(f"| {r['h_thin']} | {r['mu']} | {g('ratio'):.2f} ({g('ratio_lo'):.2f}-{g('ratio_hi'):.2f}) | "
-              f"{g('incremental'):.2f} | {g('ratio_nodrag'):.2f} | {g('drag_share'):.1%} | "
-              f"{g('sail'):.2f} | {g('keel'):.2f} | {g('keel_over_sail'):.2f} | "
-              f"{g('sail_angle'):.0f} | {g('keel_angle'):.0f} | {g('porosity'):.2f} "
-              f"({g('porosity_level'):.2f}) | {g('width'):.1f} | {g('ledger_closure'):.1e} | "
-              f"{g('cpu_s'):.0f} |")
+        g = lambda k: float(r.get(k, math.nan))
+        fr = g("half_share_contact_friction") / g("half_share_potential_gravity_buoyancy")
+        print(f"| {name} | {g('incremental'):.2f} ({g('incremental_3rd_quarter'):.2f}, "
+              f"{g('incremental_4th_quarter'):.2f}) | {g('incremental_quiet'):.2f} "
+              f"({g('burst_share_half'):.0%}) | {g('ratio'):.1f} | {fr:.2f} | "
+              f"{g('drag_share'):.1%}, {g('half_share_drag'):.1%} | {g('sail'):.2f} | "
+              f"{g('keel'):.2f} | {g('keel_over_sail'):.1f} | {g('sail_angle'):.0f}, "
+              f"{g('keel_angle'):.0f} | {g('porosity'):.2f} ({g('porosity_level'):.2f}) | "
+              f"{g('width'):.1f} | {g('ledger_closure'):.1e} | {g('cpu_s'):.0f} |")
 
 
 def ridge_tests(run):
@@ -856,7 +885,8 @@ def main():
         plot_ridge(sys.argv[sys.argv.index("--ridge") + 1])
         return
     if "--ridge-table" in sys.argv:
-        print_ridge_table(sys.argv[sys.argv.index("--ridge-table") + 1])
+        rest = sys.argv[sys.argv.index("--ridge-table") + 1:]
+        print_ridge_table(rest[0], *([tuple(rest[1:])] if rest[1:] else []))
         return
     if "--same" in sys.argv:
         rest = [a for a in sys.argv[sys.argv.index("--same") + 1:] if not a.startswith("--")]

@@ -299,17 +299,18 @@ def ledger_budget(table, prefix="c_led"):
                 closure=float(np.abs(total - total[0]).max() / work[-1]))
 
 
-def ridging_energy(table, prefix="c_led", tail=0.25):
+def ridging_energy(table, prefix="c_led", x="v_shortening", tail=0.25):
     """The ridging work over the potential-energy gain, W/dPE, from a fix ave/time record of
-    compute seaice/energy's vector with its first column the shortening (ledger_budget's
-    table): W is the work put in (value 16), dPE the change of the gravitational plus buoyancy
+    compute seaice/energy's vector beside the shortening, column x (ledger_budget's table): W is the work put in (value 16), dPE the change of the gravitational plus buoyancy
     potential (6 + 7) since the first row.  A dict: ratio (W / dPE at the end), band (the
     smallest and largest W / dPE over the last `tail` of the shortening: how much the ratio
-    still moves), incremental (dW / dPE over the second half of the shortening), ratio_nodrag
+    still moves), incremental (dW / dPE over the second half of the shortening) and
+    incremental_band (the same over its two halves, the third and the last quarter; nan where
+    the potential energy did not grow), ratio_nodrag
     ((W - drag) / dPE at the end, the drag being value 8), work, dpe and drag (J; J/m in 2d)
     at the end, and drag_share (drag / W)."""
     col = lambda k: np.asarray(table[f"{prefix}[{k}]"], float)
-    s = np.asarray(table[list(table)[1]], float)
+    s = np.asarray(table[x], float)
     work, drag = col(16) - col(16)[0], col(8) - col(8)[0]
     dpe = col(6) + col(7) - col(6)[0] - col(7)[0]
     if not (work[-1] > 0 and dpe[-1] > 0):
@@ -317,10 +318,13 @@ def ridging_energy(table, prefix="c_led", tail=0.25):
                          f"and dPE = {dpe[-1]:.4g}")
     late = (s >= s[-1] - tail * (s[-1] - s[0])) & (dpe > 0)
     r = work[late] / dpe[late]
-    half = int(np.argmax(s >= 0.5 * (s[0] + s[-1])))
-    dd = dpe[-1] - dpe[half]
+    at = lambda q: int(np.argmax(s >= s[0] + q * (s[-1] - s[0])))  # first row past fraction q
+    step = lambda i, j: ((work[j] - work[i]) / (dpe[j] - dpe[i]) if dpe[j] > dpe[i]
+                         else math.nan)
+    half, three = at(0.5), at(0.75)
     return dict(ratio=float(work[-1] / dpe[-1]), band=(float(r.min()), float(r.max())),
-                incremental=float((work[-1] - work[half]) / dd) if dd > 0 else math.nan,
+                incremental=float(step(half, -1)),
+                incremental_band=(float(step(half, three)), float(step(three, -1))),
                 ratio_nodrag=float((work[-1] - drag[-1]) / dpe[-1]), work=float(work[-1]),
                 dpe=float(dpe[-1]), drag=float(drag[-1]), drag_share=float(drag[-1] / work[-1]))
 

@@ -258,6 +258,9 @@ class RidgingEnergy(unittest.TestCase):
         self.assertAlmostEqual(e["ratio_nodrag"], 4.75)
         self.assertAlmostEqual(e["drag_share"], 0.05)
         self.assertAlmostEqual(e["incremental"], 5.0)
+        # over s = 0.5-0.8 (the first row past 0.75 is 0.8) W grows by 3, dPE by 0.8: 3.75
+        self.assertAlmostEqual(e["incremental_band"][0], 3.0 / 0.8)
+        self.assertAlmostEqual(e["incremental_band"][1], 2.0 / 0.2)
         self.assertAlmostEqual(e["band"][0], 8.0 / 1.8)
         self.assertAlmostEqual(e["band"][1], 5.0)
         self.assertAlmostEqual(e["dpe"], 2.0)
