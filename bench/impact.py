@@ -65,8 +65,9 @@ def main():
     for c in [c for c, _ in cases if c != "beam"]:
         for k, what in (("ns", "Bond per bond-step"), ("cpu_ns", "Bond CPU"), ("loop", "loop"),
                         ("cpu_loop", "loop CPU")):
-            r = statistics.median(o[k] / b[k] for b, o in zip(runs["beam"], runs[c]))
-            print(f"  ratio {c}/beam, {what}: {r:.2f}")
+            rs = [o[k] / b[k] for b, o in zip(runs["beam"], runs[c])]
+            print(f"  ratio {c}/beam, {what}: {statistics.median(rs):.2f} "
+                  f"(min {min(rs):.2f}, max {max(rs):.2f})")
 
 
 if __name__ == "__main__":
