@@ -320,17 +320,26 @@ void FixSeaiceWall::write_restart(FILE *fp)
   double mine[2] = {work, dissipated}, w[2];
   MPI_Allreduce(mine, w, 2, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    const double v[6] = {pos, static_cast<double>(pos_step), w[0], vnormal, w[1], vservo};
+    // the number of values first, so that another version's record is refused on read
+    const double v[RESTART_VALUES + 1] = {
+        RESTART_VALUES, pos, static_cast<double>(pos_step), w[0], vnormal, w[1], vservo};
     int size = sizeof(v);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(v, sizeof(double), 6, fp);
+    fwrite(v, sizeof(double), RESTART_VALUES + 1, fp);
   }
 }
 
 void FixSeaiceWall::restart(char *buf)
 {
-  double v[6];
-  memcpy(v, buf, sizeof(v));
+  double n;
+  memcpy(&n, buf, sizeof(double));
+  if (n != RESTART_VALUES)
+    error->all(FLERR,
+               "Fix seaice/wall {}: the restart file holds a wall state of another "
+               "version of the package; start from a data file instead",
+               id);
+  double v[RESTART_VALUES];
+  memcpy(v, buf + sizeof(double), sizeof(v));
   pos = v[0];
   vnormal = v[3];
   vservo = v[5];

@@ -42,7 +42,8 @@ class FixSeaiceWall : public Fix {
   double spring_energy(int i, double r, double h) const;
 
  private:
-  int axis;                  // 0: x, 1: y
+  static constexpr int RESTART_VALUES = 6;    // the wall's state in a restart file
+  int axis;                                   // 0: x, 1: y
   double side;               // +1: the wall closes the low side (pushes towards +axis), -1: high
   double pos;                // the wall's position now (m)
   bigint pos_step;           // the step pos belongs to
