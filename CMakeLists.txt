@@ -107,6 +107,13 @@ target_compile_options(seaice_styles PRIVATE -ffp-contract=off)
 # AVX-512 (whose masks make the selects safe); the values are the same
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/SEAICE/pair_floe_coulomb.cpp PROPERTIES
                             COMPILE_OPTIONS -fno-trapping-math)
+# the 3d bond loop's vector arguments and results (v4d, v8d, seaice_beam.h) never cross a call
+# (the kernels are inlined into the loops compiled for AVX2 and AVX-512), so GCC's note on their
+# calling convention without AVX does not apply (a #pragma in the file does not silence it)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/SEAICE/bond_seaice_beam.cpp PROPERTIES
+                              COMPILE_OPTIONS -Wno-psabi)
+endif()
 
 add_executable(lmp_seaice src/main.cpp)
 target_link_libraries(lmp_seaice PRIVATE seaice_styles)

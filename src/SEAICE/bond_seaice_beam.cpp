@@ -12,13 +12,6 @@
    hand-over of bonds in the state fix (fix_seaice_beam_state.cpp).
 ------------------------------------------------------------------------- */
 
-// the 3d bond loop's vector arguments and results (v4d, v8d, seaice_beam.h) never cross a call
-// (the kernels are inlined into the loops compiled for them), so GCC's note on their calling
-// convention without AVX does not apply
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
 #include "bond_seaice_beam.h"
 
 #include "atom.h"
