@@ -3,7 +3,7 @@
 bonds, the first failure of each strip along the ridge line, and snapshots (a top view
 coloured by elevation and cross sections).
 
-  python3 plot.py [RUN_DIR] [--check | --json] [--strips S]
+  python3 plot.py [RUN_DIR] [--check | --json] [--strips S] [--ridge]
   python3 plot.py --cost LOG [LOG ...] [-o CSV]   the cost of each run of the logs (CPU ns per
                                                   bond-step, s per step, memory per rank)
 
@@ -14,7 +14,9 @@ experiment is about (tolerances below): the thin slab buckles before a bond brea
 drops by more than 10x after its peak, the first broken bond lies inside the thin slab (its
 distance from the driven edge is printed), and the energy ledger closes with the driven
 edges' work.  With --json:
-prints the run's figures as JSON (what a sweep records).
+prints the run's figures as JSON (what a sweep records).  With --ridge: the ridge's shape on
+the last snapshot, strip by strip along y (ridge_by_strip), and the ridging work over the
+potential-energy gain (seaice.analysis.ridging_energy), with the figures.
 """
 import json
 import os
@@ -48,7 +50,38 @@ def box_y(run):
     raise ValueError(f"{run}/snap.dump: no box bounds")
 
 
-def figures(run=".", strips=None):
+def ridge_by_strip(run, scene, nstrips):
+    """The ridge's shape on the run's last snapshot in each of nstrips strips along y:
+    seaice.analysis.ridge_shape on the x and z of the spheres whose centres lie in the strip
+    (their outline in bins one diameter wide), the level ice being the thicker slab's up to its
+    starting end and the thinner one's beyond, as in 2d.  Returns the strips' mean and standard
+    deviation of sail, keel, keel_over_sail, sail_angle and keel_angle (ridge_sail_mean, ...),
+    and how many strips hold a ridge.  Porosity is left out: ridge_shape's is an area
+    fraction of disks, not of spheres."""
+    step, a = snapshot.read_dump(os.path.join(run, "snap.dump"))[-1]
+    ylo, yhi = box_y(run)
+    k = np.clip(((a["y"] - ylo) // ((yhi - ylo) / nstrips)).astype(int), 0, nstrips - 1)
+    level = lambda left, right: lambda x: np.where(x < scene["xhi1"], left, right)  # noqa: E731
+    shapes = []
+    for s in range(nstrips):
+        sel = k == s
+        try:
+            shapes.append(analysis.ridge_shape(
+                a["x"][sel], a["z"][sel], a["radius"][sel], scene["diameter"],
+                level(scene["freeboard1"], scene["freeboard2"]),
+                level(scene["draft1"], scene["draft2"])))
+        except ValueError:  # no ridge in this strip
+            pass
+    out = {"ridge_step": step, "ridge_strips": len(shapes)}
+    for key in ("sail", "keel", "keel_over_sail", "sail_angle", "keel_angle"):
+        v = np.array([sh[key] for sh in shapes], float)
+        v = v[np.isfinite(v)]
+        out[f"ridge_{key}_mean"] = float(v.mean()) if len(v) else float("nan")
+        out[f"ridge_{key}_std"] = float(v.std()) if len(v) else float("nan")
+    return out
+
+
+def figures(run=".", strips=None, ridge=False):
     t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
     sh, force = t["v_shortening"], t["v_force"]
     fig = analysis.ridging(sh, force)
@@ -79,10 +112,19 @@ def figures(run=".", strips=None):
     # the ridge at the end of the record: sail height and keel depth of the thin slab's ice
     fig["sail"], fig["keel"] = float(t["c_ridge[1]"][-1]), float(t["c_ridge[2]"][-1])
     fig["keel_to_sail"] = fig["keel"] / fig["sail"] if fig["sail"] > 0 else float("nan")
+    if ridge:
+        ylo, yhi = box_y(run)
+        fig.update(ridge_by_strip(run, scene, strips or max(1, int(round(
+            (yhi - ylo) / (2 * scene["diameter"]))))))
     ledger = os.path.join(run, "ledger.txt")
     if os.path.exists(ledger):
-        b = analysis.ledger_budget(lammpsio.read_avetime(ledger))
+        led = lammpsio.read_avetime(ledger)
+        b = analysis.ledger_budget(led)
         fig["work"], fig["ledger_closure"] = float(b["work"][-1]), b["closure"]
+        if ridge:  # W/dPE and the drag's share (J over the whole slab width)
+            e = analysis.ridging_energy(led)
+            fig.update({k: v for k, v in e.items() if k not in ("band", "incremental_band",
+                                                                  "work")})
     return fig, t, brk
 
 
@@ -209,7 +251,7 @@ def main(argv):
     flags = [a for a in argv if a.startswith("--")]
     args = [a for a in argv if not a.startswith("--")]
     run = args[0] if args else "."
-    fig, t, brk = figures(run, strips)
+    fig, t, brk = figures(run, strips, "--ridge" in flags)
     if "--json" in flags:
         print(json.dumps(fig))
         return 0

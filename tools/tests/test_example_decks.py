@@ -32,7 +32,7 @@ WORDS = {
     "two_floe/in.ridge": {"length": "30.0", "length_thick": "10.0", "edge": "guided",
                           "cd": "0.004"},
     "two_floe_3d/in.two_floe_3d": {"h_thick": "0.8", "lateral": "free", "crit": "plastic",
-                                   "edge": "level", "gap": "0.002",
+                                   "edge": "level", "gap": "0.002", "length_thick": "3.0",
                                    "images": "no", "ledger": "no"},
     "compression/in.compression": {"name": "test"},
     "compression/in.compression_noridge": {"name": "test"},
