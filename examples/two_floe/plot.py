@@ -29,7 +29,8 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  the drag's share, the ridge's shape; writes
                                                  ridge.png and ridge_snapshots.png (the stages)
   python3 plot.py --ridge-table CSV [KEY ...]    a ridge sweep's table (ridge.toml; the cases
-                                                 named by KEY, default h_thin mu)
+                                                 named by KEY, default h_thin mu), and where
+                                                 the drag's work went (-var drag_where yes)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -82,6 +83,7 @@ RIDGE_LEDGER_TOL = 0.05  # in.ridge: the ledger's total within this fraction of 
                          # failures are violent; the tallies' error is first order in dt:
                          # measured 2.7% on the short variant)
 RIDGE_STAGES = (0.0, 0.05, 0.25, 0.5, 0.75, 1.0)   # and these fractions of the shortening
+DRAG_WINDOWS = (10.0, 60.0)  # s: drag_where's time windows after the first broken bond
 FAILURE_NEAR = 1.0     # m: a first break this close to the floe-floe contact (or an outer
                        # edge) is "at the contact" ("at the edge"), else "inside"
 
@@ -424,6 +426,35 @@ def packing_porosity(frame, scene, width):
     return float(1 - area[1:-1].sum() / ((top - bot)[1:-1] * width).sum())
 
 
+def drag_where(run, t):
+    """in.ridge -var drag_where yes (drag_where.txt in run): the drag's work estimated from its
+    power sampled once per record, in total (drag_where_total, against the ledger's exact drag,
+    drag_where_ledger), by the particles' speed (drag_where_slow, _mid, _fast: below 0.5 m/s,
+    0.5-2 m/s, above 2 m/s, shares of the total) and in time (drag_where_before: before the
+    first broken bond; drag_where_0_10, _10_60: the DRAG_WINDOWS seconds after it;
+    drag_where_late: later; shares of the total)"""
+    d = lammpsio.read_avetime(os.path.join(run, "drag_where.txt"))
+    led = lammpsio.read_avetime(os.path.join(run, "ledger.txt"))
+    time = np.asarray(d["v_tnow"])
+    p = {k: np.asarray(d[f"c_dwhere[{i}]"]) * np.median(np.diff(time))
+         for i, k in enumerate(("total", "slow", "mid", "fast"), 1)}
+    total = p["total"].sum()
+    step_fail = t["TimeStep"][int(np.argmax(np.asarray(t["v_nbroken"]) > 0))]
+    t_fail = time[int(np.argmin(abs(np.asarray(d["TimeStep"]) - step_fail)))]
+    a, b = DRAG_WINDOWS
+    windows = dict(before=time <= t_fail, **{f"0_{a:g}": (time > t_fail) & (time <= t_fail + a),
+                   f"{a:g}_{b:g}": (time > t_fail + a) & (time <= t_fail + b)},
+                   late=time > t_fail + b)
+    fig = dict(drag_where_total=float(total),
+               drag_where_ledger=float(led["c_led[8]"][-1] - led["c_led[8]"][0]),
+               drag_where_t_fail=float(t_fail))
+    fig.update({f"drag_where_{k}": float(p[k].sum() / total) for k in ("slow", "mid", "fast")})
+    fig.update({f"drag_where_{k}": float(p["total"][w].sum() / total) for k, w in windows.items()})
+    fig.update({f"drag_where_fast_{k}": float(p["fast"][w].sum() / total)
+                for k, w in windows.items()})
+    return fig
+
+
 def ridge_figures(run):
     """in.ridge's figures (run: its ridge/ folder): W/dPE (ridging_energy), every ledger share
     (work_share_*), the closure, and the shape of the last frame (ridge_frame, in bins of
@@ -469,6 +500,8 @@ def ridge_figures(run):
         else:
             fig[k] = v
     fig["hmin"], fig["h_thick"] = scene["hmin"], scene["h1"]
+    if os.path.exists(os.path.join(run, "drag_where.txt")):
+        fig.update(drag_where(run, t))
     return fig, led, t, frames, scene
 
 
@@ -550,6 +583,22 @@ def print_ridge_table(csv, keys=("h_thin", "mu")):
               f"{g('keel'):.2f} | {g('keel_over_sail'):.1f} | {g('sail_angle'):.0f}, "
               f"{g('keel_angle'):.0f} | {g('porosity'):.2f} ({g('porosity_level'):.2f}) | "
               f"{g('width'):.1f} | {g('ledger_closure'):.1e} | {g('cpu_s'):.0f} |")
+    if "drag_where_total" not in t:
+        return
+    a, b = DRAG_WINDOWS
+    print(f"\n| {' | '.join(keys)} | drag (J/m): ledger, sampled | before the first failure | "
+          f"0-{a:g} s after it | {a:g}-{b:g} s | later | above 2 m/s (of it 0-{a:g} s) | "
+          "0.5-2 m/s | below 0.5 m/s |")
+    print("|" + "---|" * (len(keys) + 8))
+    for r in rows:
+        if r.get("status") != "ok":
+            continue
+        name = " | ".join(f"{r[k]:g}" if k in r and not isinstance(r[k], str) else
+                          str(r.get(k, "-")) for k in keys)
+        g = lambda k: float(r.get("drag_where_" + k, math.nan))
+        print(f"| {name} | {g('ledger'):.3g}, {g('total'):.3g} | {g('before'):.1%} | "
+              f"{g(f'0_{a:g}'):.1%} | {g(f'{a:g}_{b:g}'):.1%} | {g('late'):.1%} | "
+              f"{g('fast'):.1%} ({g(f'fast_0_{a:g}'):.1%}) | {g('mid'):.1%} | {g('slow'):.1%} |")
 
 
 def ridge_tests(run):

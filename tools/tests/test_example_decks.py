@@ -27,7 +27,8 @@ HARNESS = {"plugin", "so", "short", "seaice", "examples"}
 WORDS = {
     "two_floe/in.two_floe": {"h_thick": "0.8", "dt": "4e-5", "crit": "plastic", "edge": "pinned",
                              "refreeze": "yes", "images": "yes", "ends": "lattice", "part": "first",
-                             "length_thick": "12.0", "balance": "yes"},
+                             "length_thick": "12.0", "balance": "yes",
+                             "drag_where": "yes"},
     "two_floe/in.refreeze": {"refreeze": "no"},
     "two_floe/in.ridge": {"length": "30.0", "length_thick": "10.0", "edge": "guided",
                           "cd": "0.004"},
