@@ -104,6 +104,25 @@ inline void remove_shared(const char *path)
   if (me == 0) remove(path);
 }
 
+// what LAMMPS prints to the screen (warnings among it) while running a deck; rank 0's
+inline std::string screen_of(LAMMPS_NS::LAMMPS *lmp, const std::string &text)
+{
+  FILE *out = tmpfile();
+  FILE *old = lmp->screen;
+  lmp->screen = out;
+  run_deck(lmp, text);
+  lmp->screen = old;
+  std::string all;
+  if (!out) return all;
+  fflush(out);
+  rewind(out);
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), out)) > 0) all.append(buf, n);
+  fclose(out);
+  return all;
+}
+
 class Fixture : public ::testing::Test {
  protected:
   LAMMPS_NS::LAMMPS *lmp = nullptr;
@@ -116,23 +135,7 @@ class Fixture : public ::testing::Test {
   void deck(const std::string &text) { run_deck(lmp, text); }
   double eval(const std::string &expr) { return SeaiceTest::eval(lmp, expr); }
   // what LAMMPS prints to the screen (warnings among it) while running a deck; rank 0's
-  std::string screen_of(const std::string &text)
-  {
-    FILE *out = tmpfile();
-    FILE *old = lmp->screen;
-    lmp->screen = out;
-    run_deck(lmp, text);
-    lmp->screen = old;
-    std::string all;
-    if (!out) return all;
-    fflush(out);
-    rewind(out);
-    char buf[4096];
-    size_t n;
-    while ((n = fread(buf, 1, sizeof(buf), out)) > 0) all.append(buf, n);
-    fclose(out);
-    return all;
-  }
+  std::string screen_of(const std::string &text) { return SeaiceTest::screen_of(lmp, text); }
   std::vector<double> gather(const char *name, int count)
   {
     return SeaiceTest::gather(lmp, name, count);

@@ -9,10 +9,12 @@
 #include "force.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "seaice_contact.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -751,6 +753,183 @@ TEST_F(LongBond, MPIWarningsFromTheBondsOnTwoRanks)
   check();
 }
 
+// ---------------------------------------------------------------- the simd setting
+
+// the loop that a simd setting runs here, as the log names it
+std::string kernels_of(const std::string &simd)
+{
+  using namespace LAMMPS_NS::Seaice;
+  const bool avx512 = simd == "yes" && have_avx512(), avx2 = simd != "no" && have_avx2();
+  return std::string("Bond seaice_beam: simd ") + simd + ", the kernels compiled for " +
+         (avx512 ? "AVX-512"
+          : avx2 ? "AVX2"
+                 : "any processor");
+}
+
+// a deck with every bond_style seaice_beam line given the simd keyword
+std::string with_simd(const std::string &text, const std::string &simd)
+{
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("bond_style seaice_beam", 0) == 0) line += " simd " + simd;
+    out += line + "\n";
+  }
+  return out;
+}
+
+// a block of bonded particles 1 m apart (10 x 6 disks, 2d; 6 x 5 x 4 spheres, 3d: 104 and 286
+// bonds, so that the 3d loop has bonds left over after its groups of lanes), shaken by
+// velocities from their IDs: the bonds stretch, shear, bend, twist and, with strengths, break
+std::string shaken_block(int dim, const std::string &coeff)
+{
+  const int nx = (dim == 2) ? 10 : 6, ny = (dim == 2) ? 6 : 5, nz = (dim == 2) ? 1 : 4;
+  std::string d = "units si\n";
+  d += (dim == 2) ? "dimension 2\nboundary f f p\n" : "";
+  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
+       "neighbor 0.2 bin\nregion box block -3 " +
+       num(nx + 2) + " -3 " + num(ny + 2) +
+       ((dim == 2) ? " -0.5 0.5\n" : " -3 " + num(nz + 2) + "\n");
+  d += "create_box 1 box bond/types 1 extra/bond/per/atom 6 extra/special/per/atom 30\n";
+  for (int i = 0; i < nx; i++)
+    for (int j = 0; j < ny; j++)
+      for (int k = 0; k < nz; k++)
+        d += "create_atoms 1 single " + num(i) + " " + num(j) + " " + num(k) + "\n";
+  d += "set group all diameter 1.0\n";
+  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
+  d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+       "bond_style seaice_beam\nbond_coeff 1 " +
+       coeff +
+       "\ncreate_bonds many all all 1 0.99 1.01\n"
+       "variable vx atom 2*sin(3.1*id)\nvariable vy atom 2*cos(2.3*id)\n"
+       "variable vz atom 2*sin(1.3*id)\n";
+  d += (dim == 2) ? "velocity all set v_vx v_vy 0\nfix nve all nve/sphere disc\n"
+                    "fix 2d all enforce2d\n"
+                  : "velocity all set v_vx v_vy v_vz\nfix nve all nve/sphere\n";
+  return d + "timestep 2e-5\n";
+}
+
+// what the simd settings must agree on to the bit: every 50 steps of a run of steps, the
+// atoms' forces, torques, positions, velocities and spins, the bond energy, the count of broken
+// bonds and the bonds themselves (this rank's, with each atom's count of intact bonds), and
+// the thermo keywords asked for in thermo (a thermo step is one that computes the energy)
+std::vector<std::vector<double>> simd_run(LAMMPS_NS::LAMMPS *&lmp, const std::string &deck,
+                                          const std::string &thermo, const std::string &simd,
+                                          int steps)
+{
+  delete lmp;
+  lmp = make_lammps(MPI_COMM_WORLD);
+  const std::string log =
+      screen_of(lmp, with_simd(deck, simd) + "thermo 25\n" + "thermo_style custom step ebond " +
+                         thermo + "\nrun 0\n");
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) {
+    EXPECT_THAT(log, ::testing::HasSubstr(kernels_of(simd)));
+  }
+
+  std::vector<std::vector<double>> seen;
+  auto atom = lmp->atom;
+  for (int s = 0; s <= steps; s += 50) {
+    if (s > 0) run_deck(lmp, "run 50 post no\n");
+    for (const char *name : {"f", "torque", "x", "v", "omega"})
+      seen.push_back(gather(lmp, name, 3));
+    std::vector<double> values = {eval(lmp, "ebond"), eval(lmp, "f_SEAICE_BEAM_STATE"),
+                                  (double)atom->nbonds};
+    std::istringstream words(thermo);
+    for (std::string w; words >> w;) values.push_back(eval(lmp, w));
+    seen.push_back(values);
+    auto fix = lmp->modify->fix[lmp->modify->find_fix("SEAICE_BEAM_STATE")];
+    std::vector<double> bonds;
+    for (int i = 0; i < atom->nlocal; i++) {
+      bonds.insert(bonds.end(), {(double)atom->tag[i], fix->vector_atom[i]});
+      std::vector<double> partners;
+      for (int m = 0; m < atom->num_bond[i]; m++)
+        partners.push_back(atom->bond_type[i][m] > 0 ? (double)atom->bond_atom[i][m] : 0.0);
+      std::sort(partners.begin(), partners.end());
+      bonds.insert(bonds.end(), partners.begin(), partners.end());
+      bonds.push_back(-1.0);
+    }
+    seen.push_back(bonds);
+  }
+  return seen;
+}
+
+// the settings that this processor can run: avx2 and yes against no
+const char *const vector_settings[] = {"avx2", "yes"};
+
+class BeamSimd : public Beam, public ::testing::WithParamInterface<const char *> {
+ protected:
+  void SetUp() override
+  {
+    if (std::string(GetParam()) == "avx2" && !LAMMPS_NS::Seaice::have_avx2())
+      GTEST_SKIP() << "this processor has no AVX2";
+    Beam::SetUp();
+  }
+  // the scenes of a dimension: damped and breaking with the energy ledger's tallies every
+  // step; undamped and breaking (plastic); damped, unbreakable; neither (the first nscenes)
+  void check(int dim, const std::string &prefix, int nscenes)
+  {
+    struct Scene {
+      const char *coeff, *thermo;
+    } scenes[] = {{"1e9 0.3 1.0 0.1 elastic 1.5e6 1.5e6", "c_led[1] c_led[13] c_led[14]"},
+                  {"1e9 0.3 1.0 0.0 plastic 1e6 1.5e6", ""},
+                  {"1e9 0.3 1.0 0.1 never", ""},
+                  {"1e9 0.3 1.0 0.0 never", ""}};
+    for (int n = 0; n < nscenes; n++) {
+      const Scene &sc = scenes[n];
+      std::string d = prefix + shaken_block(dim, sc.coeff);
+      if (*sc.thermo) d += "compute led all seaice/energy\n";
+      const auto ours = simd_run(lmp, d, sc.thermo, GetParam(), 400);
+      const auto plain = simd_run(lmp, d, sc.thermo, "no", 400);
+      ASSERT_EQ(ours.size(), plain.size());
+      for (size_t k = 0; k < ours.size(); k++) {
+        ASSERT_EQ(ours[k].size(), plain[k].size()) << dim << "d " << sc.coeff << ": " << k;
+        for (size_t i = 0; i < ours[k].size(); i++)
+          ASSERT_EQ(ours[k][i], plain[k][i])
+              << dim << "d " << sc.coeff << ", simd " << GetParam() << ": checkpoint " << k / 7
+              << ", value " << k % 7 << " [" << i << "]";
+      }
+      if (std::string(sc.coeff).find("never") == std::string::npos) {
+        EXPECT_GT(plain.end()[-2][1], 0.0) << dim << "d " << sc.coeff << ": nothing broke";
+      }
+    }
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Settings, BeamSimd, ::testing::ValuesIn(vector_settings));
+
+// simd avx2 and yes (AVX-512 where the processor has it) give the forces, torques, motion,
+// energies and broken bonds of simd no to the bit (the same operations in the same order)
+TEST_P(BeamSimd, SameBitsAsTheLoopForAnyProcessor)
+{
+  for (int dim : {2, 3}) check(dim, "", 4);
+}
+
+// the same on 2 ranks (bonds across the ranks' boundary, ghost atoms), damped and breaking
+TEST_P(BeamSimd, MPISameBitsOnTwoRanks)
+{
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  for (int dim : {2, 3}) check(dim, "processors 2 1 1\n", 1);
+}
+
+TEST_F(Beam, RestartKeepsTheSimdSetting)
+{
+  for (const char *simd : {"no", "avx2"}) {
+    if (std::string(simd) == "avx2" && !LAMMPS_NS::Seaice::have_avx2()) continue;
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(with_simd(chain(3, 4, "1e9 0.3 1.0 0.1 never"), simd) +
+         "run 0\nwrite_restart test_beam_simd.restart\n");
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    EXPECT_THAT(screen_of("read_restart test_beam_simd.restart\nneighbor 0.2 bin\nrun 0\n"),
+                ::testing::HasSubstr(kernels_of(simd)));
+    remove("test_beam_simd.restart");
+  }
+}
+
 // ---------------------------------------------------------------- errors
 
 TEST_F(Beam, Errors)
@@ -758,8 +937,15 @@ TEST_F(Beam, Errors)
   deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
   EXPECT_LMP_ERROR("keyword 'colour'", deck("bond_style seaice_beam colour 1"));
   // an unknown keyword at the end is unknown, not one that needs a value
-  EXPECT_LMP_ERROR("keyword 'colour': must be width or store/local",
+  EXPECT_LMP_ERROR("keyword 'colour': must be width, store/local or simd",
                    deck("bond_style seaice_beam colour"));
+  EXPECT_LMP_ERROR("bond_style seaice_beam simd value 'fast': must be yes, no or avx2",
+                   deck("bond_style seaice_beam simd fast"));
+  EXPECT_LMP_ERROR("simd needs a value", deck("bond_style seaice_beam simd"));
+  if (!LAMMPS_NS::Seaice::have_avx2()) {
+    EXPECT_LMP_ERROR("bond_style seaice_beam simd avx2: this processor .*has no AVX2",
+                     deck("bond_style seaice_beam simd avx2"));
+  }
   EXPECT_LMP_ERROR("store/local needs a value", deck("bond_style seaice_beam store/local"));
   EXPECT_LMP_ERROR("width -1: must be > 0", deck("bond_style seaice_beam width -1"));
   EXPECT_LMP_ERROR("criterion 'soft'", deck("bond_coeff 1 1e9 0.3 1.0 0.0 soft"));

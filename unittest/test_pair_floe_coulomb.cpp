@@ -82,6 +82,17 @@ bool kernel_runs(const std::string &simd)
   return true;
 }
 
+// the kernels that a simd setting runs here, as the log names them
+std::string kernels_of(const std::string &simd)
+{
+  using namespace LAMMPS_NS::Seaice;
+  const bool avx512 = simd == "yes" && have_avx512(), avx2 = simd != "no" && have_avx2();
+  return std::string("Pair floe_coulomb: simd ") + simd + ", the kernels compiled for " +
+         (avx512 ? "AVX-512"
+          : avx2 ? "AVX2"
+                 : "any processor");
+}
+
 // a deck with every pair_style floe_coulomb line given the kernel's simd keyword
 std::string with_kernel(const std::string &text, const std::string &simd)
 {
@@ -205,9 +216,11 @@ void compare_simd(const std::string &base, const std::string &style, const std::
   std::vector<std::vector<double>> seen[2];
   for (int pass = 0; pass < 2; pass++) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
-    run_deck(lmp, base + style + " simd " + (pass == 0 ? simd : "no") + "\n" + coeffs +
-                      "compute e all pair floe_coulomb\n"
-                      "thermo_style custom step pe c_e[1] c_e[2]\n");
+    const std::string setting = (pass == 0) ? simd : "no";
+    EXPECT_THAT(screen_of(lmp, base + style + " simd " + setting + "\n" + coeffs +
+                                   "compute e all pair floe_coulomb\n"
+                                   "thermo_style custom step pe c_e[1] c_e[2]\nrun 0\n"),
+                ::testing::HasSubstr(kernels_of(setting)));
     for (int s = 0; s <= steps; s += 25) {
       run_deck(lmp, "run " + std::to_string(s == 0 ? 0 : 25) + "\n");
       for (const char *name : {"f", "torque", "x", "v", "omega"})
@@ -677,6 +690,22 @@ TEST_F(FloeCoulomb, HistoryThroughRestart)
   remove("test_floe_coulomb.restart");
 }
 
+TEST_F(FloeCoulomb, RestartKeepsTheSimdSetting)
+{
+  for (const char *simd : {"no", "avx2"}) {
+    if (std::string(simd) == "avx2" && !LAMMPS_NS::Seaice::have_avx2()) continue;
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    deck(packing2d(4, "1.0+0*id") + "pair_style floe_coulomb simd " + simd +
+         "\npair_coeff * * 1e5 0.3 0.5 0.1\nrun 0\nwrite_restart test_floe_coulomb_simd.restart\n");
+    delete lmp;
+    lmp = make_lammps(MPI_COMM_WORLD);
+    EXPECT_THAT(screen_of("read_restart test_floe_coulomb_simd.restart\nneighbor 0.3 bin\nrun 0\n"),
+                ::testing::HasSubstr(kernels_of(simd)));
+    remove("test_floe_coulomb_simd.restart");
+  }
+}
+
 TEST_F(FloeCoulomb, DissipationThroughRestart)
 {
   // the global friction and damping energies [1], [2] continue after read_restart: a restarted
@@ -774,6 +803,10 @@ TEST_F(FloeCoulomb, Errors)
   EXPECT_LMP_ERROR("simd value 'fast': must be yes, no or avx2",
                    deck("pair_style floe_coulomb simd fast"));
   EXPECT_LMP_ERROR("simd needs yes, no or avx2", deck("pair_style floe_coulomb simd"));
+  if (!LAMMPS_NS::Seaice::have_avx2()) {
+    EXPECT_LMP_ERROR("pair_style floe_coulomb simd avx2: this processor .*has no AVX2",
+                     deck("pair_style floe_coulomb simd avx2"));
+  }
   EXPECT_LMP_ERROR("normal 'soft': must be hooke or hertz",
                    deck("pair_style floe_coulomb normal soft"));
   EXPECT_LMP_ERROR("heat yes needs dissipation yes",

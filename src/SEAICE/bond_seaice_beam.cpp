@@ -37,6 +37,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -44,25 +45,14 @@ using namespace LAMMPS_NS;
 using namespace SeaiceBeam;
 using Ref = FixSeaiceBeamState;
 
-// x86-64: the 3d bond loop again, compiled for AVX2 and for AVX-512 and chosen at run time
-#ifdef SEAICE_AVX512
-#define SEAICE_BEAM_AVX2 __attribute__((target("avx2")))
-#define SEAICE_BEAM_V512 v4d
-static bool have_avx2()
-{
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-}
-#endif
-
 /* ---------------------------------------------------------------------- */
 
 BondSeaiceBeam::BondSeaiceBeam(LAMMPS *lmp)
     : Bond(lmp), items_list(nullptr), items_n(-1), items_lastcall(-1), items_ncalls(-1),
-      any_damped(false), any_breaking(false), ledger(false), width(1.0), window(0), youngs(nullptr),
-      poisson(nullptr), lambda(nullptr), zeta(nullptr), sigma_t(nullptr), tau_c(nullptr),
-      sigma_c(nullptr), mode(nullptr), maxlength(nullptr), state(nullptr),
-      state_before_restart_data(false), comm_cutoff(0.0), stretch_warned(false),
+      any_damped(false), any_breaking(false), ledger(false), width(1.0), window(0), simd(1),
+      kernels(0), youngs(nullptr), poisson(nullptr), lambda(nullptr), zeta(nullptr),
+      sigma_t(nullptr), tau_c(nullptr), sigma_c(nullptr), mode(nullptr), maxlength(nullptr),
+      state(nullptr), state_before_restart_data(false), comm_cutoff(0.0), stretch_warned(false),
       step_check("Bond seaice_beam", "bond")
 {
   Seaice::cite(lmp);
@@ -102,16 +92,17 @@ void BondSeaiceBeam::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   bond_style seaice_beam [width w] [store/local N]
+   bond_style seaice_beam [width w] [store/local N] [simd yes|no|avx2]
 ------------------------------------------------------------------------- */
 
 void BondSeaiceBeam::settings(int narg, char **arg)
 {
   int iarg = 0;
   while (iarg < narg) {
-    if (strcmp(arg[iarg], "width") != 0 && strcmp(arg[iarg], "store/local") != 0)
+    if (strcmp(arg[iarg], "width") != 0 && strcmp(arg[iarg], "store/local") != 0 &&
+        strcmp(arg[iarg], "simd") != 0)
       error->all(FLERR, "Illegal bond_style seaice_beam keyword '" + std::string(arg[iarg]) +
-                            "': must be width or store/local");
+                            "': must be width, store/local or simd");
     if (iarg + 1 >= narg)
       error->all(FLERR,
                  std::string("Illegal bond_style seaice_beam: ") + arg[iarg] + " needs a value");
@@ -120,6 +111,8 @@ void BondSeaiceBeam::settings(int narg, char **arg)
       if (width <= 0.0)
         error->all(FLERR, "Illegal bond_style seaice_beam width " + std::string(arg[iarg + 1]) +
                               ": must be > 0");
+    } else if (strcmp(arg[iarg], "simd") == 0) {
+      simd = Seaice::simd_setting(lmp, "bond_style seaice_beam", arg[iarg + 1]);
     } else {
       window = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (window <= 0)
@@ -223,6 +216,7 @@ void BondSeaiceBeam::init_style()
   }
   attach_state();
   state->window = window;
+  kernels = Seaice::simd_kernels(lmp, "Bond seaice_beam", simd);
 
   // what the kernel needs: dampers, breaking criteria (per type: the pre-check thresholds,
   // half of the smallest strength, below which no criterion can be met)
@@ -688,32 +682,11 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
 
   state->clear_counts();
   std::vector<int> broken_n;
-  const bool breaking = any_breaking && !update->setupflag;
-  int key = (domain->dimension == 2 ? 8 : 0) + (any_damped ? 4 : 0) + (breaking ? 2 : 0) +
-            ((evflag || ledger) ? 1 : 0);
-  // the loop compiled for AVX-512 or AVX2 where the processor has them
-  if (eval_wide(key, broken_n)) key = 16;
-  switch (key) {
-    // clang-format off
-    case 0: eval<3, 0, 0, 0>(broken_n); break;
-    case 1: eval<3, 0, 0, 1>(broken_n); break;
-    case 2: eval<3, 0, 1, 0>(broken_n); break;
-    case 3: eval<3, 0, 1, 1>(broken_n); break;
-    case 4: eval<3, 1, 0, 0>(broken_n); break;
-    case 5: eval<3, 1, 0, 1>(broken_n); break;
-    case 6: eval<3, 1, 1, 0>(broken_n); break;
-    case 7: eval<3, 1, 1, 1>(broken_n); break;
-    case 8: eval<2, 0, 0, 0>(broken_n); break;
-    case 9: eval<2, 0, 0, 1>(broken_n); break;
-    case 10: eval<2, 0, 1, 0>(broken_n); break;
-    case 11: eval<2, 0, 1, 1>(broken_n); break;
-    case 12: eval<2, 1, 0, 0>(broken_n); break;
-    case 13: eval<2, 1, 0, 1>(broken_n); break;
-    case 14: eval<2, 1, 1, 0>(broken_n); break;
-    case 15: eval<2, 1, 1, 1>(broken_n); break;
-    default: break;
-      // clang-format on
-  }
+  // the features of this scene and step: dampers, breaking (not in a run's setup), energy
+  const int damp = any_damped, brk = any_breaking && !update->setupflag, ev = evflag || ledger;
+  const Eval eval = (domain->dimension == 2) ? kernel<2>(damp, brk, ev, kernels)
+                                             : kernel<3>(damp, brk, ev, kernels);
+  (this->*eval)(broken_n);
   state->finish_counts();
   if (update->setupflag)
     check_setup();
@@ -1001,76 +974,59 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
     }
 }
 
-// the bond list loop as any x86-64 (and any other processor) runs it: 3d bonds in pairs
-template <int DIM, int DAMP, int BREAK, int EVFLAG>
-void BondSeaiceBeam::eval(std::vector<int> &broken_n)
-{
+// the lanes of the 3d loop: two bonds in a 16-byte vector for any x86-64 (SSE2), four in a
+// 32-byte vector for AVX2 and for AVX-512 (with its 32 registers; eight, its full width, were
+// slower); one bond on other compilers
 #if defined(__GNUC__)
-  eval_lanes<v2d, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+template <int VEC> using Lanes = typename std::conditional<VEC == 0, v2d, v4d>::type;
 #else
-  eval_lanes<double, DIM, DAMP, BREAK, EVFLAG>(broken_n);
-#endif
-}
-
-#ifdef SEAICE_BEAM_AVX2
-// 3d, compiled for AVX2 (without FMA: the same roundings), 4 bonds at once
-template <int DAMP, int BREAK, int EVFLAG>
-SEAICE_BEAM_AVX2 void BondSeaiceBeam::eval3_avx2(std::vector<int> &broken_n)
-{
-  eval_lanes<v4d, 3, DAMP, BREAK, EVFLAG>(broken_n);
-}
-
-// 3d, compiled for AVX-512 (the contraction of products into FMAs is off for this file: the
-// same roundings), SEAICE_BEAM_LANES512 bonds at once
-template <int DAMP, int BREAK, int EVFLAG>
-SEAICE_AVX512_TARGET void BondSeaiceBeam::eval3_avx512(std::vector<int> &broken_n)
-{
-  eval_lanes<SEAICE_BEAM_V512, 3, DAMP, BREAK, EVFLAG>(broken_n);
-}
-template <int DAMP, int BREAK, int EVFLAG>
-SEAICE_AVX512_TARGET void BondSeaiceBeam::eval2_avx512(std::vector<int> &broken_n)
-{
-  eval_lanes<v2d, 2, DAMP, BREAK, EVFLAG>(broken_n);
-}
+template <int VEC> using Lanes = double;
 #endif
 
-// the 3d loop compiled for the vector units of this processor, if any: false if none
-bool BondSeaiceBeam::eval_wide(int key, std::vector<int> &broken_n)
+// the loop as any processor runs it
+template <int DIM, int DAMP, int BREAK, int EVFLAG>
+void BondSeaiceBeam::eval_generic(std::vector<int> &broken_n)
 {
-#ifdef SEAICE_BEAM_AVX2
-  if (key >= 8 && Seaice::have_avx512()) {
-    switch (key) {
-      // clang-format off
-      case 8: eval2_avx512<0, 0, 0>(broken_n); break;
-      case 9: eval2_avx512<0, 0, 1>(broken_n); break;
-      case 10: eval2_avx512<0, 1, 0>(broken_n); break;
-      case 11: eval2_avx512<0, 1, 1>(broken_n); break;
-      case 12: eval2_avx512<1, 0, 0>(broken_n); break;
-      case 13: eval2_avx512<1, 0, 1>(broken_n); break;
-      case 14: eval2_avx512<1, 1, 0>(broken_n); break;
-      default: eval2_avx512<1, 1, 1>(broken_n); break;
-        // clang-format on
-    }
-    return true;
+  eval_lanes<Lanes<0>, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+}
+
+#ifdef SEAICE_AVX512
+// compiled for AVX-512 and for AVX2 (the contraction of products into FMAs is off for this
+// file: the same roundings)
+template <int DIM, int DAMP, int BREAK, int EVFLAG>
+SEAICE_AVX512_TARGET void BondSeaiceBeam::eval_avx512(std::vector<int> &broken_n)
+{
+  eval_lanes<Lanes<1>, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+}
+
+template <int DIM, int DAMP, int BREAK, int EVFLAG>
+SEAICE_AVX2_TARGET void BondSeaiceBeam::eval_avx2(std::vector<int> &broken_n)
+{
+  eval_lanes<Lanes<2>, DIM, DAMP, BREAK, EVFLAG>(broken_n);
+}
+#endif
+
+// the loop for the features and kernels (Seaice::simd_kernels) asked for
+template <int DIM>
+BondSeaiceBeam::Eval BondSeaiceBeam::kernel(int damp, int brk, int ev, int kernels)
+{
+#define SEAICE_BEAM_LOOPS(name)                                                                    \
+  {                                                                                                \
+    &BondSeaiceBeam::name<DIM, 0, 0, 0>, &BondSeaiceBeam::name<DIM, 0, 0, 1>,                      \
+        &BondSeaiceBeam::name<DIM, 0, 1, 0>, &BondSeaiceBeam::name<DIM, 0, 1, 1>,                  \
+        &BondSeaiceBeam::name<DIM, 1, 0, 0>, &BondSeaiceBeam::name<DIM, 1, 0, 1>,                  \
+        &BondSeaiceBeam::name<DIM, 1, 1, 0>, &BondSeaiceBeam::name<DIM, 1, 1, 1>                   \
   }
-  if (key < 8 && (Seaice::have_avx512() || have_avx2())) {
-    const bool wide = Seaice::have_avx512();
-    switch (key) {
-      // clang-format off
-      case 0: wide ? eval3_avx512<0, 0, 0>(broken_n) : eval3_avx2<0, 0, 0>(broken_n); break;
-      case 1: wide ? eval3_avx512<0, 0, 1>(broken_n) : eval3_avx2<0, 0, 1>(broken_n); break;
-      case 2: wide ? eval3_avx512<0, 1, 0>(broken_n) : eval3_avx2<0, 1, 0>(broken_n); break;
-      case 3: wide ? eval3_avx512<0, 1, 1>(broken_n) : eval3_avx2<0, 1, 1>(broken_n); break;
-      case 4: wide ? eval3_avx512<1, 0, 0>(broken_n) : eval3_avx2<1, 0, 0>(broken_n); break;
-      case 5: wide ? eval3_avx512<1, 0, 1>(broken_n) : eval3_avx2<1, 0, 1>(broken_n); break;
-      case 6: wide ? eval3_avx512<1, 1, 0>(broken_n) : eval3_avx2<1, 1, 0>(broken_n); break;
-      default: wide ? eval3_avx512<1, 1, 1>(broken_n) : eval3_avx2<1, 1, 1>(broken_n); break;
-        // clang-format on
-    }
-    return true;
-  }
+  static const Eval generic[8] = SEAICE_BEAM_LOOPS(eval_generic);
+#ifdef SEAICE_AVX512
+  static const Eval avx512[8] = SEAICE_BEAM_LOOPS(eval_avx512);
+  static const Eval avx2[8] = SEAICE_BEAM_LOOPS(eval_avx2);
+  if (kernels == 1) return avx512[4 * damp + 2 * brk + ev];
+  if (kernels == 2) return avx2[4 * damp + 2 * brk + ev];
 #endif
-  return false;
+#undef SEAICE_BEAM_LOOPS
+  (void)kernels;
+  return generic[4 * damp + 2 * brk + ev];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1107,10 +1063,16 @@ void *BondSeaiceBeam::extract(const char *name, int &dim)
 
 /* ---------------------------------------------------------------------- */
 
+// the record starts with the negative number of its version (-2: with simd): a record written
+// before the simd keyword starts with the width (> 0) and is read as simd yes
+static constexpr double RESTART_VERSION = -2.0;
+
 void BondSeaiceBeam::write_restart(FILE *fp)
 {
+  fwrite(&RESTART_VERSION, sizeof(double), 1, fp);
   fwrite(&width, sizeof(double), 1, fp);
   fwrite(&window, sizeof(int), 1, fp);
+  fwrite(&simd, sizeof(int), 1, fp);
   const int n = atom->nbondtypes;
   for (double *a : {youngs, poisson, lambda, zeta, sigma_t, tau_c, sigma_c})
     fwrite(&a[1], sizeof(double), n, fp);
@@ -1121,15 +1083,27 @@ void BondSeaiceBeam::read_restart(FILE *fp)
 {
   allocate();
   const int n = atom->nbondtypes;
+  double version = 0.0;
+  simd = 1;
   if (comm->me == 0) {
-    utils::sfread(FLERR, &width, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &version, sizeof(double), 1, fp, nullptr, error);
+    if (version < 0.0 && version != RESTART_VERSION)
+      error->one(FLERR, "Bond seaice_beam: the restart file was written by a newer version of "
+                        "the SEAICE package (its record's version " +
+                            std::to_string((int)-version) + ")");
+    if (version < 0.0)
+      utils::sfread(FLERR, &width, sizeof(double), 1, fp, nullptr, error);
+    else
+      width = version;
     utils::sfread(FLERR, &window, sizeof(int), 1, fp, nullptr, error);
+    if (version < 0.0) utils::sfread(FLERR, &simd, sizeof(int), 1, fp, nullptr, error);
     for (double *a : {youngs, poisson, lambda, zeta, sigma_t, tau_c, sigma_c})
       utils::sfread(FLERR, &a[1], sizeof(double), n, fp, nullptr, error);
     utils::sfread(FLERR, &mode[1], sizeof(int), n, fp, nullptr, error);
   }
   MPI_Bcast(&width, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&window, 1, MPI_INT, 0, world);
+  MPI_Bcast(&simd, 1, MPI_INT, 0, world);
   for (double *a : {youngs, poisson, lambda, zeta, sigma_t, tau_c, sigma_c})
     MPI_Bcast(&a[1], n, MPI_DOUBLE, 0, world);
   MPI_Bcast(&mode[1], n, MPI_INT, 0, world);

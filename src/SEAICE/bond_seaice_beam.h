@@ -77,6 +77,8 @@ class BondSeaiceBeam : public Bond {
 
   double width;    // out-of-plane width of a 2d bond (m)
   int window;      // store/local: steps per output window of broken bonds
+  int simd;        // the simd keyword: 0 no, 1 yes, 2 avx2 (Seaice::simd_setting)
+  int kernels;     // the loops it runs here (Seaice::simd_kernels, at init)
   double *youngs, *poisson, *lambda, *zeta, *sigma_t, *tau_c, *sigma_c;
   int *mode;
   double *maxlength;
@@ -95,11 +97,13 @@ class BondSeaiceBeam : public Bond {
   void constants(int, int, int, double, bool, Item &, SeaiceBeam::Beam &);
   void make_item(int, Item &, double *);
   void make_items();
-  template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval(std::vector<int> &);
-  bool eval_wide(int, std::vector<int> &);
-  template <int DAMP, int BREAK, int EVFLAG> void eval3_avx2(std::vector<int> &);
-  template <int DAMP, int BREAK, int EVFLAG> void eval3_avx512(std::vector<int> &);
-  template <int DAMP, int BREAK, int EVFLAG> void eval2_avx512(std::vector<int> &);
+  // the bond list loop, specialised for the features a scene uses (chosen in compute()), for
+  // any processor, for AVX-512 and for AVX2 (the same operations: the same bits)
+  template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval_generic(std::vector<int> &);
+  template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval_avx512(std::vector<int> &);
+  template <int DIM, int DAMP, int BREAK, int EVFLAG> void eval_avx2(std::vector<int> &);
+  using Eval = void (BondSeaiceBeam::*)(std::vector<int> &);
+  template <int DIM> static Eval kernel(int damp, int brk, int ev, int kernels);
   template <class V, int DIM, int DAMP, int BREAK, int EVFLAG> void eval_lanes(std::vector<int> &);
   template <class V, int DAMP, int BREAK, int EVFLAG, class F>
   void beam_lanes(const int *, F &, double &, double &);

@@ -45,7 +45,7 @@ PairFloeCoulomb::PairFloeCoulomb(LAMMPS *lmp)
     : PairSeaiceContact(lmp, "floe_coulomb", "NEIGH_HISTORY_FLOE_COULOMB", 3, 7, 2,
                         "SEAICE_FLOE_HEAT", "floe_heat_fric", "floe_heat_damp"),
       width(1.0), dissipation(1), hertz(0), any_damped(true), any_friction(true), simd(1),
-      freeze_group_bit(0), pairs_made(false), bonds_broken_seen(0)
+      kernels(0), freeze_group_bit(0), pairs_made(false), bonds_broken_seen(0)
 {
   coeff_arrays = {&youngs, &poisson, &friction, &zeta_n, &zeta_t};
   counters = {0, 1};    // the dissipated energies: friction, damping
@@ -88,15 +88,7 @@ void PairFloeCoulomb::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "simd") == 0) {
       if (iarg + 1 >= narg)
         error->all(FLERR, "Illegal pair_style floe_coulomb: simd needs yes, no or avx2");
-      if (strcmp(arg[iarg + 1], "yes") == 0)
-        simd = 1;
-      else if (strcmp(arg[iarg + 1], "no") == 0)
-        simd = 0;
-      else if (strcmp(arg[iarg + 1], "avx2") == 0)
-        simd = 2;
-      else
-        error->all(FLERR, "Illegal pair_style floe_coulomb simd value '" +
-                              std::string(arg[iarg + 1]) + "': must be yes, no or avx2");
+      simd = Seaice::simd_setting(lmp, "pair_style floe_coulomb", arg[iarg + 1]);
       iarg += 2;
     } else if (strcmp(arg[iarg], "heat") == 0 || strcmp(arg[iarg], "dissipation") == 0) {
       if (iarg + 1 >= narg)
@@ -154,6 +146,7 @@ void PairFloeCoulomb::init_style()
     if (utils::strmatch(modify->fix[i]->style, "^freeze")) ifreeze = i;
   freeze_group_bit = (ifreeze < 0) ? 0 : modify->fix[ifreeze]->groupbit;
   any_damped = any_friction = false;    // init_one() sets them
+  kernels = Seaice::simd_kernels(lmp, "Pair floe_coulomb", simd);
 }
 
 /* ----------------------------------------------------------------------
@@ -256,7 +249,7 @@ SEAICE_AVX2_TARGET void PairFloeCoulomb::eval_avx2()
 #endif
 
 template <int DIM, int HERTZ>
-PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, int vector)
+PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, int kernels)
 {
 #define SEAICE_KERNELS(name)                                                                       \
   {                                                                                                \
@@ -269,11 +262,11 @@ PairFloeCoulomb::Eval PairFloeCoulomb::kernel(int damp, int fric, int tally, int
 #ifdef SEAICE_AVX512
   static const Eval avx512[8] = SEAICE_KERNELS(eval_avx512);
   static const Eval avx2[8] = SEAICE_KERNELS(eval_avx2);
-  if (vector == 1) return avx512[4 * damp + 2 * fric + tally];
-  if (vector == 2) return avx2[4 * damp + 2 * fric + tally];
+  if (kernels == 1) return avx512[4 * damp + 2 * fric + tally];
+  if (kernels == 2) return avx2[4 * damp + 2 * fric + tally];
 #endif
 #undef SEAICE_KERNELS
-  (void)vector;
+  (void)kernels;
   return generic[4 * damp + 2 * fric + tally];
 }
 
@@ -283,20 +276,13 @@ void PairFloeCoulomb::compute(int eflag, int vflag)
   // the features of this scene and step: dampers, friction, the dissipation tally (not in a
   // run's setup, which does not advance the springs)
   const int damp = any_damped, fric = any_friction, tally = dissipation && !update->setupflag;
-  // the kernels: AVX-512 (simd yes, where the processor has it), else AVX2 (simd yes or avx2,
-  // where it has that), else those for any processor
-  int vector = 0;
-  if (simd == 1 && Seaice::have_avx512())
-    vector = 1;
-  else if (simd && Seaice::have_avx2())
-    vector = 2;
   Eval eval;
   if (domain->dimension == 2)
-    eval = kernel<2, 0>(damp, fric, tally, vector);
+    eval = kernel<2, 0>(damp, fric, tally, kernels);
   else if (hertz)
-    eval = kernel<3, 1>(damp, fric, tally, vector);
+    eval = kernel<3, 1>(damp, fric, tally, kernels);
   else
-    eval = kernel<3, 0>(damp, fric, tally, vector);
+    eval = kernel<3, 0>(damp, fric, tally, kernels);
   (this->*eval)();
   // at a run's setup: the timestep against the stiffest contact, and start overlaps
   end_of_compute();
@@ -929,6 +915,7 @@ void PairFloeCoulomb::write_restart_settings(FILE *fp)
   fwrite(&heat, sizeof(int), 1, fp);
   fwrite(&dissipation, sizeof(int), 1, fp);
   fwrite(&hertz, sizeof(int), 1, fp);
+  fwrite(&simd, sizeof(int), 1, fp);
 }
 
 void PairFloeCoulomb::read_restart_settings(FILE *fp)
@@ -938,9 +925,11 @@ void PairFloeCoulomb::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &heat, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &dissipation, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &hertz, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &simd, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&width, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&heat, 1, MPI_INT, 0, world);
   MPI_Bcast(&dissipation, 1, MPI_INT, 0, world);
   MPI_Bcast(&hertz, 1, MPI_INT, 0, world);
+  MPI_Bcast(&simd, 1, MPI_INT, 0, world);
 }

@@ -37,8 +37,8 @@ class PairFloeCoulomb : public PairSeaiceContact {
   int dissipation;                  // tally the dissipated energy at all
   int hertz;                        // 3d Hertz-Mindlin instead of the linear contact
   bool any_damped, any_friction;    // features of the scene's type pairs (init_one())
-  int simd;                         // kernels: 0 for any processor, 1 the widest the processor
-                                    // has (AVX-512, AVX2), 2 AVX2 where it has it
+  int simd;                         // the simd keyword: 0 no, 1 yes, 2 avx2
+  int kernels;                      // the kernels it runs here (Seaice::simd_kernels, at init)
   int freeze_group_bit;
   // the neighbor list as flat arrays of pairs p (flatten_pairs())
   std::vector<int> pair_i, pair_j;    // the two atoms
@@ -64,7 +64,7 @@ class PairFloeCoulomb : public PairSeaiceContact {
   template <int DIM, int HERTZ, int DAMP, int FRIC, int TALLY> void eval_avx2();
 #endif
   using Eval = void (PairFloeCoulomb::*)();
-  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally, int vector);
+  template <int DIM, int HERTZ> static Eval kernel(int damp, int fric, int tally, int kernels);
   template <int DIM, int HERTZ, int DAMP>
   static void law(const TypeLaw &, double, double, double, double, Seaice::ContactLaw &);
   template <int DIM> void law(int, int, double, double, double, double, Seaice::ContactLaw &) const;

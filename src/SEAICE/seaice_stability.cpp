@@ -15,6 +15,7 @@
 #include "lammps.h"
 #include "modify.h"
 #include "pair_seaice_contact.h"
+#include "seaice_contact.h"
 #include "update.h"
 
 #include <algorithm>
@@ -56,6 +57,30 @@ double Seaice::inertia_coef(LAMMPS *lmp, const std::string &style, const std::st
   if (value == "sphere") return 0.4;
   lmp->error->all(FLERR, "Illegal " + style + " inertia '" + value + "': must be disc or sphere");
   return 0.0;
+}
+
+int Seaice::simd_setting(LAMMPS *lmp, const std::string &style, const std::string &value)
+{
+  if (value == "yes") return 1;
+  if (value == "no") return 0;
+  if (value != "avx2")
+    lmp->error->all(FLERR,
+                    "Illegal " + style + " simd value '" + value + "': must be yes, no or avx2");
+  if (!have_avx2())
+    lmp->error->all(FLERR, "Illegal " + style +
+                               " simd avx2: this processor (or this build) has no AVX2 kernels; "
+                               "use simd yes or no");
+  return 2;
+}
+
+int Seaice::simd_kernels(LAMMPS *lmp, const std::string &style, int setting)
+{
+  const int kernels = (setting == 1 && have_avx512()) ? 1 : (setting && have_avx2()) ? 2 : 0;
+  const char *names[] = {"any processor", "AVX-512", "AVX2"}, *words[] = {"no", "yes", "avx2"};
+  if (lmp->comm->me == 0)
+    utils::logmesg(lmp, "{}: simd {}, the kernels compiled for {}\n", style, words[setting],
+                   names[kernels]);
+  return kernels;
 }
 
 void StepCheck::setup(LAMMPS *lmp, const StepLimit &limit)

@@ -73,6 +73,15 @@ namespace Seaice {
   // the value of an 'inertia disc|sphere' keyword of style (0.5 or 0.4), else error->all
   double inertia_coef(LAMMPS *lmp, const std::string &style, const std::string &value);
 
+  // the value of a style's 'simd yes|no|avx2' keyword (1, 0, 2), else error->all naming the
+  // style (as "pair_style floe_coulomb") and the value; also for avx2 where this processor or
+  // this build has no AVX2 kernels
+  int simd_setting(LAMMPS *lmp, const std::string &style, const std::string &value);
+  // the kernels a simd setting runs on this processor: 0 those for any processor, 1 AVX-512
+  // (yes, where it has AVX-512), 2 AVX2 (yes without AVX-512, or avx2); said in the log by
+  // rank 0, after the style's name (as "Pair floe_coulomb")
+  int simd_kernels(LAMMPS *lmp, const std::string &style, int setting);
+
   // this rank's translational and rotational kinetic energy of the local atoms in groupbit
   // (energy units), with I = icoef m r^2
   void kinetic_energy(LAMMPS *lmp, int groupbit, double icoef, double &trans, double &rot);
