@@ -34,6 +34,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -718,14 +719,12 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
 ------------------------------------------------------------------------- */
 
 template <class V, int DAMP, int BREAK, int EVFLAG, class F>
-SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, double &length2,
-                                              double &stretch)
+SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, V &length2, V &stretch)
 {
   constexpr int L = sizeof(V) / sizeof(double);
   double **x = atom->x, **v = atom->v, **omega = atom->omega, **rot = state->rot;
   const Item *it[L];
   const double *xa[L], *xb[L], *va[L], *vb[L], *wa[L], *wb[L], *ra[L], *rb[L], *dir[L];
-  double *li[L];    // the chords: L and 1/L
   for (int j = 0; j < L; j++) {
     it[j] = &items[nb[j]];
     const int a = it[j]->a, b = it[j]->b;
@@ -738,7 +737,6 @@ SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, double &
     ra[j] = rot[a];
     rb[j] = rot[b];
     dir[j] = &dirs[12 * (size_t)nb[j]];
-    li[j] = &chords[2 * (size_t)nb[j]];
   }
   // the lanes p[j][c] of the L bonds
   auto gather = [&](const double *const *p, int c) SEAICE_LAMBDA_INLINE -> V {
@@ -751,38 +749,42 @@ SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, double &
     else
       return V{p[0][c], p[1][c], p[2][c], p[3][c], p[4][c], p[5][c], p[6][c], p[7][c]};
   };
-  auto member = [&](double Item::*m) SEAICE_LAMBDA_INLINE -> V {
-    const double *p[L];
-    for (int j = 0; j < L; j++) p[j] = &(it[j]->*m);
-    return gather(p, 0);
+  // the values p[j][0 .. n-1] of the L bonds as n vectors: blocks of L values loaded whole and
+  // transposed, the rest gathered
+  auto rows = [&](const double *const *p, int n, V *out) SEAICE_LAMBDA_INLINE {
+    int c = 0;
+    if constexpr (L == 2 || L == 4)
+      for (; c + L <= n; c += L) transpose(p, c, out + c);
+    for (; c < n; c++) out[c] = gather(p, c);
   };
+  // the constants l0 .. ctx, 8 doubles in a row in each Item
+  static_assert(offsetof(Item, ctx) == offsetof(Item, l0) + 7 * sizeof(double), "Item's layout");
+  const double *kp[L];
+  for (int j = 0; j < L; j++) kp[j] = &it[j]->l0;
+  V kv[8];
+  rows(kp, 8, kv);
   struct {
     V l0, ka, c1, c2, ktw, cax, cbx, ctx;
-  } k = {member(&Item::l0),  member(&Item::ka),  member(&Item::c1),  member(&Item::c2),
-         member(&Item::ktw), member(&Item::cax), member(&Item::cbx), member(&Item::ctx)};
-  V lv[2], dv[12], rav[9], rbv[9], dd[3], vr[3], wav[3], wbv[3];
-  for (int c = 0; c < 3; c++) dd[c] = gather(xb, c) - gather(xa, c);
+  } k = {kv[0], kv[1], kv[2], kv[3], kv[4], kv[5], kv[6], kv[7]};
+  V lv[2], dv[12], rav[9], rbv[9], dd[3], vr[3], wav[3], wbv[3], pa[3], pb[3];
+  rows(xa, 3, pa);
+  rows(xb, 3, pb);
+  for (int c = 0; c < 3; c++) dd[c] = pb[c] - pa[c];
   // the chords, as chord<3>(), and the checks of the lengths (see eval_lanes)
   const V l2 = dd[0] * dd[0] + dd[1] * dd[1] + dd[2] * dd[2];
   lv[0] = l2;
   for (int j = 0; j < L; j++) lv[0][j] = sqrt(lv[0][j]);
   lv[1] = 1.0 / lv[0];
-  for (int j = 0; j < L; j++) {
-    li[j][0] = lv[0][j];
-    li[j][1] = lv[1][j];
-    length2 += l2[j];
-    stretch = std::max(stretch, l2[j] - 4.0 * it[j]->l0 * it[j]->l0);
-  }
-  for (int c = 0; c < 12; c++) dv[c] = gather(dir, c);
-  for (int c = 0; c < 9; c++) {
-    rav[c] = gather(ra, c);
-    rbv[c] = gather(rb, c);
-  }
-  for (int c = 0; c < 3; c++) {
-    vr[c] = gather(vb, c) - gather(va, c);
-    wav[c] = gather(wa, c);
-    wbv[c] = gather(wb, c);
-  }
+  length2 += l2;
+  stretch = vmax(stretch, l2 - 4.0 * k.l0 * k.l0);
+  rows(dir, 12, dv);
+  rows(ra, 9, rav);
+  rows(rb, 9, rbv);
+  rows(va, 3, pa);
+  rows(vb, 3, pb);
+  for (int c = 0; c < 3; c++) vr[c] = pb[c] - pa[c];
+  rows(wa, 3, wav);
+  rows(wb, 3, wbv);
   OutT<V> ov;
   beam3<V, DAMP, BREAK, EVFLAG>(k, lv, dv, dd, rav, rbv, vr, wav, wbv, ov);
   for (int j = 0; j < L; j++) {
@@ -887,6 +889,7 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
   // 3d: bonds wait until there are L of them, to be computed at once in the L lanes of V
   constexpr int L = sizeof(V) / sizeof(double);
   int pending[L], npending = 0;
+  V length2v = {}, stretchv = length2v - 1.0;    // the same, lane by lane
   chords.resize(2 * (size_t)nbondlist);
   double *li0 = chords.data();
   const int BLOCK = 256;
@@ -929,7 +932,7 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
       if (DIM == 3) {
         pending[npending++] = n;
         if (npending == L) {
-          beam_lanes<V, DAMP, BREAK, EVFLAG>(pending, finish, length2, stretch);
+          beam_lanes<V, DAMP, BREAK, EVFLAG>(pending, finish, length2v, stretchv);
           npending = 0;
         }
         continue;
@@ -960,16 +963,23 @@ SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
         rot[it.a], rot[it.b], v[it.a], v[it.b], omega[it.a], omega[it.b], o);
     finish(pending[p], it, o, false);
   }
+  for (int j = 0; j < L; j++) {
+    length2 += lane(length2v, j);
+    stretch = std::max(stretch, lane(stretchv, j));
+  }
   // a position gone to inf or NaN (the run blew up): stop now, naming the atom
   if (!std::isfinite(length2)) Seaice::check_finite(lmp, "Bond seaice_beam");
   // a blow-up that stays finite: a bond stretched to twice its length and more
   if (stretch > 0.0 && !update->setupflag)
     for (int n = 0; n < nbondlist; n++) {
       const Item &it = items[n];
-      if (it.a < 0 || bondlist[n][2] <= 0 || !(chords[2 * n] > 2.0 * it.l0)) continue;
+      if (it.a < 0 || bondlist[n][2] <= 0) continue;
+      double li[2];
+      chord<3>(x[it.a], x[it.b], li);
+      if (!(li[0] > 2.0 * it.l0)) continue;
       step_check.blown_up(lmp, "bond " + std::to_string(atom->tag[it.a]) + "-" +
                                    std::to_string(atom->tag[it.b]) + " is " +
-                                   Seaice::gnum(chords[2 * n] / it.l0) + " times its length " +
+                                   Seaice::gnum(li[0] / it.l0) + " times its length " +
                                    Seaice::gnum(it.l0) + " m");
     }
 }

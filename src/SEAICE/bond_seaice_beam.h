@@ -106,7 +106,7 @@ class BondSeaiceBeam : public Bond {
   template <int DIM> static Eval kernel(int damp, int brk, int ev, int kernels);
   template <class V, int DIM, int DAMP, int BREAK, int EVFLAG> void eval_lanes(std::vector<int> &);
   template <class V, int DAMP, int BREAK, int EVFLAG, class F>
-  void beam_lanes(const int *, F &, double &, double &);
+  void beam_lanes(const int *, F &, V &, V &);
   void beam(int, int, int, const double *, bool, SeaiceBeam::Beam &);
   bool breaks(int, const SeaiceBeam::Beam &) const;
   double utilisation(int, const SeaiceBeam::Beam &, bool) const;

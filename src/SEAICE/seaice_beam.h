@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace LAMMPS_NS {
 namespace SeaiceBeam {
@@ -113,6 +114,10 @@ namespace SeaiceBeam {
   {
     return std::fabs(a);
   }
+  inline double lane(double a, int)    // lane j of a vector (of one: a double)
+  {
+    return a;
+  }
 #if defined(__GNUC__)
   // lanes of 2 (SSE2, any x86-64), 4 (AVX2) and 8 (AVX-512) bonds
   typedef double v2d __attribute__((vector_size(16)));
@@ -125,6 +130,35 @@ namespace SeaiceBeam {
   template <class V> SEAICE_INLINE V vabs(V a)
   {
     return (a < 0.0) ? -a : a;
+  }
+  template <class V> SEAICE_INLINE double lane(V a, int j)
+  {
+    return a[j];
+  }
+  // L rows of L values, p[j][c .. c + L - 1] for the lanes j, transposed into L vectors:
+  // out[k][j] = p[j][c + k] (each row loaded whole, instead of L^2 values one by one)
+  SEAICE_INLINE void transpose(const double *const *p, int c, v2d *out)
+  {
+    typedef long long v2di __attribute__((vector_size(16)));
+    v2d r0, r1;
+    memcpy(&r0, p[0] + c, sizeof(v2d));
+    memcpy(&r1, p[1] + c, sizeof(v2d));
+    out[0] = __builtin_shuffle(r0, r1, v2di{0, 2});
+    out[1] = __builtin_shuffle(r0, r1, v2di{1, 3});
+  }
+  SEAICE_INLINE void transpose(const double *const *p, int c, v4d *out)
+  {
+    typedef long long v4di __attribute__((vector_size(32)));
+    v4d r[4];
+    for (int j = 0; j < 4; j++) memcpy(&r[j], p[j] + c, sizeof(v4d));
+    const v4d t0 = __builtin_shuffle(r[0], r[1], v4di{0, 4, 2, 6});    // r0[0] r1[0] r0[2] r1[2]
+    const v4d t1 = __builtin_shuffle(r[0], r[1], v4di{1, 5, 3, 7});
+    const v4d t2 = __builtin_shuffle(r[2], r[3], v4di{0, 4, 2, 6});
+    const v4d t3 = __builtin_shuffle(r[2], r[3], v4di{1, 5, 3, 7});
+    out[0] = __builtin_shuffle(t0, t2, v4di{0, 1, 4, 5});
+    out[1] = __builtin_shuffle(t1, t3, v4di{0, 1, 4, 5});
+    out[2] = __builtin_shuffle(t0, t2, v4di{2, 3, 6, 7});
+    out[3] = __builtin_shuffle(t1, t3, v4di{2, 3, 6, 7});
   }
 #endif
 
