@@ -73,7 +73,7 @@ def ridge_by_strip(run, scene, nstrips):
         except ValueError:  # no ridge in this strip
             pass
     out = {"ridge_step": step, "ridge_strips": len(shapes)}
-    for key in ("sail", "keel", "keel_over_sail", "sail_angle", "keel_angle"):
+    for key in ("sail", "keel", "keel_over_sail", "sail_angle", "keel_angle", "x_ridge"):
         v = np.array([sh[key] for sh in shapes], float)
         v = v[np.isfinite(v)]
         out[f"ridge_{key}_mean"] = float(v.mean()) if len(v) else float("nan")
@@ -201,6 +201,27 @@ def plot(run, fig, t, brk):
     f.tight_layout()
     f.savefig(os.path.join(run, "two_floe_3d_snapshots.png"), dpi=110)
     print(f"wrote {run}/two_floe_3d.png and two_floe_3d_snapshots.png")
+    if "ridge_x_ridge_mean" in fig:  # the ridge's stages: cross sections 15 m either side of it
+        xr = fig["ridge_x_ridge_mean"]
+        picks = sorted({round(q * (len(frames) - 1)) for q in (0, 0.25, 0.5, 0.75, 1)})
+        f, ax = plt.subplots(len(picks), 1, figsize=(10, 2.2 * len(picks)), squeeze=False)
+        for c, k in enumerate(picks):
+            step, a = frames[k]
+            ymid = 0.5 * (a["y"].min() + a["y"].max())
+            sel = np.abs(a["y"] - ymid) < a["radius"].max()
+            ax[c][0].scatter(a["x"][sel], a["z"][sel], c=a["f_SEAICE_BEAM_STATE"][sel],
+                             s=6, cmap="viridis", vmin=0, vmax=12)
+            ax[c][0].axhline(0.0, color="m", lw=0.6)
+            ax[c][0].set_xlim(xr - 15, xr + 15)
+            ax[c][0].set_aspect("equal")
+            sh = np.interp(step, t["TimeStep"], t["v_shortening"])
+            ax[c][0].set_title(f"step {step}, {sh:.1f} m of shortening: cross section at "
+                               f"y = {ymid:.2f} m (colour: intact bonds)", fontsize=8)
+            ax[c][0].set_ylabel("z (m)")
+        ax[-1][0].set_xlabel("x (m)")
+        f.tight_layout()
+        f.savefig(os.path.join(run, "two_floe_3d_ridge.png"), dpi=110)
+        print(f"wrote {run}/two_floe_3d_ridge.png")
 
 
 def cost(log):
