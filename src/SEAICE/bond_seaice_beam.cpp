@@ -708,12 +708,6 @@ void BondSeaiceBeam::compute(int eflag, int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the bond list loop.  BREAK: the loads are checked against the criteria, first by a
-   necessary condition (the axial plus bending stress, or the shear stress, at least half of
-   the smallest strength: no criterion, elastic or plastic, is met below that), then by breaks()
-------------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
    L bonds of the 3d bond list in the L lanes of V (double, v2d, v4d, v8d): the same
    operations as for one, lane by lane, so the same results; finish() then takes them in order
 ------------------------------------------------------------------------- */
@@ -807,6 +801,12 @@ SEAICE_INLINE void BondSeaiceBeam::beam_lanes(const int *nb, F &finish, V &lengt
     finish(nb[j], *it[j], o, false);
   }
 }
+
+/* ----------------------------------------------------------------------
+   the bond list loop.  BREAK: the loads are checked against the criteria, first by a
+   necessary condition (the axial plus bending stress, or the shear stress, at least half of
+   the smallest strength: no criterion, elastic or plastic, is met below that), then by breaks()
+------------------------------------------------------------------------- */
 
 template <class V, int DIM, int DAMP, int BREAK, int EVFLAG>
 SEAICE_INLINE void BondSeaiceBeam::eval_lanes(std::vector<int> &broken_n)
