@@ -278,14 +278,17 @@ def ledger_budget(table, prefix="c_led"):
     the work is value 16 (fix seaice/work) plus, where the record has it, value 17 (fix
     seaice/wall).  A dict with work (its record), terms (label: the record of each
     LEDGER_TERMS term's change since the first row; terms that stay 0 or that the record
-    lacks are left out), shares (label: its change at the end over the work at the end) and
-    closure (the largest change of the total, value 1, over the work at the end)."""
+    lacks are left out), scale (the largest |work| over the record: the work at the end where
+    it only grows; a field that pushes its walls back, as one unloading under a servo, gives
+    work back and ends with less or a negative work), shares (label: its change at the end over
+    scale) and closure (the largest change of the total, value 1, over scale)."""
     col = lambda k: np.asarray(table[f"{prefix}[{k}]"], float)
     has = lambda k: f"{prefix}[{k}]" in table
     work = col(16) + (col(17) if has(17) else 0.0)
-    if not work[-1] > 0:
-        raise ValueError(f"the work put in (values 16 and 17) is {work[-1]}: no fix seaice/work "
-                         "or seaice/wall, or nothing done")
+    scale = float(np.abs(work - work[0]).max())
+    if not scale > 0:
+        raise ValueError("no work done (values 16 and 17 stay at "
+                         f"{work[0]}): no fix seaice/work or seaice/wall, or nothing done")
     terms = {}
     for label, ks in LEDGER_TERMS:
         if not all(has(k) for k in ks):
@@ -294,9 +297,9 @@ def ledger_budget(table, prefix="c_led"):
         if np.any(change != 0):
             terms[label] = change
     total = col(1)
-    return dict(work=work, terms=terms,
-                shares={label: float(v[-1] / work[-1]) for label, v in terms.items()},
-                closure=float(np.abs(total - total[0]).max() / work[-1]))
+    return dict(work=work, terms=terms, scale=scale,
+                shares={label: float(v[-1] / scale) for label, v in terms.items()},
+                closure=float(np.abs(total - total[0]).max() / scale))
 
 
 def ridging_energy(table, prefix="c_led", x="v_shortening", tail=0.25):

@@ -230,6 +230,16 @@ class LedgerBudget(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "values 16 and 17"):
             analysis.ledger_budget(self.table(0.0, {12: 1.0}))
 
+    def test_work_given_back(self):
+        # a field that pushes its walls back: 40 J put in, then 100 J given back; the shares
+        # and the closure are over the largest |work| (60 J given back, at the end)
+        t = self.table(0.0, {6: -50.0, 12: -10.0}, total_drift=0.3)
+        t["c_led[16]"] = np.array([0.0, 40.0, -60.0])
+        b = analysis.ledger_budget(t)
+        self.assertAlmostEqual(b["scale"], 60.0)
+        self.assertAlmostEqual(b["shares"]["potential (gravity, buoyancy)"], -50.0 / 60.0)
+        self.assertAlmostEqual(b["closure"], 0.005)
+
     def test_plane_walls_work_and_their_terms(self):
         # a 19-column ledger: the walls' work (17) adds to 16, their springs (18) and dashpots
         # and friction (19) are terms
