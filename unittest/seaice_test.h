@@ -15,6 +15,7 @@
 #include "lammps.h"
 #include "library.h"
 #include "seaice_compat.h"
+#include "seaice_contact.h"
 #include "variable.h"
 
 #if SEAICE_HAVE_EXCEPTIONS
@@ -102,6 +103,32 @@ inline void remove_shared(const char *path)
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0) remove(path);
+}
+
+// the log line that names the kernels a simd setting runs here (Seaice::simd_kernels), for a
+// style as the log names it ("Bond seaice_beam", "Pair floe_coulomb")
+inline std::string kernels_of(const std::string &style, const std::string &simd)
+{
+  using namespace LAMMPS_NS::Seaice;
+  const bool avx512 = simd == "yes" && have_avx512(), avx2 = simd != "no" && have_avx2();
+  return style + ": simd " + simd + ", the kernels compiled for " +
+         (avx512 ? "AVX-512"
+          : avx2 ? "AVX2"
+                 : "any processor");
+}
+
+// a deck with every line that starts with `command` (as "bond_style seaice_beam") given the
+// simd keyword
+inline std::string with_simd(const std::string &text, const std::string &command,
+                             const std::string &simd)
+{
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind(command, 0) == 0) line += " simd " + simd;
+    out += line + "\n";
+  }
+  return out;
 }
 
 // what LAMMPS prints to the screen (warnings among it) while running a deck; rank 0's

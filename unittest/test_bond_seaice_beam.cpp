@@ -758,24 +758,13 @@ TEST_F(LongBond, MPIWarningsFromTheBondsOnTwoRanks)
 // the loop that a simd setting runs here, as the log names it
 std::string kernels_of(const std::string &simd)
 {
-  using namespace LAMMPS_NS::Seaice;
-  const bool avx512 = simd == "yes" && have_avx512(), avx2 = simd != "no" && have_avx2();
-  return std::string("Bond seaice_beam: simd ") + simd + ", the kernels compiled for " +
-         (avx512 ? "AVX-512"
-          : avx2 ? "AVX2"
-                 : "any processor");
+  return SeaiceTest::kernels_of("Bond seaice_beam", simd);
 }
 
 // a deck with every bond_style seaice_beam line given the simd keyword
 std::string with_simd(const std::string &text, const std::string &simd)
 {
-  std::istringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    if (line.rfind("bond_style seaice_beam", 0) == 0) line += " simd " + simd;
-    out += line + "\n";
-  }
-  return out;
+  return SeaiceTest::with_simd(text, "bond_style seaice_beam", simd);
 }
 
 // a block of bonded particles 1 m apart (10 x 6 disks, 2d; 6 x 5 x 4 spheres, 3d: 104 and 286

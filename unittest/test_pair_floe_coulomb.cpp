@@ -85,24 +85,13 @@ bool kernel_runs(const std::string &simd)
 // the kernels that a simd setting runs here, as the log names them
 std::string kernels_of(const std::string &simd)
 {
-  using namespace LAMMPS_NS::Seaice;
-  const bool avx512 = simd == "yes" && have_avx512(), avx2 = simd != "no" && have_avx2();
-  return std::string("Pair floe_coulomb: simd ") + simd + ", the kernels compiled for " +
-         (avx512 ? "AVX-512"
-          : avx2 ? "AVX2"
-                 : "any processor");
+  return SeaiceTest::kernels_of("Pair floe_coulomb", simd);
 }
 
 // a deck with every pair_style floe_coulomb line given the kernel's simd keyword
 std::string with_kernel(const std::string &text, const std::string &simd)
 {
-  std::istringstream in(text);
-  std::string line, out;
-  while (std::getline(in, line)) {
-    if (line.rfind("pair_style floe_coulomb", 0) == 0) line += " simd " + simd;
-    out += line + "\n";
-  }
-  return out;
+  return SeaiceTest::with_simd(text, "pair_style floe_coulomb", simd);
 }
 
 // the tests against closed forms, run with each kernel
