@@ -50,8 +50,9 @@ def box_y(run):
     raise ValueError(f"{run}/snap.dump: no box bounds")
 
 
-def ridge_by_strip(run, scene, nstrips):
-    """The ridge's shape on the run's last snapshot in each of nstrips strips along y:
+def ridge_by_strip(run, scene, ylo, yhi, nstrips):
+    """The ridge's shape on the run's last snapshot in each of nstrips strips of the box's
+    y extent [ylo, yhi):
     seaice.analysis.ridge_shape on the x and z of the spheres whose centres lie in the strip
     (their outline in bins one diameter wide), the level ice being the thicker slab's up to its
     starting end and the thinner one's beyond, as in 2d.  Returns the strips' mean and standard
@@ -59,7 +60,6 @@ def ridge_by_strip(run, scene, nstrips):
     and how many strips hold a ridge.  Porosity is left out: ridge_shape's is an area
     fraction of disks, not of spheres."""
     step, a = snapshot.read_dump(os.path.join(run, "snap.dump"))[-1]
-    ylo, yhi = box_y(run)
     k = np.clip(((a["y"] - ylo) // ((yhi - ylo) / nstrips)).astype(int), 0, nstrips - 1)
     level = lambda left, right: lambda x: np.where(x < scene["xhi1"], left, right)  # noqa: E731
     shapes = []
@@ -91,6 +91,9 @@ def figures(run=".", strips=None, ridge=False):
     fig["stress_peak"] = fig["force_peak"] / scene["hmin"]
     brk = broken_bonds(os.path.join(run, "broken.dump"))
     fig["nbroken"] = len(brk)
+    if len(brk) or ridge:  # strips of 2 sphere rows along y, unless given
+        ylo, yhi = box_y(run)
+        n = strips or max(1, int(round((yhi - ylo) / (2 * scene["diameter"]))))
     if len(brk):
         t0, x0 = brk[0][0], brk[0][1]
         fig["first_break_t"], fig["first_break_x"] = t0, x0
@@ -102,8 +105,6 @@ def figures(run=".", strips=None, ridge=False):
         # the thin slab's buckle (amplitude of its dominant wave) just before the first break
         before = t["v_time"] <= t0
         fig["buckle_before_break"] = float(t["c_buckle[2]"][before][-1]) if before.any() else 0.0
-        ylo, yhi = box_y(run)
-        n = strips or max(1, int(round((yhi - ylo) / (2 * scene["diameter"]))))
         ff = analysis.first_failure_by_strip(brk[:, 0], brk[:, 1], brk[:, 2], ylo, yhi - ylo, n)
         fig["strips"], fig["strips_broken"] = n, ff["broken"]
         for k in ("t_spread", "x_spread", "t_std", "x_std"):
@@ -113,9 +114,7 @@ def figures(run=".", strips=None, ridge=False):
     fig["sail"], fig["keel"] = float(t["c_ridge[1]"][-1]), float(t["c_ridge[2]"][-1])
     fig["keel_to_sail"] = fig["keel"] / fig["sail"] if fig["sail"] > 0 else float("nan")
     if ridge:
-        ylo, yhi = box_y(run)
-        fig.update(ridge_by_strip(run, scene, strips or max(1, int(round(
-            (yhi - ylo) / (2 * scene["diameter"]))))))
+        fig.update(ridge_by_strip(run, scene, ylo, yhi, n))
     ledger = os.path.join(run, "ledger.txt")
     if os.path.exists(ledger):
         led = lammpsio.read_avetime(ledger)
