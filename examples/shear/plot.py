@@ -9,12 +9,16 @@ The top wall moves along +x, so the shear's compression axis lies at -45 degrees
 its extension axis at +45.
 
   python3 plot.py [DIR ...] [--check | --json] [--csv CSV] [--prefix P]
+  python3 plot.py --rate TABLE.csv [--prefix P]
 
 Each DIR (default .) is a run folder (stress_NAME.dat, final_NAME.dump, pairs_NAME.dump,
 flags_NAME.dump, field.data.in of in.shear) or a folder of run folders (a sweep's kic.runs).
 K_Ic is read from NAME = k<K_Ic>[_plane|_servo][_redist] or from the folder name kic=<K_Ic>.  Without
 --check: writes shear_stress.png, snapshots.png, localisation.png, drops.png and the figures as CSV (--csv, default shear.csv) into the
-current folder.  With --json: the figures of the one run in DIR.  With --check: exits 1 unless
+current folder; a servo run's figures add tau / sigma's range over the blocks of the steady
+part and its parts from the energy ledger (ratio_parts).  With --rate: the quasi-static stress
+ratio per K_Ic fitted to a table of servo runs at several speeds (rate_fits).  With --json: the
+figures of the one run in DIR.  With --check: exits 1 unless
 the runs (the short variants: in.shear*, -var short 1) show: no failure without ridging,
 failures with it; a shear stress without ridging above STRESS_RATIO times the one with it;
 the intact (load-bearing) contacts' major axis of the jammed run (K_Ic = 0) within ANGLE_TOL
@@ -49,6 +53,10 @@ SERVO_TOL = 0.25        # the servo's normal stress (steady median) off its targ
                         # hold one at all)
 MIN_INSIDE = 0.3        # mean deformation per floe over the imposed shear, with the servo's rows
                         # (planes with friction: 0.002-0.005 in the full runs, README)
+PARTS_TOL = 0.02        # the ledger's parts of tau / sigma (ratio_parts) off the measured mean
+                        # ratio, at most, with the servo (the short variant: 1.2e-3)
+BLOCKS = 5              # blocks of the steady part: the spread of tau / sigma over them
+D2 = 2.326              # the mean range of 5 normal samples over their standard deviation
 
 
 def figures(kic, folder, name):
@@ -57,7 +65,8 @@ def figures(kic, folder, name):
     failed, ncont = t["c_rp[3]"], t["c_rp[4]"]
     with np.errstate(invalid="ignore", divide="ignore"):
         ffail = np.where(ncont > 0, failed / ncont, np.nan)
-    lx = build.read_include(os.path.join(folder, "field.data.in"))["field_lx"]
+    inc = build.read_include(os.path.join(folder, "field.data.in"))
+    lx = inc["field_lx"]
     final = snapshot.read_dump(os.path.join(folder, f"final_{name}.dump"))[-1][1]
     heat = final["c_q[1]"] + final["c_q[2]"]
     con = analysis.contact_flags(
@@ -82,7 +91,12 @@ def figures(kic, folder, name):
         fig.update(sigma_target=target, sigma_held=fig["sigma_steady"] / target,
                    sigma_q25=float(np.percentile(sigma[steady], 25)),
                    sigma_q75=float(np.percentile(sigma[steady], 75)),
-                   gap_change=float(t["v_ytop"][-1] / t["v_ytop"][0] - 1))
+                   gap_change=float(t["v_ytop"][-1] / t["v_ytop"][0] - 1),
+                   gap_end=float(t["v_ytop"][-1]), d_mean=float(2 * np.mean(final["radius"])))
+        edges = np.linspace(STEADY * gamma[-1], gamma[-1], BLOCKS + 1)
+        blocks = [np.median(tau[b]) / np.median(sigma[b])
+                  for b in ((gamma >= lo) & (gamma <= hi) for lo, hi in zip(edges, edges[1:]))]
+        fig.update(ratio_block_lo=float(min(blocks)), ratio_block_hi=float(max(blocks)))
     for what, sel in (("failed", flag == 1), ("intact", flag == 0)):
         _, angle, aniso = analysis.orientation_tensor(dx[sel], dy[sel])
         fig.update({f"{what}_contacts": int(sel.sum()), f"{what}_angle": angle,
@@ -91,8 +105,11 @@ def figures(kic, folder, name):
                last_floe=None)
     led = os.path.join(folder, f"ledger_{name}.dat")
     if os.path.exists(led):  # where the walls' work went in the shear
-        b = analysis.ledger_budget(lammpsio.read_avetime(led))
+        table = lammpsio.read_avetime(led)
+        b = analysis.ledger_budget(table)
         fig.update(wall_work=float(b["work"][-1]), ledger_closure=b["closure"])
+        if wall == "servo":
+            fig.update(ratio_parts(table, b, t, lx * inc["field_hmin"]))
     snap = os.path.join(folder, f"snap_{name}.dump")
     if os.path.exists(snap):
         frames = snapshot.read_dump(snap)
@@ -102,6 +119,82 @@ def figures(kic, folder, name):
             WINDOW)
         fig.update(figs)
     return fig, rec, final, heat, con
+
+
+def ratio_parts(led, budget, t, area):
+    """tau / sigma over the steady part from the energy ledger.  Under the servo the walls' work
+    there is the shear's, tau A dX, less the work the dilating field does on the normal load,
+    sigma A dH (A = lx h, X the top row's displacement, H the rows' distance), so tau / sigma =
+    sum_k dE_k / (sigma A dX) + dH / dX over the ledger's terms E_k (seaice.analysis.
+    LEDGER_TERMS): ratio_<term> for each, ratio_dilation = dH / dX and ratio_ledger their sum,
+    against ratio_mean, the mean tau over the mean sigma of the steady part (sigma its mean)."""
+    g = t["v_gamma"]
+    st = g >= STEADY * g[-1]
+    sig = float(np.mean(t["v_sigma"][st]))
+    lg = led["v_gamma"]
+    k0 = int(np.searchsorted(lg, STEADY * g[-1]))
+    dx = (lg[-1] - lg[k0]) * t["v_ytop"][0]  # gamma: the displacement over the starting distance
+    dh = float(np.interp(lg[-1], g, t["v_ytop"]) - np.interp(lg[k0], g, t["v_ytop"]))
+    out = {"ratio_" + "_".join("".join(c if c.isalnum() else " " for c in label).split()):
+           float((v[-1] - v[k0]) / (sig * area * dx)) for label, v in budget["terms"].items()}
+    out["ratio_dilation"] = dh / dx
+    out["ratio_ledger"] = float(sum(out.values()))
+    out["ratio_mean"] = float(np.mean(t["v_tau"][st])) / sig
+    return out
+
+
+def rate_fits(path, prefix=""):
+    """The quasi-static stress ratio per K_Ic from a table of servo runs at several speeds (path:
+    kic, load (Pa), v (m/s), gap (the rows' distance, m), d (the mean floe diameter, m), rho_ice,
+    ratio (tau / sigma, steady), ratio_block_lo, ratio_block_hi (its range over the BLOCKS
+    blocks of the steady part; empty where not recorded)).  Each speed as the inertial number I
+    = (v / gap) d sqrt(rho_ice / load) (seaice.analysis.inertial_number), each ratio's standard
+    error the block range over D2 sqrt(BLOCKS) (where the range is missing, the largest relative
+    one of the K_Ic's other speeds), and seaice.analysis.mu_of_i_fit per K_Ic.  Writes
+    PREFIXrate_fit.csv (one row per K_Ic) and PREFIXrate.png; returns the rows."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    tab = lammpsio.read_csv(path)
+    rows = []
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for kic in sorted(set(tab["kic"])):
+        k = np.flatnonzero(tab["kic"] == kic)
+        k = k[np.argsort(-tab["v"][k])]
+        i = analysis.inertial_number(tab["v"][k] / tab["gap"][k], tab["d"][k], tab["rho_ice"][k],
+                                     tab["load"][k])
+        mu = tab["ratio"][k]
+        rel = (tab["ratio_block_hi"][k] - tab["ratio_block_lo"][k]) / mu / (D2 * np.sqrt(BLOCKS))
+        rel = np.where(np.isfinite(rel), rel, np.nanmax(rel))
+        f = analysis.mu_of_i_fit(i, mu, rel * mu)
+        row = dict(kic=kic, load=float(tab["load"][k][0]), speeds=len(k),
+                   v_slowest=float(tab["v"][k][-1]), i_min=float(i[-1]), i_max=float(i[0]),
+                   ratio_slowest=float(mu[-1]),
+                   last_fall=float(1 - mu[-1] / mu[-2]) if len(k) > 1 else np.nan,
+                   last_speed_ratio=float(tab["v"][k][-2] / tab["v"][k][-1]) if len(k) > 1
+                   else np.nan, **f)
+        rows.append(row)
+        lab = snapshot.kic_label(kic)
+        line = ax.errorbar(i, mu, yerr=1.96 * rel * mu, fmt="o", ms=4, capsize=2, label=lab)
+        grid = np.geomspace(i[-1] / 10, i[0], 50)
+        if len(k) > 2:
+            ax.plot(grid, f["mu_s"] + f["c"] * grid ** f["a"], color=line[0].get_color(), lw=0.8)
+        ax.plot(grid, f["mu_s_lin"] + f["c_lin"] * grid, color=line[0].get_color(), lw=0.8,
+                ls=":")
+    ax.set_xscale("log")
+    ax.axhline(0.4, color="grey", lw=0.6, ls="--")
+    ax.set_xlabel("inertial number I = (v / gap) d sqrt(rho_ice / sigma)")
+    ax.set_ylabel("tau / sigma, steady")
+    ax.set_title("solid: mu_s + c I^a; dotted: mu_s + c I (Jop et al.'s at I << I_0)",
+                 fontsize=8)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(prefix + "rate.png", dpi=130)
+    plt.close(fig)
+    lammpsio.write_rows(prefix + "rate_fit.csv", rows)
+    return rows
 
 
 def kind(fig):
@@ -143,6 +236,11 @@ def check_kind(runs):
                             f"{label(fig)}: the servo holds the normal stress, "
                             f"{fig['sigma_steady']:.4g} Pa against {fig['sigma_target']:.4g} "
                             f"(within {SERVO_TOL:g})")
+            if "ratio_ledger" in fig:
+                ok &= sweep.say(abs(fig["ratio_ledger"] / fig["ratio_mean"] - 1) < PARTS_TOL,
+                                f"{label(fig)}: the ledger's parts of tau / sigma sum to "
+                                f"{fig['ratio_ledger']:.4g} against the measured "
+                                f"{fig['ratio_mean']:.4g} (within {PARTS_TOL:g})")
             ok &= sweep.say(fig["loc_mean_f10"] >= MIN_INSIDE,
                             f"{label(fig)}: its rows shear the field through its depth, mean "
                             f"deformation per floe {fig['loc_mean_f10']:.3g} of the imposed "
@@ -219,6 +317,16 @@ def plots(runs, prefix=""):
 
 
 def main(argv):
+    if "--rate" in argv:
+        prefix = argv[argv.index("--prefix") + 1] if "--prefix" in argv else ""
+        for r in rate_fits(argv[argv.index("--rate") + 1], prefix):
+            print(f"K_Ic {r['kic']:.4g} ({r['speeds']} speeds, I {r['i_min']:.2g}-{r['i_max']:.2g}): "
+                  f"mu_s {r['mu_s']:.3f} ({r['mu_s_lo']:.3f}, {r['mu_s_hi']:.3f}), a {r['a']:.3g} "
+                  f"({r['a_lo']:.3g}-{r['a_hi']:.3g}), chi2 {r['chi2']:.3g}, log law's "
+                  f"{r['chi2_log']:.3g}; a = 1: {r['mu_s_lin']:.3f} ({r['mu_s_lin_lo']:.3f}, "
+                  f"{r['mu_s_lin_hi']:.3f}), chi2 {r['chi2_lin']:.3g}")
+        print(f"wrote {prefix}rate.png, {prefix}rate_fit.csv")
+        return 0
     return sweep.example_main(argv, figures, check, plots, "shear.csv", "in.shear")
 
 

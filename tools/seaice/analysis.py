@@ -95,6 +95,75 @@ def powerlaw_fit(x, y, confidence=0.95):
                 r2=1.0 - ssr / sst if sst > 0 else 1.0, n=n)
 
 
+def inertial_number(gamma_dot, d, rho, sigma):
+    """Inertial number I = gamma_dot d sqrt(rho / sigma) of a layer of grains of size d and
+    density rho sheared at the rate gamma_dot under the normal stress sigma (GDR MiDi 2004): the
+    time a grain takes to be pushed by the pressure over its own size, d sqrt(rho / sigma),
+    over the shear's time 1 / gamma_dot.  In plan view, floes of thickness h under a stress
+    sigma taken as the wall's force per length over h: the force per length sigma h against the
+    mass per area rho h, so h cancels and I has this form with the ice density."""
+    return np.asarray(gamma_dot, float) * d * np.sqrt(rho / np.asarray(sigma, float))
+
+
+def _line_fit(x, y, w):
+    """Weighted least squares y = m + c x along the last axis of x (one fit per row): (m, c,
+    chi^2, variance of m)."""
+    sw, sx, sy = w.sum(), (w * x).sum(-1), (w * y).sum()
+    sxx, sxy = (w * x * x).sum(-1), (w * x * y).sum(-1)
+    det = sw * sxx - sx * sx
+    c = (sw * sxy - sx * sy) / det
+    m = (sy - c * sx) / sw
+    return m, c, (w * (y - m[..., None] - c[..., None] * x) ** 2).sum(-1), sxx / det
+
+
+def mu_of_i_fit(i, mu, se, confidence=0.95, exponents=np.geomspace(0.01, 4.0, 1201)):
+    """Fit mu(I) = mu_s + c I^a to stress ratios mu at inertial numbers i with standard errors
+    se by weighted least squares (chi^2 = sum ((mu - model) / se)^2), at least 2 points.  For
+    each exponent a of the grid the law is linear in (mu_s, c).  mu_s's interval is the profile
+    likelihood's: every mu_s whose chi^2, minimised over a and c, lies within z^2 of the best (z
+    the normal quantile of (1 + confidence) / 2; 3.84 at 95%).  The quasi-static limit mu_s is
+    determined only when that interval closes inside the grid: as a -> 0, c I^a -> c (1 + a ln
+    I), a logarithmic law with no limit at I -> 0, so mu_s falls without bound wherever the
+    smallest a of the grid fits (then mu_s_lo is -inf, and mu_s_hi inf if the data do not fall
+    with I either).  As a grows the law is flat below the largest I and mu_s tends to the mean of
+    the other points: that end stays finite.  Jop et al.
+    (2006)'s mu_s + (mu_2 - mu_s) / (1 + I_0 / I) is the case a = 1 at I << I_0: mu_s_lin and its
+    interval (mu_s -+ z sigma) with chi2_lin, and the slope c_lin = (mu_2 - mu_s) / I_0.
+    Returns a dict: mu_s, c, a, chi2 (the best fit), dof (points - 3), mu_s_lo, mu_s_hi, a_lo,
+    a_hi (the exponents whose best chi^2 is within z^2), chi2_log (mu = A + B ln I, the a -> 0
+    limit), mu_s_lin, mu_s_lin_lo, mu_s_lin_hi, c_lin, chi2_lin, n."""
+    from statistics import NormalDist
+    i, mu, se = (np.asarray(v, float) for v in (i, mu, se))
+    if not len(i) == len(mu) == len(se):
+        raise ValueError(f"i, mu and se differ in length ({len(i)}, {len(mu)}, {len(se)})")
+    if len(i) < 2:
+        raise ValueError(f"a mu(I) fit needs 2 points, got {len(i)}")
+    if np.any(i <= 0) or np.any(se <= 0) or len(np.unique(i)) < 2:
+        raise ValueError("a mu(I) fit needs I > 0, se > 0 and two different I")
+    w = 1.0 / se**2
+    z2 = NormalDist().inv_cdf((1 + confidence) / 2) ** 2
+    exponents = np.asarray(exponents, float)
+    m, c, chi2, var = _line_fit(i[None, :] ** exponents[:, None], mu, w)
+    best = int(np.argmin(chi2))
+    room = chi2[best] + z2 - chi2
+    ok = room >= 0
+    half = np.sqrt(np.where(ok, room, 0.0) * var)
+    lo_k = int(np.argmin(np.where(ok, m - half, np.inf)))
+    hi_k = int(np.argmax(np.where(ok, m + half, -np.inf)))
+    chi2_log = _line_fit(np.log(i), mu, w)[2]
+    m1, c1, chi2_1, var1 = _line_fit(i, mu, w)
+    z = math.sqrt(z2)
+    return dict(mu_s=float(m[best]), c=float(c[best]), a=float(exponents[best]),
+                chi2=float(chi2[best]), dof=len(i) - 3,
+                mu_s_lo=-math.inf if lo_k == 0 else float(m[lo_k] - half[lo_k]),
+                mu_s_hi=math.inf if hi_k == 0 else float(m[hi_k] + half[hi_k]),
+                a_lo=float(exponents[ok].min()), a_hi=float(exponents[ok].max()),
+                chi2_log=float(chi2_log), mu_s_lin=float(m1),
+                mu_s_lin_lo=float(m1 - z * math.sqrt(var1)),
+                mu_s_lin_hi=float(m1 + z * math.sqrt(var1)), c_lin=float(c1),
+                chi2_lin=float(chi2_1), n=len(i))
+
+
 def elastic_rise(x, y, lo=0.2, hi=0.6):
     """Straight-line fit of y(x) before the peak, over the samples where lo * peak < y < hi *
     peak: returns (slope, r^2), or (nan, nan) with fewer than 4 such samples."""

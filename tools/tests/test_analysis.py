@@ -115,6 +115,49 @@ class TestFigures(unittest.TestCase):
         self.assertGreater(covered, 180)  # 95% nominal: 190 expected, sd about 3
         self.assertLess(covered, 200)
 
+    def test_inertial_number(self):
+        # gamma_dot d sqrt(rho / sigma): 1e-5 /s, 100 m, rho / sigma = 934 / 934
+        self.assertAlmostEqual(float(analysis.inertial_number(1e-5, 100.0, 934.0, 934.0)), 1e-3)
+        self.assertAlmostEqual(float(analysis.inertial_number(1e-5, 100.0, 934.0, 4 * 934.0)),
+                               5e-4)
+
+    def test_mu_of_i_recovers_a_known_law(self):
+        i = np.geomspace(1e-4, 1e-2, 6)
+        f = analysis.mu_of_i_fit(i, 0.3 + 2.0 * i**0.5, np.full(6, 1e-4))
+        self.assertAlmostEqual(f["mu_s"], 0.3, delta=2e-3)  # the exponent grid: 0.5% steps
+        self.assertAlmostEqual(f["a"], 0.5, delta=0.01)
+        self.assertAlmostEqual(f["c"], 2.0, delta=0.1)
+        self.assertTrue(f["mu_s_lo"] <= 0.3 <= f["mu_s_hi"])
+        self.assertLess(f["mu_s_hi"] - f["mu_s_lo"], 0.01)
+        self.assertGreater(f["chi2_log"], 100.0)  # a logarithmic law does not fit it
+        # Jop et al.'s law at I << I_0 is linear: mu_s + (mu_2 - mu_s) I / I_0
+        lin = analysis.mu_of_i_fit(i, 0.38 + 0.26 * i / 0.279, np.full(6, 1e-4))
+        self.assertAlmostEqual(lin["mu_s_lin"], 0.38, places=9)
+        self.assertAlmostEqual(lin["c_lin"], 0.26 / 0.279, places=6)
+        self.assertAlmostEqual(lin["mu_s"], 0.38, delta=1e-4)
+
+    def test_mu_of_i_interval_covers_truth(self):
+        rng = np.random.default_rng(3)
+        i = np.geomspace(1e-4, 1e-2, 5)
+        covered = 0
+        for _ in range(200):
+            mu = 0.3 + 2.0 * i**0.5 + rng.normal(0, 0.005, len(i))
+            f = analysis.mu_of_i_fit(i, mu, np.full(len(i), 0.005))
+            covered += f["mu_s_lo"] <= 0.3 <= f["mu_s_hi"]
+        self.assertGreater(covered, 180)  # 95% nominal
+
+    def test_mu_of_i_logarithmic_data_have_no_limit(self):
+        # ratios falling by the same step per halving of the rate (as rate-and-state friction's
+        # a ln v) have no quasi-static limit: the lower end of mu_s's interval is open
+        i = 1e-3 * 0.5 ** np.arange(4)
+        f = analysis.mu_of_i_fit(i, 0.4 + 0.05 * np.log(i / 1e-3), np.full(4, 0.005))
+        self.assertEqual(f["mu_s_lo"], -math.inf)
+        self.assertLess(f["chi2_log"], 1e-12)
+        with self.assertRaisesRegex(ValueError, "2 points"):
+            analysis.mu_of_i_fit([1e-3], [0.4], [0.01])
+        with self.assertRaisesRegex(ValueError, "se > 0"):
+            analysis.mu_of_i_fit([1e-3, 2e-3], [0.4, 0.5], [0.01, 0.0])
+
     def test_steady(self):
         t = np.linspace(0.0, 100.0, 401)
         y = 5.0 * (1 - np.exp(-t / 5.0)) + 0.2 * np.sin(2 * np.pi * t / 2.5)  # 10 periods
