@@ -5,6 +5,7 @@
 
 #include "seaice_test.h"
 
+#include "comm.h"
 #include "force.h"
 #include "pair.h"
 #include "seaice_contact.h"
@@ -206,10 +207,13 @@ void compare_simd(const std::string &base, const std::string &style, const std::
   for (int pass = 0; pass < 2; pass++) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
     const std::string setting = (pass == 0) ? simd : "no";
-    EXPECT_THAT(screen_of(lmp, base + style + " simd " + setting + "\n" + coeffs +
-                                   "compute e all pair floe_coulomb\n"
-                                   "thermo_style custom step pe c_e[1] c_e[2]\nrun 0\n"),
-                ::testing::HasSubstr(kernels_of(setting)));
+    const std::string screen = screen_of(lmp, base + style + " simd " + setting + "\n" + coeffs +
+                                                  "compute e all pair floe_coulomb\n"
+                                                  "thermo_style custom step pe c_e[1] c_e[2]\n"
+                                                  "run 0\n");
+    if (lmp->comm->me == 0) {
+      EXPECT_THAT(screen, ::testing::HasSubstr(kernels_of(setting)));
+    }
     for (int s = 0; s <= steps; s += 25) {
       run_deck(lmp, "run " + std::to_string(s == 0 ? 0 : 25) + "\n");
       for (const char *name : {"f", "torque", "x", "v", "omega"})
@@ -253,6 +257,21 @@ TEST_P(FloeCoulombSimd, SameBitsAsTheKernelsForAnyProcessor)
                GetParam());
   compare_simd(poly3d, "pair_style floe_coulomb normal hertz dissipation yes",
                "pair_coeff * * 1e5 0.3 0.5 0.2 0.1\n", 150, GetParam());
+}
+
+// the same on 2 ranks: pairs with ghost atoms, with newton off also computed on both ranks (the
+// tally's half shares)
+TEST_P(FloeCoulombSimd, MPISameBitsOnTwoRanks)
+{
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  compare_simd("processors 2 1 1\n" + packing2d(20, "0.9+0.2*(0.5+0.5*sin(7.3*id))"),
+               "pair_style floe_coulomb dissipation yes",
+               "pair_coeff * * 2e5 0.3 0.4 0.3 0.2\npair_coeff 1 2 2e5 0.3 0.0 0.3 0.2\n", 150,
+               GetParam());
+  compare_simd("newton off\nprocessors 2 1 1\n" + packing3d("0.95+0.1*sin(7.3*id)"),
+               "pair_style floe_coulomb", "pair_coeff * * 1e5 0.3 0.5 0.2\n", 150, GetParam());
 }
 
 TEST_P(FloeCoulombKernel, HertzNormalForceAndEnergy)
