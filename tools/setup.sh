@@ -21,6 +21,7 @@ DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libe
       ffmpeg                         # seaice movie
       python3-venv python3-pip python3-wheel   # pip install ./tools in a venv (tested)
       clang-format                   # the C++ sources' style (tools/test.sh)
+      qemu-user                      # the kernels on an emulated core without AVX-512 (ctest)
       )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }

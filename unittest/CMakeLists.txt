@@ -57,6 +57,27 @@ endif()
 seaice_test(test_ridge_redistribute)
 seaice_test(test_fix_seaice_wall)
 
+# the kernels on a processor without AVX-512: QEMU's user-mode emulator (qemu-user, 7.2 in
+# Debian 12) runs the kernel tests as a Haswell core, which has AVX2 and FMA but no AVX-512, and
+# stops any AVX-512 instruction with SIGILL (it emulates none).  There, simd yes must pick the
+# AVX2 kernels (in.kernels, both styles) and those must give simd no's bits (the *Simd* tests).
+find_program(SEAICE_QEMU qemu-x86_64)
+if(SEAICE_QEMU AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  foreach(name test_pair_floe_coulomb test_bond_seaice_beam)
+    add_test(NAME ${name}_haswell
+             COMMAND ${SEAICE_QEMU} -cpu Haswell $<TARGET_FILE:${name}> --gtest_filter=-*MPI*)
+  endforeach()
+  add_test(NAME kernels_haswell COMMAND ${SEAICE_QEMU} -cpu Haswell $<TARGET_FILE:lmp_seaice>
+                                        -in ${CMAKE_CURRENT_SOURCE_DIR}/in.kernels -log none)
+  set_tests_properties(kernels_haswell PROPERTIES
+    PASS_REGULAR_EXPRESSION
+      "Pair floe_coulomb: simd yes, the kernels compiled for AVX2.*Bond seaice_beam: simd yes, the kernels compiled for AVX2"
+    FAIL_REGULAR_EXPRESSION "ERROR|compiled for AVX-512|compiled for any processor|signal")
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  message(STATUS "qemu-x86_64 not found: no tests of the kernels on an emulated processor "
+                 "without AVX-512 (tools/setup.sh --debs installs qemu-user)")
+endif()
+
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
 set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyancy/drag")
