@@ -31,6 +31,10 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
   python3 plot.py --ridge-table CSV [KEY ...]    a ridge sweep's table (ridge.toml; the cases
                                                  named by KEY, default h_thin mu), and where
                                                  the drag's work went (-var drag_where yes)
+  python3 plot.py --ridge-ensemble CSV [TABLE]   realisations of the same cells (ridge_seeds.toml):
+                                                 means with 95% intervals, the pooled relative
+                                                 spread of one realisation, and TABLE's W/dPE
+                                                 and keel/sail with it (ridge_slow.csv)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -601,6 +605,77 @@ def print_ridge_table(csv, keys=("h_thin", "mu")):
               f"{g('fast'):.1%} ({g(f'fast_0_{a:g}'):.1%}) | {g('mid'):.1%} | {g('slow'):.1%} |")
 
 
+ENSEMBLE_KEYS = ("incremental", "incremental_quiet", "keel_over_sail", "sail", "keel",
+                 "porosity", "drag_share")  # --ridge-ensemble: the figures given per cell
+ENSEMBLE_NAMES = ("W/dPE, 2nd half", "without bursts", "keel/sail", "sail (m)", "keel (m)",
+                  "porosity", "drag share")
+
+
+def ridge_ensemble(rows, confidence=0.95, speeds=None):
+    """The realisations of each cell (rows of a ridge sweep with the same h_thin, mu and v,
+    other seed or imperfect): per cell and figure of ENSEMBLE_KEYS its mean_interval; and per
+    figure the relative spread of one realisation pooled over the cells (relative_spread; over
+    the cells at the speeds v in `speeds` only, if given), with the t quantile of its degrees
+    of freedom.  Returns (cells, spreads): cells maps (h_thin, mu, v) to {key: mean_interval
+    dict}, spreads maps a key to (spread, dof, t)."""
+    groups = {}
+    for r in rows:
+        if r.get("status") == "ok":
+            groups.setdefault((float(r["h_thin"]), float(r["mu"]), float(r["v"])), []).append(r)
+    cells = {c: {k: analysis.mean_interval([float(r[k]) for r in g], confidence)
+                 for k in ENSEMBLE_KEYS} for c, g in groups.items()}
+    pooled = [g for c, g in groups.items() if speeds is None or c[2] in speeds]
+    spreads = {}
+    for k in ENSEMBLE_KEYS:
+        s, dof = analysis.relative_spread([[float(r[k]) for r in g] for g in pooled])
+        spreads[k] = (s, dof, analysis.t_quantile((1 + confidence) / 2, dof))
+    return cells, spreads
+
+
+def print_ridge_ensemble(csv, table=None):
+    """plot.py --ridge-ensemble CSV [TABLE]: the realisations in CSV (ridge_seeds.toml) per
+    cell, their means with 95% intervals and the pooled relative spread of one realisation;
+    with TABLE (a sweep of one realisation per cell, ridge_slow.csv) its W/dPE and keel/sail
+    with the 95% interval of the spread pooled over the cells at TABLE's speeds, value (1 -+ t
+    spread)"""
+    t = lammpsio.read_csv(csv)
+    rows = [{c: t[c][k] for c in t} for k in range(len(t["status"]))]
+    cells, spreads = ridge_ensemble(rows)
+    print("| h_thin | mu | v | n | W/dPE, 2nd half: s / mean | " + " | ".join(
+        f"{n}: mean (95%)" for n in ENSEMBLE_NAMES) + " |")
+    print("|" + "---|" * (5 + len(ENSEMBLE_KEYS)))
+    for (h, mu, v), c in cells.items():
+        w = c["incremental"]
+        print(f"| {h:g} | {mu:g} | {v:g} | {w['n']} | {w['std'] / w['mean']:.1%} | " + " | ".join(
+            "{0} ({1}-{2})".format(*(format(c[k][q], ".1%" if k == "drag_share" else ".3g")
+                                     for q in ("mean", "lo", "hi"))) for k in ENSEMBLE_KEYS)
+            + " |")
+    print("\nrelative spread of one realisation (pooled over the cells; dof, t_0.975):")
+    for k, n in zip(ENSEMBLE_KEYS, ENSEMBLE_NAMES):
+        s, dof, q = spreads[k]
+        print(f"  {n}: {s:.1%} ({dof} dof, t = {q:.3f}): one realisation -+ {q * s:.1%}")
+    if table is None:
+        return
+    t = lammpsio.read_csv(table)
+    speeds = {float(v) for v in t["v"]}
+    spreads = ridge_ensemble(rows, speeds=speeds)[1]
+    s, dof, q = spreads["incremental"]
+    print(f"\nat TABLE's speed(s) {sorted(speeds)}: W/dPE's spread {s:.1%} ({dof} dof, t = "
+          f"{q:.3f}), without bursts {spreads['incremental_quiet'][0]:.1%}, keel/sail "
+          f"{spreads['keel_over_sail'][0]:.1%}")
+    print("\n| h_thin | mu | W/dPE, 2nd half (95%, from the spread) | without bursts (95%) | "
+          "keel/sail (95%) |")
+    print("|---|---|---|---|---|")
+    for k in range(len(t["status"])):
+        if t["status"][k] != "ok":
+            continue
+        def band(key):
+            x, (s, _, q) = float(t[key][k]), spreads[key]
+            return f"{x:.2f} ({x * (1 - q * s):.2f}-{x * (1 + q * s):.2f})"
+        print(f"| {t['h_thin'][k]:g} | {t['mu'][k]:g} | {band('incremental')} | "
+              f"{band('incremental_quiet')} | {band('keel_over_sail')} |")
+
+
 def ridge_tests(run):
     """in.ridge (ridge/): the sheet broke, the ridging work over the potential-energy gain is
     finite and above 1 (the work feeds the potential energy and every dissipation, all >= 0,
@@ -707,12 +782,10 @@ def fit_alpha(rows, confidence=0.95):
     Student's t interval.  Returns (alpha, alpha_lo, alpha_hi, n, mean, mean_lo, mean_hi)."""
     q = np.array([r["first_over_sigma_t"] for r in rows if r.get("first_break_at") == "contact"
                   and r["stress_first_break"] < 0.5 * r["sigma_b"]])
-    n = len(q)
-    m = float(np.mean(q))
-    half = analysis.t_quantile((1 + confidence) / 2, n - 1) * float(np.std(q, ddof=1)) / \
-        math.sqrt(n) if n > 1 else math.nan
+    mi = analysis.mean_interval(q, confidence)
     to_alpha = lambda x: (1.0 + 1.0 / x) / 6.0  # noqa: E731
-    return to_alpha(m), to_alpha(m + half), to_alpha(m - half), n, m, m - half, m + half
+    return (to_alpha(mi["mean"]), to_alpha(mi["hi"]), to_alpha(mi["lo"]), mi["n"], mi["mean"],
+            mi["lo"], mi["hi"])
 
 
 def print_resolution(csv):
@@ -809,10 +882,9 @@ def plot_regime(csv, kic=1.285e6):
 def fit_k(h, force, exponent=1.5, confidence=0.95):
     """K of force = K h^exponent with the exponent fixed: the mean of log(force / h^exponent)
     and its Student's t interval (n - 1 degrees of freedom).  Returns (K, K_lo, K_hi)."""
-    lk = np.log(np.asarray(force, float) / np.asarray(h, float) ** exponent)
-    half = analysis.t_quantile((1 + confidence) / 2, len(lk) - 1) * float(np.std(lk, ddof=1)) / \
-        math.sqrt(len(lk))
-    return tuple(math.exp(float(np.mean(lk)) + d) for d in (0.0, -half, half))
+    mi = analysis.mean_interval(np.log(np.asarray(force, float) / np.asarray(h, float) **
+                                       exponent), confidence)
+    return tuple(math.exp(mi[k]) for k in ("mean", "lo", "hi"))
 
 
 def plot_branches(csv):
@@ -936,6 +1008,10 @@ def main():
     if "--ridge-table" in sys.argv:
         rest = sys.argv[sys.argv.index("--ridge-table") + 1:]
         print_ridge_table(rest[0], *([tuple(rest[1:])] if rest[1:] else []))
+        return
+    if "--ridge-ensemble" in sys.argv:
+        rest = sys.argv[sys.argv.index("--ridge-ensemble") + 1:]
+        print_ridge_ensemble(*rest[:2])
         return
     if "--same" in sys.argv:
         rest = [a for a in sys.argv[sys.argv.index("--same") + 1:] if not a.startswith("--")]

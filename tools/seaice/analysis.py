@@ -70,6 +70,41 @@ def t_quantile(p, dof):
     return 0.5 * (lo + hi)
 
 
+def mean_interval(values, confidence=0.95):
+    """The mean of `values` (NaNs left out) with its Student's t interval, mean -+
+    t_{(1+confidence)/2, n-1} s / sqrt(n), s the sample standard deviation.  Returns a dict:
+    mean, lo, hi, std and n (lo, hi and std NaN for fewer than 2 values)."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    n = len(v)
+    if n == 0:
+        raise ValueError("a mean needs at least one finite value")
+    m = float(np.mean(v))
+    if n < 2:
+        return dict(mean=m, lo=math.nan, hi=math.nan, std=math.nan, n=n)
+    s = float(np.std(v, ddof=1))
+    half = t_quantile((1 + confidence) / 2, n - 1) * s / math.sqrt(n)
+    return dict(mean=m, lo=m - half, hi=m + half, std=s, n=n)
+
+
+def relative_spread(groups):
+    """The pooled relative standard deviation of realisations: groups is a list of samples
+    (each the realisations of one case, of different means); every value is taken relative to
+    its group's mean, and the squared deviations are pooled over the groups of 2 or more
+    values, sum (x / mean - 1)^2 / sum (n - 1).  Returns (spread, degrees of freedom)."""
+    ss, dof = 0.0, 0
+    for g in groups:
+        g = np.asarray(g, float)
+        g = g[np.isfinite(g)]
+        if len(g) < 2:
+            continue
+        ss += float(np.sum((g / np.mean(g) - 1.0) ** 2))
+        dof += len(g) - 1
+    if dof == 0:
+        raise ValueError("a spread needs a group of at least 2 values")
+    return math.sqrt(ss / dof), dof
+
+
 def powerlaw_fit(x, y, confidence=0.95):
     """Fit y = a x^b by least squares on log y = log a + b log x (x, y > 0, at least 3
     points).  Returns a dict: a, b, b_lo and b_hi (the `confidence` interval of b: b -+

@@ -96,6 +96,29 @@ class TestFigures(unittest.TestCase):
         # 1 dof is the Cauchy distribution: cdf = 1/2 + atan(t)/pi
         self.assertAlmostEqual(analysis.t_cdf(3.0, 1), 0.5 + math.atan(3.0) / math.pi, 12)
 
+    def test_mean_interval(self):
+        m = analysis.mean_interval([1.0, 2.0, 3.0, math.nan])  # s = 1, t_{0.975, 2} = 4.303
+        self.assertEqual((m["mean"], m["std"], m["n"]), (2.0, 1.0, 3))
+        self.assertAlmostEqual(m["hi"] - 2.0, 4.303 / math.sqrt(3), places=3)
+        self.assertAlmostEqual(m["lo"], 4.0 - m["hi"], places=12)
+        one = analysis.mean_interval([5.0])
+        self.assertEqual(one["mean"], 5.0)
+        self.assertTrue(math.isnan(one["lo"]) and math.isnan(one["std"]))
+        with self.assertRaisesRegex(ValueError, "one finite"):
+            analysis.mean_interval([math.nan])
+
+    def test_relative_spread(self):
+        # each pair is its mean -+ 50%: squared relative deviations 4 x 0.25 over 2 dof; the
+        # single value adds none
+        s, dof = analysis.relative_spread([[1.0, 3.0], [10.0, 30.0], [7.0]])
+        self.assertAlmostEqual(s, math.sqrt(0.5), places=12)
+        self.assertEqual(dof, 2)
+        s, dof = analysis.relative_spread([[2.0, 2.0, 2.0], [1.0, 3.0]])  # 0.5 over 3 dof
+        self.assertAlmostEqual(s, math.sqrt(0.5 / 3), places=12)
+        self.assertEqual(dof, 3)
+        with self.assertRaisesRegex(ValueError, "at least 2"):
+            analysis.relative_spread([[1.0], [2.0]])
+
     def test_exact_powerlaw(self):
         x = np.array([0.25, 0.5, 1.0, 2.0, 4.0])
         f = analysis.powerlaw_fit(x, 3.5 * x**1.5)

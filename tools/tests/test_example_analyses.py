@@ -3,6 +3,7 @@ not from constants that disagree with a -var override: a run with other values t
 defaults must pass its own plot.py --check (beam: the load and the length; two_floe_plan: K_Ic,
 the slope and the friction), and uniaxial's --same must tell records apart."""
 
+import importlib.util
 import os
 import pathlib
 import shutil
@@ -66,6 +67,45 @@ class TestUniaxialSame(unittest.TestCase):
             self.write(c, [0.0, 1.0e5, 2.0001e5])  # 5e-5 of the range
             self.assertEqual(check("uniaxial", tmp, "--same", a, b).returncode, 0)
             self.assertEqual(check("uniaxial", tmp, "--same", a, c).returncode, 1)
+
+
+
+class TestRidgeEnsemble(unittest.TestCase):
+    """two_floe's plot.py --ridge-ensemble: realisations grouped into cells by h_thin, mu and v,
+    failed runs left out, the spread pooled over the cells relative to each cell's mean"""
+
+    def test_cells_and_spread(self):
+        cols = ("h_thin", "mu", "v", "status", "incremental", "incremental_quiet",
+                "keel_over_sail", "sail", "keel", "porosity", "drag_share")
+        rows = [(2.0, 0.4, 0.05, "ok", 2.0, 2.0, 4.0, 1.0, 4.0, 0.2, 0.1),
+                (2.0, 0.4, 0.05, "ok", 3.0, 3.0, 6.0, 1.0, 6.0, 0.2, 0.1),
+                (2.0, 0.4, 0.05, "ok", 4.0, 4.0, 5.0, 1.0, 5.0, 0.2, 0.1),
+                (2.0, 0.4, 0.05, "exit 1", 99.0, 99.0, 99.0, 9.0, 99.0, 0.9, 0.9),
+                (1.0, 0.4, 0.05, "ok", 1.0, 1.0, 8.0, 0.5, 4.0, 0.2, 0.1),
+                (1.0, 0.4, 0.05, "ok", 3.0, 3.0, 8.0, 0.5, 4.0, 0.2, 0.1),
+                (2.0, 0.4, 0.025, "ok", 7.0, 7.0, 7.0, 1.0, 7.0, 0.2, 0.1),
+                (2.0, 0.4, 0.025, "ok", 9.0, 9.0, 9.0, 1.0, 9.0, 0.2, 0.1)]
+        spec = importlib.util.spec_from_file_location("two_floe_plot",
+                                                      EXAMPLES / "two_floe" / "plot.py")
+        plot = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(plot)
+        rows = [dict(zip(cols, r)) for r in rows]
+        cells, spreads = plot.ridge_ensemble(rows)
+        self.assertEqual(sorted(cells), [(1.0, 0.4, 0.05), (2.0, 0.4, 0.025), (2.0, 0.4, 0.05)])
+        w = cells[(2.0, 0.4, 0.05)]["incremental"]  # 2, 3, 4 (the failed 99 left out)
+        self.assertEqual((w["n"], w["mean"], w["std"]), (3, 3.0, 1.0))
+        self.assertAlmostEqual(w["hi"] - 3.0, 4.303 / 3 ** 0.5, places=3)  # t_{0.975, 2}
+        # relative to the means 3, 2 and 8: (1/9 + 0 + 1/9) + (1/4 + 1/4) + (1/64 + 1/64) over
+        # 2 + 1 + 1 dof; at 0.05 m/s only, without the last
+        s, dof, t = spreads["incremental"]
+        self.assertAlmostEqual(s, ((2 / 9 + 0.5 + 1 / 32) / 4) ** 0.5, places=12)
+        self.assertEqual(dof, 4)
+        self.assertAlmostEqual(t, 2.776, places=3)
+        self.assertEqual(spreads["sail"][0], 0.0)
+        s, dof, t = plot.ridge_ensemble(rows, speeds={0.05})[1]["incremental"]
+        self.assertAlmostEqual(s, ((2 / 9 + 0.5) / 3) ** 0.5, places=12)
+        self.assertEqual(dof, 3)
+        self.assertAlmostEqual(t, 3.182, places=3)
 
 
 if __name__ == "__main__":
