@@ -69,7 +69,6 @@ class TestUniaxialSame(unittest.TestCase):
             self.assertEqual(check("uniaxial", tmp, "--same", a, c).returncode, 1)
 
 
-
 class TestRidgeEnsemble(unittest.TestCase):
     """two_floe's plot.py --ridge-ensemble: realisations grouped into cells by h_thin, mu and v,
     failed runs left out, the spread pooled over the cells relative to each cell's mean"""
