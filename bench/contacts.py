@@ -9,12 +9,15 @@ Scenes (--scene):
   floes    in.floes, a plan-view floe field: pair ridge against floe_coulomb with the same
            pre-failure law (ridge's contacts fail and slide: its full cost per contact)
 
-Each variant runs --repeat times, alternating, in this one invocation.  Reported: the median
-Pair time per neighbor pair and step, in wall time and in CPU time (wall times the %CPU of
-LAMMPS's `timer full`: on a loaded machine the wall time counts the waits), and ratios of the
-CPU figures against the first variant (above 1: the first variant is faster); where the deck
-counts its contacts (in.floes: a c_ncs thermo column), also the CPU time per contact and step,
-for styles whose contacts differ in number (ridge's failed floes override and stay in contact).
+Each variant runs --repeat times, alternating, in this one invocation; each round prints the
+host's load average (1, 5 and 15 min, at its end) and its variants' CPU times.  Reported: the
+median Pair time per neighbor pair and step, in wall time and in CPU time (wall times the %CPU
+of LAMMPS's `timer full`: on a loaded machine the wall time counts the waits), and the first
+variant's CPU time over each variant's, the median of the rounds' ratios with their min and
+max (above 1: the variant is faster than the first; with gran first, "gran over floe");
+where the deck counts its contacts (in.floes: a c_ncs thermo column), also the CPU time per
+contact and step, for styles whose contacts differ in number (ridge's failed floes override and
+stay in contact).
 Timings are never asserted.
 
   bench/contacts.py --scene packing [--lmp build/lmp_seaice] [--n 100] [--steps 2000] [--repeat 5]
@@ -97,6 +100,12 @@ def mean_contacts(out):
     return None
 
 
+def over_base(base, times):
+    """The base's time over the variant's, round by round, and their median, min and max."""
+    ratios = [b / t for b, t in zip(base, times)]
+    return ratios, statistics.median(ratios), min(ratios), max(ratios)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--scene", choices=SCENES, default="packing")
@@ -124,27 +133,34 @@ def main():
     wall = {s: [] for s in names}
     cpu = {s: [] for s in names}
     contact = {s: [] for s in names}    # CPU ns per contact and step, where the deck counts them
-    for _ in range(a.repeat):
+    loads = []    # the 1-minute load average at the end of each round
+    for k in range(a.repeat):
         for s in names:
             pair, pcpu, neighs, ncontacts = run(a.lmp, deck, {**variants[s], **common}, extra)
             wall[s].append(pair / steps / neighs * 1e9)    # ns per neighbor pair and step
             cpu[s].append(pcpu / steps / neighs * 1e9)
             if ncontacts:
                 contact[s].append(pcpu / steps / ncontacts * 1e9)
-    print(f"scene {a.scene} ({deck}), {steps} steps, {a.repeat} alternating repeats, medians of "
-          "the Pair time per neighbor pair and step:")
+        load = os.getloadavg()
+        loads.append(load[0])
+        print(f"round {k + 1}: load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}; CPU ns "
+              + ", ".join(f"{s} {cpu[s][-1]:.2f}" for s in names), flush=True)
+    print(f"scene {a.scene} ({deck}), {steps} steps, {a.repeat} alternating rounds (load average "
+          f"{min(loads):.2f} to {max(loads):.2f}), medians of the Pair time per neighbor pair and "
+          "step:")
     base = names[0]
     for s in names:
         mw, mc = statistics.median(wall[s]), statistics.median(cpu[s])
-        ratios = [c / b for c, b in zip(cpu[s], cpu[base])]
-        print(f"  {s:16s} {mw:7.2f} ns wall, {mc:7.2f} ns CPU, {s}/{base} (CPU, median of pairs)"
-              f" {statistics.median(ratios):.2f} (min {min(ratios):.2f}, max {max(ratios):.2f})"
+        _, med, lo, hi = over_base(cpu[base], cpu[s])
+        print(f"  {s:16s} {mw:7.2f} ns wall, {mc:7.2f} ns CPU, {base} over it (CPU, median of the "
+              f"rounds' ratios) {med:.2f} (min {lo:.2f}, max {hi:.2f})"
               f"   (CPU all: {', '.join(f'{t:.2f}' for t in cpu[s])})")
     if all(contact[s] for s in names):
         print("per contact and step (CPU; the deck's mean number of contacts over its thermo rows):")
         for s in names:
-            ratio = statistics.median(c / b for c, b in zip(contact[s], contact[base]))
-            print(f"  {s:16s} {statistics.median(contact[s]):7.2f} ns CPU, {s}/{base} {ratio:.2f}")
+            _, med, lo, hi = over_base(contact[base], contact[s])
+            print(f"  {s:16s} {statistics.median(contact[s]):7.2f} ns CPU, {base} over it "
+                  f"{med:.2f} (min {lo:.2f}, max {hi:.2f})")
 
 
 if __name__ == "__main__":

@@ -21,7 +21,8 @@ DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libe
       ffmpeg                         # seaice movie
       python3-venv python3-pip python3-wheel   # pip install ./tools in a venv (tested)
       clang-format                   # the C++ sources' style (tools/test.sh)
-      qemu-user                      # the kernels on an emulated core without AVX-512 (ctest)
+      qemu-user                      # the kernels on an emulated core without AVX-512 or on AArch64 (ctest)
+      g++-aarch64-linux-gnu          # floe_coulomb's scan cross-compiled for AArch64 (ctest, under qemu-aarch64)
       )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }

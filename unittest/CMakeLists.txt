@@ -78,6 +78,21 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                  "without AVX-512 (tools/setup.sh --debs installs qemu-user)")
 endif()
 
+# floe_coulomb's scan of the neighbor pairs for any processor (seaice_scan.h, no LAMMPS) against
+# the loop for one pair, compiled with pair_floe_coulomb.cpp's options (without
+# -ffp-contract=off an AArch64 build fuses the scan's products and its verdicts differ); and the
+# same test cross-compiled for AArch64 (NEON) and run under qemu-aarch64: skipped (exit 77)
+# where aarch64-linux-gnu-g++ or qemu-aarch64 is missing
+set(SEAICE_SCAN_OPTIONS -ffp-contract=off -fno-trapping-math -fno-math-errno)
+add_executable(test_floe_coulomb_scan test_floe_coulomb_scan.cpp)
+target_include_directories(test_floe_coulomb_scan PRIVATE ${CMAKE_SOURCE_DIR}/src/SEAICE)
+target_compile_options(test_floe_coulomb_scan PRIVATE ${SEAICE_WARNINGS} ${SEAICE_SCAN_OPTIONS})
+add_test(NAME test_floe_coulomb_scan COMMAND test_floe_coulomb_scan)
+add_test(NAME test_floe_coulomb_scan_aarch64
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross_scan.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/aarch64 ${SEAICE_SCAN_OPTIONS})
+set_tests_properties(test_floe_coulomb_scan_aarch64 PROPERTIES SKIP_RETURN_CODE 77)
+
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)
 set_tests_properties(lmp_seaice_help PROPERTIES PASS_REGULAR_EXPRESSION "buoyancy/drag")

@@ -25,6 +25,7 @@
 #include "neighbor.h"
 #include "pair_seaice_contact.h"
 #include "seaice_compat.h"
+#include "seaice_scan.h"
 #include "update.h"
 
 #include <algorithm>
@@ -32,7 +33,7 @@
 #include <cstring>
 #include <limits>
 
-#if defined(SEAICE_AVX512) || defined(__SSE2__)
+#ifdef SEAICE_AVX512
 #include <immintrin.h>
 #endif
 
@@ -379,109 +380,8 @@ void PairFloeCoulomb::flatten_pairs()
 
 namespace {
 
-// a pair's code from its squared distance, radius sum and state: bit 0 touching now (a NaN
-// distance counts as touching, so that the forces show it; a bonded pair does not touch),
-// bit 1 touching before
-SEAICE_INLINE int pair_code(double rsq, double radsum, int state)
-{
-  return (!(rsq >= radsum * radsum) & ((state & 2) == 0)) | ((state & 1) << 1);
-}
-
-// pair q, of code c, appended to the touching pairs (bit 0) and to the contacts that begin or
-// end (code 1 or 2), without branches
-SEAICE_INLINE void append_code(int c, int q, int *touching, int &n, int *changed, int &nchange)
-{
-  touching[n] = q;
-  n += c & 1;
-  changed[nchange] = q;
-  nchange += (c == 1) | (c == 2);
-}
-
-#ifdef __SSE2__
-// for each set of 4 bits, the places of its set bits in order (a list compressed by lookup),
-// and their number
-struct Compress4 {
-  alignas(16) int lanes[16][4];
-  int count[16];
-  constexpr Compress4() : lanes(), count()
-  {
-    for (int bits = 0; bits < 16; bits++)
-      for (int k = 0; k < 4; k++)
-        if (bits & (1 << k)) lanes[bits][count[bits]++] = k;
-  }
-};
-constexpr Compress4 compress4;
-
-// appends q + (the places of bits' set bits) to list (room for 4 more entries)
-SEAICE_INLINE void append4(unsigned bits, int q, int *list, int &n)
-{
-  const __m128i k = _mm_load_si128((const __m128i *)compress4.lanes[bits]);
-  _mm_storeu_si128((__m128i *)(list + n), _mm_add_epi32(k, _mm_set1_epi32(q)));
-  n += compress4.count[bits];
-}
-
-// 2 pairs' "apart" (rsq >= radsum^2, false for NaN) as bits 0-1, with x and y of an atom in
-// one 16-byte load; rsq = (dx^2 + dy^2) + dz^2, as the loop for one pair sums it
-template <int DIM>
-SEAICE_INLINE int apart2(const double *x, const double *radius, const int *pi, const int *pj)
-{
-  const int i0 = 3 * pi[0], i1 = 3 * pi[1], j0 = 3 * pj[0], j1 = 3 * pj[1];
-  const __m128d d0 = _mm_sub_pd(_mm_loadu_pd(x + i0), _mm_loadu_pd(x + j0));
-  const __m128d d1 = _mm_sub_pd(_mm_loadu_pd(x + i1), _mm_loadu_pd(x + j1));
-  const __m128d dx = _mm_unpacklo_pd(d0, d1), dy = _mm_unpackhi_pd(d0, d1);
-  __m128d rsq = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-  if (DIM == 3) {
-    const __m128d zi = _mm_loadh_pd(_mm_load_sd(x + i0 + 2), x + i1 + 2);
-    const __m128d zj = _mm_loadh_pd(_mm_load_sd(x + j0 + 2), x + j1 + 2);
-    const __m128d dz = _mm_sub_pd(zi, zj);
-    rsq = _mm_add_pd(rsq, _mm_mul_pd(dz, dz));
-  }
-  const __m128d ri = _mm_loadh_pd(_mm_load_sd(radius + pi[0]), radius + pi[1]);
-  const __m128d rj = _mm_loadh_pd(_mm_load_sd(radius + pj[0]), radius + pj[1]);
-  const __m128d radsum = _mm_add_pd(ri, rj);
-  return _mm_movemask_pd(_mm_cmpge_pd(rsq, _mm_mul_pd(radsum, radsum)));
-}
-#endif
-
-// the codes of a chunk's pairs (pair_code()) and the lists of the touching pairs and of the
-// contacts that begin or end, for any processor: with SSE2 (every x86-64), 4 pairs at a time,
-// their distances 2 at a time and the lists compressed by lookup (the same bits as one pair
-// at a time)
-template <int DIM>
-SEAICE_INLINE void pair_codes(const double *x, const double *radius, const int *pi, const int *pj,
-                              const int *state, int m, int *code, int *touching, int &n,
-                              int *changed, int &nchange)
-{
-  n = nchange = 0;
-  int q = 0;
-#ifdef __SSE2__
-  const __m128i lanebit = _mm_setr_epi32(1, 2, 4, 8);
-  const __m128i one = _mm_set1_epi32(1), two = _mm_set1_epi32(2);
-  for (; q + 4 <= m; q += 4) {
-    const int apart = apart2<DIM>(x, radius, pi + q, pj + q) |
-                      (apart2<DIM>(x, radius, pi + q + 2, pj + q + 2) << 2);
-    const __m128i ap = _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(apart), lanebit), lanebit);
-    const __m128i st = _mm_loadu_si128((const __m128i *)(state + q));
-    const __m128i bonded = _mm_cmpeq_epi32(_mm_and_si128(st, two), two);
-    const __m128i now = _mm_andnot_si128(_mm_or_si128(ap, bonded), one);
-    const __m128i c = _mm_or_si128(_mm_slli_epi32(_mm_and_si128(st, one), 1), now);
-    _mm_storeu_si128((__m128i *)(code + q), c);
-    const __m128i ch = _mm_or_si128(_mm_cmpeq_epi32(c, one), _mm_cmpeq_epi32(c, two));
-    append4((unsigned)_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(now, one))), q, touching, n);
-    append4((unsigned)_mm_movemask_ps(_mm_castsi128_ps(ch)), q, changed, nchange);
-  }
-#endif
-  for (; q < m; q++) {
-    const int i = pi[q], j = pj[q];
-    double rsq = 0.0;
-    for (int d = 0; d < DIM; d++) {
-      const double dd = x[3 * i + d] - x[3 * j + d];
-      rsq += dd * dd;
-    }
-    code[q] = pair_code(rsq, radius[i] + radius[j], state[q]);
-    append_code(code[q], q, touching, n, changed, nchange);
-  }
-}
+using Seaice::append_code;
+using Seaice::pair_code;
 
 #ifdef SEAICE_AVX512
 // (GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from)
@@ -711,7 +611,8 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
   int **firsttouch = fix_history->firstflag;
   double **firstshear = fix_history->firstvalue;
   const double step = dt;
-  const double *xr = nullptr;    // the atoms packed as {x, y, z, r} (vector kernels)
+  // the atoms packed as {x, y, z, r} (the AVX2 and AVX-512 kernels: x86-64 only)
+  [[maybe_unused]] const double *xr = nullptr;
   if (VEC) {
     const int nall = atom->nlocal + atom->nghost;
     packed.resize(4 * (size_t)nall);
@@ -747,8 +648,8 @@ SEAICE_INLINE void PairFloeCoulomb::eval()
                            nchange);
     else
 #endif
-      pair_codes<DIM>(x, radius, pi + p0, pj + p0, state + p0, m, code, touching, n, changed,
-                      nchange);
+      Seaice::pair_codes<DIM>(x, radius, pi + p0, pj + p0, state + p0, m, code, touching, n,
+                              changed, nchange);
     // a contact that begins or ends sets the history fix's flag; one that ends releases its
     // spring (dissipated)
     for (int k = 0; k < nchange; k++) {
