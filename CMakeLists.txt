@@ -96,11 +96,11 @@ if(SEAICE_HAVE_MACRO_PREFIX_MAP)
   target_compile_options(seaice_styles PRIVATE "-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=")
 endif()
 # the package never reads errno after a math call: sqrt and friends may then be inlined and
-# vectorised (the results are the same)
-target_compile_options(seaice_styles PRIVATE -fno-math-errno)
-# no fused multiply-adds: the contact kernels compiled for AVX-512 (chosen at run time) then
-# give the same results, bit for bit, as the ones for any x86-64
-target_compile_options(seaice_styles PRIVATE -ffp-contract=off)
+# vectorised (the results are the same); and no fused multiply-adds: the contact kernels
+# compiled for AVX-512 (chosen at run time) then give the same results, bit for bit, as the
+# ones for any x86-64 (unittest/ builds floe_coulomb's scan test with these too)
+set(SEAICE_FP_OPTIONS -fno-math-errno -ffp-contract=off)
+target_compile_options(seaice_styles PRIVATE ${SEAICE_FP_OPTIONS})
 # floe_coulomb's contact loops select with masks where a contact slides or a particle is frozen:
 # without traps (the package never reads the floating-point exception flags) the compiler may
 # compute both sides and select, and so vectorise them for AVX2 and SSE2 too, not only for

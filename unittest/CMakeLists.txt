@@ -83,7 +83,7 @@ endif()
 # -ffp-contract=off an AArch64 build fuses the scan's products and its verdicts differ); and the
 # same test cross-compiled for AArch64 (NEON) and run under qemu-aarch64: skipped (exit 77)
 # where aarch64-linux-gnu-g++ or qemu-aarch64 is missing
-set(SEAICE_SCAN_OPTIONS -ffp-contract=off -fno-trapping-math -fno-math-errno)
+set(SEAICE_SCAN_OPTIONS ${SEAICE_FP_OPTIONS} -fno-trapping-math)
 add_executable(test_floe_coulomb_scan test_floe_coulomb_scan.cpp)
 target_include_directories(test_floe_coulomb_scan PRIVATE ${CMAKE_SOURCE_DIR}/src/SEAICE)
 target_compile_options(test_floe_coulomb_scan PRIVATE ${SEAICE_WARNINGS} ${SEAICE_SCAN_OPTIONS})
