@@ -31,10 +31,14 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
   python3 plot.py --ridge-table CSV [KEY ...]    a ridge sweep's table (ridge.toml; the cases
                                                  named by KEY, default h_thin mu), and where
                                                  the drag's work went (-var drag_where yes)
-  python3 plot.py --ridge-ensemble CSV [TABLE]   realisations of the same cells (ridge_seeds.toml):
-                                                 means with 95% intervals, the pooled relative
-                                                 spread of one realisation, and TABLE's W/dPE
-                                                 and keel/sail with it (ridge_slow.csv)
+  python3 plot.py --ridge-ensemble CSV [CSV ...] [--table TABLE]
+                                                 realisations of the same cells (ridge_seeds.toml,
+                                                 ridge_spread.toml): means with 95% intervals,
+                                                 the pooled relative spread of one realisation,
+                                                 the other CSVs' spreads against the first's (F
+                                                 test), W/dPE at v -> 0 where a cell ran at two
+                                                 speeds, and TABLE's W/dPE and keel/sail with
+                                                 the pooled spread (ridge_slow.csv)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
                                                  -var part first/second) is REF's
@@ -632,19 +636,47 @@ def ridge_ensemble(rows, confidence=0.95, speeds=None):
     return cells, spreads
 
 
-def print_ridge_ensemble(csv, table=None):
-    """plot.py --ridge-ensemble CSV [TABLE]: the realisations in CSV (ridge_seeds.toml) per
-    cell, their means with 95% intervals and the pooled relative spread of one realisation;
-    with TABLE (a sweep of one realisation per cell, ridge_slow.csv) its W/dPE and keel/sail
-    with the 95% interval of the spread pooled over the cells at TABLE's speeds, value (1 -+ t
-    spread)"""
+def ridge_speed_limit(rows, confidence=0.95):
+    """W/dPE of the second half (incremental) at v -> 0 for every (h_thin, mu) run at two or
+    more speeds v (failed runs left out): the line W/dPE = a + b v fitted over the single
+    realisations (analysis.line_limit: a with its t interval, the slope b with its own), and
+    the mean over all speeds (mean_interval: the limit if W/dPE does not depend on v).
+    Returns {(h_thin, mu): dict(line=line_limit dict, flat=mean_interval dict, speeds)}."""
+    groups = {}
+    for r in rows:
+        if r.get("status") == "ok":
+            groups.setdefault((float(r["h_thin"]), float(r["mu"])), []).append(r)
+    out = {}
+    for cell, g in groups.items():
+        v = [float(r["v"]) for r in g]
+        if len(set(v)) < 2:
+            continue
+        w = [float(r["incremental"]) for r in g]
+        out[cell] = dict(line=analysis.line_limit(v, w, 0.0, confidence),
+                         flat=analysis.mean_interval(w, confidence), speeds=sorted(set(v)))
+    return out
+
+
+def _read_rows(csv):
     t = lammpsio.read_csv(csv)
-    rows = [{c: t[c][k] for c in t} for k in range(len(t["status"]))]
+    return [{c: t[c][k] for c in t} for k in range(len(t["status"]))]
+
+
+def print_ridge_ensemble(csvs, table=None):
+    """plot.py --ridge-ensemble CSV [CSV ...] [--table TABLE]: the realisations in the CSVs
+    (ridge_seeds.toml, ridge_spread.toml) per cell, their means with 95% intervals and the
+    pooled relative spread of one realisation; the spread of the other CSVs' cells against the
+    first's (the F test, analysis.spread_test), at TABLE's speeds if given; W/dPE at v -> 0 where
+    a cell ran at two or more speeds (ridge_speed_limit); with TABLE (a sweep of one
+    realisation per cell, ridge_slow.csv) its W/dPE and keel/sail with the 95% interval of the
+    spread pooled over the cells at TABLE's speeds, value (1 -+ t spread)"""
+    parts = [_read_rows(c) for c in csvs]
+    rows = [r for p in parts for r in p]
     cells, spreads = ridge_ensemble(rows)
     print("| h_thin | mu | v | n | W/dPE, 2nd half: s / mean | " + " | ".join(
         f"{n}: mean (95%)" for n in ENSEMBLE_NAMES) + " |")
     print("|" + "---|" * (5 + len(ENSEMBLE_KEYS)))
-    for (h, mu, v), c in cells.items():
+    for (h, mu, v), c in sorted(cells.items(), key=lambda kv: (kv[0][1], -kv[0][0], -kv[0][2])):
         w = c["incremental"]
         print(f"| {h:g} | {mu:g} | {v:g} | {w['n']} | {w['std'] / w['mean']:.1%} | " + " | ".join(
             "{0} ({1}-{2})".format(*(format(c[k][q], ".1%" if k == "drag_share" else ".3g")
@@ -654,10 +686,36 @@ def print_ridge_ensemble(csv, table=None):
     for k, n in zip(ENSEMBLE_KEYS, ENSEMBLE_NAMES):
         s, dof, q = spreads[k]
         print(f"  {n}: {s:.1%} ({dof} dof, t = {q:.3f}): one realisation -+ {q * s:.1%}")
+    speeds = None if table is None else {float(v) for v in lammpsio.read_csv(table)["v"]}
+    if len(parts) > 1:
+        ref, ref_dof, _ = ridge_ensemble(parts[0], speeds=speeds)[1]["incremental"]
+        where = f" at {sorted(speeds)} m/s" if speeds else ""
+        print(f"\nW/dPE's spread of one realisation in {csvs[0]}'s cells{where}: {ref:.1%} "
+              f"({ref_dof} dof); against it (F test of the variance ratio, two-sided p):")
+        for name, p in zip(csvs[1:], parts[1:]):
+            c = ridge_ensemble(p)[0]
+            for (h, mu, v), m in sorted(c.items()):
+                w = m["incremental"]
+                if w["n"] > 1:
+                    f, pv = analysis.spread_test(w["std"] / w["mean"], w["n"] - 1, ref, ref_dof)
+                    print(f"  h_thin {h:g}, mu {mu:g}, v {v:g}: {w['std'] / w['mean']:.1%} "
+                          f"({w['n'] - 1} dof), F = {f:.2f}, p = {pv:.2f}")
+            s, dof, _ = ridge_ensemble(p)[1]["incremental"]
+            f, pv = analysis.spread_test(s, dof, ref, ref_dof)
+            print(f"  {name}'s cells pooled: {s:.1%} ({dof} dof), F = {f:.2f}, p = {pv:.2f}")
+    limits = ridge_speed_limit(rows)
+    if limits:
+        print("\nW/dPE, 2nd half, at v -> 0 (95%): the line a + b v over the realisations; the "
+              "mean over the speeds")
+        for (h, mu), e in sorted(limits.items()):
+            ln, fl = e["line"], e["flat"]
+            print(f"  h_thin {h:g}, mu {mu:g}, v {e['speeds']}: line {ln['y0']:.3g} "
+                  f"({ln['lo']:.3g}-{ln['hi']:.3g}), slope {ln['b']:.3g} ({ln['b_lo']:.3g} to "
+                  f"{ln['b_hi']:.3g}) per m/s, n = {ln['n']}; mean {fl['mean']:.3g} "
+                  f"({fl['lo']:.3g}-{fl['hi']:.3g})")
     if table is None:
         return
     t = lammpsio.read_csv(table)
-    speeds = {float(v) for v in t["v"]}
     spreads = ridge_ensemble(rows, speeds=speeds)[1]
     s, dof, q = spreads["incremental"]
     print(f"\nat TABLE's speed(s) {sorted(speeds)}: W/dPE's spread {s:.1%} ({dof} dof, t = "
@@ -1011,7 +1069,8 @@ def main():
         return
     if "--ridge-ensemble" in sys.argv:
         rest = sys.argv[sys.argv.index("--ridge-ensemble") + 1:]
-        print_ridge_ensemble(*rest[:2])
+        table = rest[rest.index("--table") + 1] if "--table" in rest else None
+        print_ridge_ensemble([a for a in rest if not a.startswith("--") and a != table], table)
         return
     if "--same" in sys.argv:
         rest = [a for a in sys.argv[sys.argv.index("--same") + 1:] if not a.startswith("--")]

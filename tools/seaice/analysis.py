@@ -105,6 +105,57 @@ def relative_spread(groups):
     return math.sqrt(ss / dof), dof
 
 
+def f_cdf(f, dof1, dof2, steps=4000):
+    """The F distribution's cumulative distribution with (dof1, dof2) degrees of freedom: the
+    regularised incomplete beta function I_z(dof1 / 2, dof2 / 2), z = dof1 f / (dof1 f + dof2)
+    (Simpson's rule on the beta density in the variable u with z = sin^2 u, where it is smooth
+    for any dof >= 1)."""
+    if f <= 0:
+        return 0.0
+    a, b = dof1 / 2, dof2 / 2
+    c = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b))
+    z = dof1 * f / (dof1 * f + dof2)
+    u = np.linspace(0.0, math.asin(math.sqrt(z)), steps + 1)
+    g = 2 * c * np.sin(u) ** (2 * a - 1) * np.cos(u) ** (2 * b - 1)  # dz = 2 sin u cos u du
+    w = np.ones(steps + 1)
+    w[1:-1:2], w[2:-1:2] = 4, 2
+    return min(1.0, float(np.sum(w * g)) * (u[1] - u[0]) / 3)
+
+
+def spread_test(s1, dof1, s2, dof2):
+    """Whether two spreads (sample standard deviations, or relative_spread's) with dof1 and
+    dof2 degrees of freedom can come from one population: the F test of (s1 / s2)^2.  Returns
+    (F, p), p the two-sided probability of a ratio at least this far from 1."""
+    ratio = (s1 / s2) ** 2
+    lower = f_cdf(ratio, dof1, dof2)
+    return ratio, min(1.0, 2 * min(lower, 1.0 - lower))
+
+
+def line_limit(x, y, x0=0.0, confidence=0.95):
+    """Fit y = a + b x by ordinary least squares (at least 3 points at 2 or more different x;
+    NaNs left out) and give the line's value at x0 with its Student's t interval: y0 -+
+    t_{(1+confidence)/2, n-2} s sqrt(1/n + (x0 - mean x)^2 / Sxx), s^2 the residuals' sum of
+    squares over n - 2 (an extrapolation to x0 = 0, v -> 0, when x are speeds).  Returns a
+    dict: y0, lo, hi, b with b_lo and b_hi (its interval), s and n."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    keep = np.isfinite(x) & np.isfinite(y)
+    x, y = x[keep], y[keep]
+    n = len(x)
+    if n < 3 or len(np.unique(x)) < 2:
+        raise ValueError(f"a line with an interval needs 3 points at 2 different x, got {n} "
+                         f"at {len(np.unique(x))}")
+    sxx = float(np.sum((x - x.mean()) ** 2))
+    b = float(np.sum((x - x.mean()) * (y - y.mean())) / sxx)
+    a = float(y.mean() - b * x.mean())
+    s = math.sqrt(float(np.sum((y - a - b * x) ** 2)) / (n - 2))
+    t = t_quantile((1 + confidence) / 2, n - 2)
+    y0 = a + b * x0
+    half = t * s * math.sqrt(1 / n + (x0 - x.mean()) ** 2 / sxx)
+    slope = t * s / math.sqrt(sxx)
+    return dict(y0=y0, lo=y0 - half, hi=y0 + half, b=b, b_lo=b - slope, b_hi=b + slope, s=s,
+                n=n)
+
+
 def powerlaw_fit(x, y, confidence=0.95):
     """Fit y = a x^b by least squares on log y = log a + b log x (x, y > 0, at least 3
     points).  Returns a dict: a, b, b_lo and b_hi (the `confidence` interval of b: b -+

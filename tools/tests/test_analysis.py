@@ -119,6 +119,42 @@ class TestFigures(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "at least 2"):
             analysis.relative_spread([[1.0], [2.0]])
 
+    def test_f_cdf_and_spread_test(self):
+        # F(2, d2) has the closed form 1 - (1 + 2 f / d2)^(-d2 / 2); F(1, d) is t^2 with d dof;
+        # F(d, d) has its median at 1; and F(d1, d2) at f is 1 - F(d2, d1) at 1 / f
+        self.assertAlmostEqual(analysis.f_cdf(1.7, 2, 7), 1 - (1 + 2 * 1.7 / 7) ** -3.5, 10)
+        self.assertAlmostEqual(analysis.f_cdf(2.3**2, 1, 5), 2 * analysis.t_cdf(2.3, 5) - 1, 10)
+        self.assertAlmostEqual(analysis.f_cdf(1.0, 6, 6), 0.5, places=10)
+        self.assertAlmostEqual(analysis.f_cdf(0.3, 3, 11), 1 - analysis.f_cdf(1 / 0.3, 11, 3), 10)
+        self.assertEqual(analysis.f_cdf(0.0, 3, 4), 0.0)
+        # s1 = 2 s2 on (2, 2) dof: F = 4, P(F(2, 2) <= 4) = 1 - 1/5, two-sided p = 0.4
+        ratio, p = analysis.spread_test(0.2, 2, 0.1, 2)
+        self.assertAlmostEqual(ratio, 4.0, places=12)
+        self.assertAlmostEqual(p, 0.4, places=10)
+        self.assertAlmostEqual(analysis.spread_test(0.1, 2, 0.2, 2)[1], 0.4, places=10)
+
+    def test_line_limit(self):
+        # an exact line: its value anywhere, a zero-width interval
+        e = analysis.line_limit([0.025, 0.05, 0.1, math.nan], [3.5, 4.0, 5.0, 9.0])
+        self.assertAlmostEqual(e["y0"], 3.0, places=12)
+        self.assertAlmostEqual(e["b"], 20.0, places=10)
+        self.assertAlmostEqual(e["hi"] - e["lo"], 0.0, places=10)
+        self.assertEqual(e["n"], 3)
+        # (0, 0), (1, 2), (2, 1): b = 1/2, a = 1/2, s^2 = 1.5 on 1 dof (t = 12.706); at x0 = 0
+        # the half width t s sqrt(1/3 + 1/2), the slope's t s / sqrt(2)
+        e = analysis.line_limit([0.0, 1.0, 2.0], [0.0, 2.0, 1.0])
+        self.assertAlmostEqual(e["y0"], 0.5, places=12)
+        self.assertAlmostEqual(e["hi"] - 0.5, 12.706 * math.sqrt(1.5 * 5 / 6), places=2)
+        self.assertAlmostEqual(e["b_hi"] - 0.5, 12.706 * math.sqrt(1.5 / 2), places=2)
+        # x0 other than 0: the line's value there, the interval narrowest at the mean x
+        e = analysis.line_limit([0.0, 1.0, 2.0], [0.0, 2.0, 1.0], x0=1.0)
+        self.assertAlmostEqual(e["y0"], 1.0, places=12)
+        self.assertAlmostEqual(e["hi"] - 1.0, 12.706 * math.sqrt(1.5 / 3), places=2)
+        with self.assertRaisesRegex(ValueError, "2 different x"):
+            analysis.line_limit([1.0, 1.0, 1.0], [1.0, 2.0, 3.0])
+        with self.assertRaisesRegex(ValueError, "3 points"):
+            analysis.line_limit([1.0, 2.0], [1.0, 2.0])
+
     def test_exact_powerlaw(self):
         x = np.array([0.25, 0.5, 1.0, 2.0, 4.0])
         f = analysis.powerlaw_fit(x, 3.5 * x**1.5)

@@ -106,6 +106,31 @@ class TestRidgeEnsemble(unittest.TestCase):
         self.assertEqual(dof, 3)
         self.assertAlmostEqual(t, 3.182, places=3)
 
+    def test_speed_limit(self):
+        # h = 2 m at two speeds on the line 3 - 20 v plus -+0.5 at each (the mean over the
+        # speeds 3 - 20 x 0.0375); a failed run and a cell at one speed left out
+        spec = importlib.util.spec_from_file_location("two_floe_plot",
+                                                      EXAMPLES / "two_floe" / "plot.py")
+        plot = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(plot)
+        rows = [dict(h_thin=2.0, mu=0.4, v=v, status="ok", incremental=3.0 - 20 * v + d)
+                for v in (0.025, 0.05) for d in (-0.5, 0.5)]
+        rows += [dict(h_thin=2.0, mu=0.4, v=0.0125, status="exit 1", incremental=99.0),
+                 dict(h_thin=1.0, mu=0.4, v=0.05, status="ok", incremental=4.0),
+                 dict(h_thin=1.0, mu=0.4, v=0.05, status="ok", incremental=5.0)]
+        limits = plot.ridge_speed_limit(rows)
+        self.assertEqual(list(limits), [(2.0, 0.4)])
+        e = limits[(2.0, 0.4)]
+        self.assertEqual(e["speeds"], [0.025, 0.05])
+        self.assertAlmostEqual(e["line"]["y0"], 3.0, places=10)
+        self.assertAlmostEqual(e["line"]["b"], -20.0, places=8)
+        self.assertEqual(e["line"]["n"], 4)
+        # residuals -+0.5: s^2 = 1 / 2 on 2 dof; at v = 0 the half width t s sqrt(1/4 + 0.0375^2
+        # / (4 x 0.0125^2))
+        half = 4.303 * 0.5 ** 0.5 * (0.25 + 0.0375**2 / (4 * 0.0125**2)) ** 0.5
+        self.assertAlmostEqual(e["line"]["hi"] - 3.0, half, places=2)
+        self.assertAlmostEqual(e["flat"]["mean"], 3.0 - 20 * 0.0375, places=10)
+
 
 if __name__ == "__main__":
     unittest.main()
