@@ -23,6 +23,7 @@ DEBS=(build-essential cmake lammps liblammps-dev libopenmpi-dev openmpi-bin libe
       clang-format                   # the C++ sources' style (tools/test.sh)
       qemu-user                      # the kernels on an emulated core without AVX-512 or on AArch64 (ctest)
       g++-aarch64-linux-gnu          # floe_coulomb's scan cross-compiled for AArch64 (ctest, under qemu-aarch64)
+      g++-11 clang                   # floe_coulomb's scan built by GCC 11 and Clang too (ctest)
       )
 
 log() { printf '[seaice-setup] %s\n' "$*" >&2; }

@@ -92,6 +92,11 @@ add_test(NAME test_floe_coulomb_scan_aarch64
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cross_scan.sh ${CMAKE_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/aarch64 ${SEAICE_SCAN_OPTIONS})
 set_tests_properties(test_floe_coulomb_scan_aarch64 PROPERTIES SKIP_RETURN_CODE 77)
+# the same test built by GCC 11 and Clang (skipped where neither is installed)
+add_test(NAME test_floe_coulomb_scan_compilers
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/compilers_scan.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/compilers ${SEAICE_SCAN_OPTIONS})
+set_tests_properties(test_floe_coulomb_scan_compilers PROPERTIES SKIP_RETURN_CODE 77)
 
 # the launcher lists the package's styles among LAMMPS's own
 add_test(NAME lmp_seaice_help COMMAND lmp_seaice -h)

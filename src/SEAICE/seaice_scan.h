@@ -7,8 +7,8 @@
 // touching before) and the lists of the touching pairs and of the contacts that begin or end.
 // Written with GCC's and Clang's generic vectors (16 bytes: SSE2 on every x86-64, NEON on
 // AArch64), 4 pairs at a time, with the lists compressed by a 16-entry lookup; the same bits
-// as one pair at a time.  No LAMMPS header: unittest/test_scan.cpp tests it alone, also
-// cross-compiled for AArch64 and run under QEMU.
+// as one pair at a time.  No LAMMPS header: unittest/test_floe_coulomb_scan.cpp tests it alone,
+// also cross-compiled for AArch64 and run under QEMU.
 
 #ifndef LMP_SEAICE_SCAN_H
 #define LMP_SEAICE_SCAN_H
@@ -81,6 +81,27 @@ namespace Seaice {
       return v;
     }
 
+    // lanes picked from two vectors: {a0, b0}, {a1, b1} and {a0, a2, b0, b2} (GCC before 12
+    // has __builtin_shuffle only, Clang __builtin_shufflevector only)
+#if defined(__clang__) || __GNUC__ >= 12
+#define SEAICE_SHUFFLE(a, b, mask, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+#define SEAICE_SHUFFLE(a, b, mask, ...) __builtin_shuffle(a, b, mask{__VA_ARGS__})
+#endif
+    SEAICE_INLINE V2d low2(V2d a, V2d b)
+    {
+      return SEAICE_SHUFFLE(a, b, V2l, 0, 2);
+    }
+    SEAICE_INLINE V2d high2(V2d a, V2d b)
+    {
+      return SEAICE_SHUFFLE(a, b, V2l, 1, 3);
+    }
+    SEAICE_INLINE V4i even4(V4i a, V4i b)
+    {
+      return SEAICE_SHUFFLE(a, b, V4i, 0, 2, 4, 6);
+    }
+#undef SEAICE_SHUFFLE
+
     // for each set of 4 bits, the places of its set bits in order (a list compressed by
     // lookup), and their number
     struct Compress4 {
@@ -122,8 +143,7 @@ namespace Seaice {
     {
       const int i0 = 3 * pi[0], i1 = 3 * pi[1], j0 = 3 * pj[0], j1 = 3 * pj[1];
       const V2d d0 = load2(x + i0) - load2(x + j0), d1 = load2(x + i1) - load2(x + j1);
-      const V2d dx = __builtin_shufflevector(d0, d1, 0, 2);
-      const V2d dy = __builtin_shufflevector(d0, d1, 1, 3);
+      const V2d dx = low2(d0, d1), dy = high2(d0, d1);
       V2d rsq = dx * dx + dy * dy;
       if (DIM == 3) {
         const V2d dz = V2d{x[i0 + 2], x[i1 + 2]} - V2d{x[j0 + 2], x[j1 + 2]};
@@ -149,9 +169,8 @@ namespace Seaice {
 #ifdef SEAICE_SCAN_VECTOR
     using namespace Scan;
     for (; q + 4 <= m; q += 4) {
-      const V4i ap =
-          __builtin_shufflevector((V4i)apart2<DIM>(x, radius, pi + q, pj + q),
-                                  (V4i)apart2<DIM>(x, radius, pi + q + 2, pj + q + 2), 0, 2, 4, 6);
+      const V4i ap = even4((V4i)apart2<DIM>(x, radius, pi + q, pj + q),
+                           (V4i)apart2<DIM>(x, radius, pi + q + 2, pj + q + 2));
       const V4i st = load4(state + q);
       const V4i now = ~(ap | ((st & 2) != 0));    // -1 where touching now
       const V4i c = ((st & 1) << 1) | (now & 1);
