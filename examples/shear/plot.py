@@ -123,21 +123,25 @@ def figures(kic, folder, name):
 
 def ratio_parts(led, budget, t, area):
     """tau / sigma over the steady part from the energy ledger.  Under the servo the walls' work
-    there is the shear's, tau A dX, less the work the dilating field does on the normal load,
-    sigma A dH (A = lx h, X the top row's displacement, H the rows' distance), so tau / sigma =
-    sum_k dE_k / (sigma A dX) + dH / dX over the ledger's terms E_k (seaice.analysis.
-    LEDGER_TERMS): ratio_<term> for each, ratio_dilation = dH / dX and ratio_ledger their sum,
-    against ratio_mean, the mean tau over the mean sigma of the steady part (sigma its mean)."""
+    there is the shear's, tau A dX, less the work the field does on the normal load, the
+    integral of sigma A dH (A = lx h, X the top row's displacement, H the rows' distance; not the
+    mean sigma times the net dH: the servo moves H with the load's error, and that motion's work
+    grows as the shear slows), so tau / sigma = sum_k dE_k / (sigma A dX) + int sigma dH /
+    (sigma dX) over the ledger's terms E_k (seaice.analysis.LEDGER_TERMS): ratio_<term> for
+    each, ratio_dilation the last term (over the record's samples, trapezoidal) and
+    ratio_ledger their sum, against ratio_mean, the mean tau over the mean sigma of the steady
+    part (sigma its mean)."""
     g = t["v_gamma"]
     st = g >= STEADY * g[-1]
     sig = float(np.mean(t["v_sigma"][st]))
     lg = led["v_gamma"]
     k0 = int(np.searchsorted(lg, STEADY * g[-1]))
     dx = (lg[-1] - lg[k0]) * t["v_ytop"][0]  # gamma: the displacement over the starting distance
-    dh = float(np.interp(lg[-1], g, t["v_ytop"]) - np.interp(lg[k0], g, t["v_ytop"]))
+    gs = np.concatenate(([lg[k0]], g[(g > lg[k0]) & (g < lg[-1])], [lg[-1]]))
+    ss, hs = (np.interp(gs, g, t[k]) for k in ("v_sigma", "v_ytop"))
     out = {"ratio_" + "_".join("".join(c if c.isalnum() else " " for c in label).split()):
            float((v[-1] - v[k0]) / (sig * area * dx)) for label, v in budget["terms"].items()}
-    out["ratio_dilation"] = dh / dx
+    out["ratio_dilation"] = float(np.sum(0.5 * (ss[1:] + ss[:-1]) * np.diff(hs))) / (sig * dx)
     out["ratio_ledger"] = float(sum(out.values()))
     out["ratio_mean"] = float(np.mean(t["v_tau"][st])) / sig
     return out
