@@ -144,10 +144,9 @@ def line_limit(x, y, x0=0.0, confidence=0.95):
     if n < 3 or len(np.unique(x)) < 2:
         raise ValueError(f"a line with an interval needs 3 points at 2 different x, got {n} "
                          f"at {len(np.unique(x))}")
+    a, b, rss, _ = (float(v[0]) for v in _line_fit(x[None], y, np.ones(n)))
     sxx = float(np.sum((x - x.mean()) ** 2))
-    b = float(np.sum((x - x.mean()) * (y - y.mean())) / sxx)
-    a = float(y.mean() - b * x.mean())
-    s = math.sqrt(float(np.sum((y - a - b * x) ** 2)) / (n - 2))
+    s = math.sqrt(rss / (n - 2))
     t = t_quantile((1 + confidence) / 2, n - 2)
     y0 = a + b * x0
     half = t * s * math.sqrt(1 / n + (x0 - x.mean()) ** 2 / sxx)
