@@ -56,6 +56,8 @@ if(SEAICE_HAVE_NETCDF)    # the test writes its files with libnetcdf
 endif()
 seaice_test(test_ridge_redistribute)
 seaice_test(test_fix_seaice_wall)
+seaice_test(test_fix_seaice_beam_state)
+seaice_test(test_seaice_state)
 
 # the kernels on a processor without AVX-512: QEMU's user-mode emulator (qemu-user, 7.2 in
 # Debian 12) runs the kernel tests as a Haswell core, which has AVX2 and FMA but no AVX-512, and

@@ -57,6 +57,30 @@ inline Section section(int dim, double r)
   return {pi * r * r, pi * r * r * r * r / 4, pi * r * r * r * r / 2, 0.9};
 }
 
+// n particles of radius 0.5 in a row along x (1 m apart), bonded neighbour to neighbour by
+// bond_style seaice_beam with the given bond_coeff (after type 1), special_bonds lj 0 1 1 while
+// the bonds are made and `special` after; v_nbroken is the count of broken bonds
+inline std::string beam_chain(int dim, int n, const std::string &coeff,
+                              const std::string &special = "0 1 1")
+{
+  std::string d = "units si\n";
+  d += (dim == 2) ? "dimension 2\n" : "";
+  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
+       "neighbor 0.2 bin\n";
+  d += (dim == 2) ? "boundary f f p\nregion box block -2 " + num(n + 2) + " -10 10 -0.5 0.5\n"
+                  : "boundary f f f\nregion box block -2 " + num(n + 2) + " -10 10 -10 10\n";
+  d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
+  for (int i = 0; i < n; i++) d += "create_atoms 1 single " + num(i) + " 0 0\n";
+  d += "set group all diameter 1.0\n";
+  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
+  d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
+       "bond_style seaice_beam\nbond_coeff 1 " +
+       coeff + "\ncreate_bonds many all all 1 0.99 1.01\n";
+  if (special != "0 1 1") d += "special_bonds lj " + special + "\n";
+  return d + "variable nbroken equal f_SEAICE_BEAM_STATE\n"
+             "thermo_style custom step ebond\ntimestep 1e-5\n";
+}
+
 // SEAICE_TEST_SCREEN=1 in the environment shows LAMMPS's screen output (to debug a test).
 // With the plugin, only one instance at a time has the styles (LAMMPS keeps one global list
 // of loaded plugins and ignores a second load): tests run SEAICE instances one after another.

@@ -25,31 +25,6 @@ namespace {
 const double PI = 3.14159265358979323846;
 const double E = 1e9, NU = 0.3, G = E / (2 * (1 + NU));
 
-// n particles of radius 0.5 in a row along x (1 m apart), bonded neighbour to neighbour
-std::string chain(int dim, int n, const std::string &coeff, const std::string &special = "0 1 1")
-{
-  std::string d = "units si\n";
-  d += (dim == 2) ? "dimension 2\n" : "";
-  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
-       "boundary f f f\nneighbor 0.2 bin\n";
-  d += (dim == 2) ? "region box block -2 " + num(n + 2) + " -10 10 -0.5 0.5\nboundary f f p\n"
-                  : "region box block -2 " + num(n + 2) + " -10 10 -10 10\n";
-  d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
-  for (int i = 0; i < n; i++) d += "create_atoms 1 single " + num(i) + " 0 0\n";
-  d += "set group all diameter 1.0\n";
-  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
-  d += "special_bonds lj 0 1 1\n"
-       "pair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
-       "bond_style seaice_beam\nbond_coeff 1 " +
-       coeff +
-       "\n"
-       "create_bonds many all all 1 0.99 1.01\n";
-  if (special != "0 1 1") d += "special_bonds lj " + special + "\n";
-  d += "variable nbroken equal f_SEAICE_BEAM_STATE\n"
-       "thermo_style custom step ebond\ntimestep 1e-5\n";
-  return d;
-}
-
 class Beam : public Fixture {
  protected:
   std::vector<double> f, t;
@@ -67,7 +42,7 @@ TEST_F(Beam, AxialStiffnessIsEAOverL)
   for (int dim : {2, 3}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    deck(beam_chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
     deck("run 0\nset atom 2 x 1.001\nrun 0\n");
     forces();
     const Section s = section(dim, 0.5);
@@ -84,7 +59,7 @@ TEST_F(Beam, TransverseOffsetGivesTimoshenkoShearAndMoments)
   for (int dim : {2, 3}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    deck(beam_chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
     const double v = 1e-6;
     deck("run 0\nset atom 2 y " + num(v) + "\nrun 0\n");
     forces();
@@ -104,7 +79,7 @@ TEST_F(Beam, EndRotationGivesTheBeamElementMoments)
   for (int dim : {2, 3}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
+    deck(beam_chain(dim, 2, "1e9 0.3 1.0 0.0 never"));
     const double theta = 1e-6;
     deck("run 0\nset atom 2 omega 0 0 " + num(theta / 1e-5) + "\nrun 1\n");
     forces();
@@ -118,7 +93,7 @@ TEST_F(Beam, EndRotationGivesTheBeamElementMoments)
 
 TEST_F(Beam, TwistIsGJOverL)
 {
-  deck(chain(3, 2, "1e9 0.3 1.0 0.0 never"));
+  deck(beam_chain(3, 2, "1e9 0.3 1.0 0.0 never"));
   const double theta = 1e-6;
   deck("run 0\nset atom 2 omega " + num(theta / 1e-5) + " 0 0\nrun 1\n");
   forces();
@@ -132,7 +107,7 @@ TEST_F(Beam, TwistIsGJOverL)
 
 double cantilever_tip(LAMMPS_NS::LAMMPS *lmp, int dim, int n, double load)
 {
-  run_deck(lmp, chain(dim, n, "1e9 0.3 1.0 0.3 never"));
+  run_deck(lmp, beam_chain(dim, n, "1e9 0.3 1.0 0.3 never"));
   run_deck(lmp, "group clamp id 1\ngroup free subtract all clamp\ngroup tip id " +
                     std::to_string(n) +
                     "\n"
@@ -184,7 +159,7 @@ TEST_F(Beam, ShortCantileverNeedsTimoshenko)
 bool breaks_under(LAMMPS_NS::LAMMPS *lmp, int dim, const std::string &coeff, double x, double y,
                   double theta, double twist = 0.0)
 {
-  run_deck(lmp, chain(dim, 2, coeff));
+  run_deck(lmp, beam_chain(dim, 2, coeff));
   run_deck(lmp, "run 0\nset atom 2 x " + num(x) + "\nset atom 2 y " + num(y) + "\n" +
                     "set atom 2 omega " + num(twist / 1e-5) + " 0 " + num(theta / 1e-5) +
                     "\nrun 1\n");
@@ -298,7 +273,7 @@ TEST_F(Beam, RigidRotationLeavesAClusterUnstressed)
     lmp = make_lammps(MPI_COMM_WORLD);
     // a triangle (2d) or a tetrahedron (3d) of bonded particles, turned by 90 degrees in one
     // step: positions by displace_atoms, orientations by omega dt
-    std::string d = chain(dim, 2, "1e9 0.3 1.0 0.0 never");
+    std::string d = beam_chain(dim, 2, "1e9 0.3 1.0 0.0 never");
     d += "create_atoms 1 single 0.5 " + num(std::sqrt(0.75)) + " 0\n";
     if (dim == 3)
       d += "create_atoms 1 single 0.5 " + num(std::sqrt(0.75) / 3) + " " +
@@ -328,7 +303,7 @@ TEST_F(Beam, ForceIsMinusTheGradientOfTheEnergy)
   for (int dim : {2, 3}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(dim, 3, "1e9 0.3 1.0 0.0 never"));
+    deck(beam_chain(dim, 3, "1e9 0.3 1.0 0.0 never"));
     deck("run 0\nset atom 1 omega 0.1 0.2 3.0\nset atom 2 omega -0.4 0.3 -2.0\n"
          "set atom 3 omega 0.2 -0.1 1.0\nrun 1\nset group all omega 0 0 0\n"
          "set atom 2 x 1.002\nset atom 2 y 0.003\nset atom 3 y -0.002\n");
@@ -360,7 +335,7 @@ TEST_F(Beam, NewtonAndAngularMomentum)
   for (int dim : {2, 3}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(dim, 4, "1e9 0.3 1.0 0.0 never"));
+    deck(beam_chain(dim, 4, "1e9 0.3 1.0 0.0 never"));
     deck("run 0\nset atom 2 omega 0.1 0.2 30.0\nset atom 3 vy 0.3\nset atom 4 omega 5 -2 1\n"
          "set atom 2 y 0.01\nset atom 4 z 0.005\nrun 1\n");
     forces();
@@ -385,7 +360,7 @@ TEST_F(Beam, NewtonAndAngularMomentum)
 
 TEST_F(Beam, SingleEqualsCompute)
 {
-  deck(chain(2, 3, "1e9 0.3 1.0 0.0 never"));
+  deck(beam_chain(2, 3, "1e9 0.3 1.0 0.0 never"));
   deck("run 0\nset atom 2 x 1.001\nset atom 3 y 0.002\nrun 0\n");
   auto bond = lmp->force->bond;
   double fforce, esum = 0;
@@ -400,7 +375,7 @@ TEST_F(Beam, SingleEqualsCompute)
 TEST_F(Beam, UndampedVibrationConservesEnergy)
 {
   // a free-free beam of 8 particles set vibrating: KE (translation + rotation) + bond energy
-  deck(chain(2, 8, "1e9 0.3 1.0 0.0 never"));
+  deck(beam_chain(2, 8, "1e9 0.3 1.0 0.0 never"));
   deck("variable vy atom 0.01*sin(0.9*id)\nvelocity all set 0 v_vy 0\n"
        "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
        "compute ke all ke\ncompute p all property/atom radius omegaz\n"
@@ -427,7 +402,7 @@ TEST_F(Beam, BrokenBondHandsOverToTheContact)
   for (const char *special : {"0 1 1", "1 1 1"}) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special));
+    deck(beam_chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special));
     const Section s = section(2, 0.5);
     deck("run 0\nset atom 2 x 0.999\nrun 0\n");
     EXPECT_NEAR(eval("fx[2]") / (E * s.A * 0.001), 1.0, 1e-9);    // bond only: compression
@@ -452,7 +427,7 @@ TEST_F(Beam, BrokenBondHandsOverWithoutANeighborListBuild)
   for (const auto &pair : pairs) {
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", "0 1 1 coul 1 1 1") + pair);
+    deck(beam_chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", "0 1 1 coul 1 1 1") + pair);
     deck("run 0\nset atom 2 x 0.99\nrun 2\n");
     EXPECT_EQ(eval("v_nbroken"), 1.0) << pair;
     EXPECT_EQ(lmp->neighbor->ncalls, 0) << pair;    // no build after the run's setup
@@ -460,51 +435,13 @@ TEST_F(Beam, BrokenBondHandsOverWithoutANeighborListBuild)
   }
 }
 
-// ---------------------------------------------------------------- outputs, new bonds
-
-TEST_F(Beam, BondsPerAtomAndBrokenBondRecords)
-{
-  // a chain of 4 pulled apart at the right end: the last bond breaks
-  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
-  deck("bond_style seaice_beam store/local 10\nbond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6 1e12\n"
-       "run 0\n");
-  auto fix = lmp->modify->fix[lmp->modify->find_fix("SEAICE_BEAM_STATE")];
-  auto per_atom = [&]() {
-    std::vector<double> n;
-    for (int id = 1; id <= 4; id++) n.push_back(fix->vector_atom[lmp->atom->map(id)]);
-    return n;
-  };
-  EXPECT_EQ(per_atom(), (std::vector<double>{1, 2, 2, 1}));
-  deck("set atom 4 x 3.01\nrun 1\n");
-  EXPECT_EQ(eval("v_nbroken"), 1.0);
-  EXPECT_EQ(per_atom(), (std::vector<double>{1, 2, 1, 0}));
-  ASSERT_EQ(fix->size_local_rows, 1);
-  EXPECT_EQ(fix->array_local[0][0], 3.0);    // ids
-  EXPECT_EQ(fix->array_local[0][1], 4.0);
-  EXPECT_NEAR(fix->array_local[0][2], 1e-5, 1e-15);                  // time of the break
-  EXPECT_NEAR(fix->array_local[0][3], 0.5 * (2.0 + 3.01), 1e-12);    // where (midpoint)
-  deck("run 10\n");    // the next output window starts empty
-  EXPECT_EQ(fix->size_local_rows, 0);
-}
-
-TEST_F(Beam, DumpLocalOfBrokenBondsAtAnotherNIsAnError)
-{
-  // store/local 100 with a dump local every 10 steps wrote each broken bond 10 times
-  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
-  deck("bond_style seaice_beam store/local 100\nbond_coeff 1 1e9 0.3 1.0 0.0 elastic 1e6 1e12\n"
-       "dump broken all local 10 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
-       "f_SEAICE_BEAM_STATE[2]\n");
-  EXPECT_LMP_ERROR("Dump local and fix.* not computed at compatible times", deck("run 10"));
-  deck("undump broken\ndump broken all local 100 test_beam_broken.dump f_SEAICE_BEAM_STATE[1] "
-       "f_SEAICE_BEAM_STATE[2]\nrun 0\n");
-  remove("test_beam_broken.dump");
-}
+// ---------------------------------------------------------------- bonds made during a run
 
 TEST_F(Beam, BondsMadeDuringARunTakeTheirStateThen)
 {
   // fix bond/create joins two touching particles: the new bond is unstressed when made,
   // though they overlap, and resists from then on
-  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
+  deck(beam_chain(2, 2, "1e9 0.3 1.0 0.0 never"));
   deck("delete_bonds all bond 1 remove special\nset atom 2 x 0.98\nrun 0\n");
   EXPECT_EQ(lmp->atom->nbonds, 0);
   EXPECT_NEAR(eval("fx[2]"), 1e9 * 0.02, 1e-3);    // the contact pushes
@@ -514,188 +451,6 @@ TEST_F(Beam, BondsMadeDuringARunTakeTheirStateThen)
   const Section s = section(2, 0.5);
   deck("set atom 2 x 0.981\nrun 0\n");
   EXPECT_NEAR(eval("fx[2]") / (-E * s.A * 0.001 / 0.98), 1.0, 1e-6);
-}
-
-// ---------------------------------------------------------------- restart
-
-TEST_F(Beam, RestartKeepsReferencesAndOrientations)
-{
-  const std::string setup =
-      chain(2, 6, "1e9 0.3 1.0 0.1 elastic 5e5 1e12") +
-      "variable vy atom 0.02*sin(0.9*id)\nvelocity all set 0 v_vy 0\nset atom 3 omega 0 0 0.4\n"
-      "fix nve all nve/sphere disc\nfix 2d all enforce2d\ntimestep 2e-5\nrun 300\nrun 0\n";
-  deck(setup);
-  deck("write_restart test_beam.restart\nrun 300\n");
-  auto x1 = gather("x", 3), w1 = gather("omega", 3);
-  const double e1 = eval("ebond");
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck("read_restart test_beam.restart\nneighbor 0.2 bin\n"
-       "fix nve all nve/sphere disc\nfix 2d all enforce2d\nthermo_style custom step ebond\n"
-       "run 300\n");
-  auto x2 = gather("x", 3), w2 = gather("omega", 3);
-  for (size_t i = 0; i < x1.size(); i++) {
-    EXPECT_NEAR(x1[i], x2[i], 1e-12) << i;
-    EXPECT_NEAR(w1[i], w2[i], 1e-9) << i;
-  }
-  EXPECT_NEAR(eval("ebond"), e1, 1e-9 * e1);
-  remove("test_beam.restart");
-}
-
-TEST_F(Beam, StateFixForThermoBeforeTheFirstRun)
-{
-  // f_SEAICE_BEAM_STATE in a thermo_style or a variable right after read_restart or
-  // read_data, before any run ("Could not find thermo custom fix ID"); after read_restart the
-  // count of broken bonds and the per-atom state come back at the first run
-  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
-  deck("run 0\nset atom 4 x 3.01\nrun 1\nrun 0\n");
-  ASSERT_EQ(eval("v_nbroken"), 1.0);
-  // per-type masses (unused: the per-atom masses govern) so that write_data writes valid ones
-  deck("mass * 1.0\nwrite_restart test_beam_state.restart\nwrite_data test_beam_state.data\n");
-  const auto x1 = gather("x", 3);
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck("read_restart test_beam_state.restart\nneighbor 0.2 bin\n"
-       "compute nbond all reduce sum f_SEAICE_BEAM_STATE\n"
-       "thermo_style custom step ebond f_SEAICE_BEAM_STATE c_nbond\n"
-       "variable nb equal f_SEAICE_BEAM_STATE\nrun 0\n");
-  EXPECT_EQ(eval("v_nb"), 1.0);
-  EXPECT_EQ(eval("c_nbond"), 4.0);    // 2 intact bonds, both ends
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck("units si\ndimension 2\natom_style hybrid sphere bond\natom_modify map array\n"
-       "comm_modify vel yes cutoff 3.0\nneighbor 0.2 bin\npair_style floe_coulomb\n"
-       "bond_style seaice_beam\n"
-       "read_data test_beam_state.data\n"
-       "thermo_style custom step ebond f_SEAICE_BEAM_STATE\n"
-       "variable nb equal f_SEAICE_BEAM_STATE\nrun 0\n");
-  EXPECT_EQ(eval("v_nb"), 0.0);    // a data file does not carry it
-  EXPECT_EQ(gather("x", 3), x1);
-  remove("test_beam_state.restart");
-  remove("test_beam_state.data");
-}
-
-// ---------------------------------------------------------------- data files: seaice_state
-
-// a chain of 6 that vibrates (a transverse velocity wave, one particle spinning), run 300
-// steps: the state written at that point continues 300 more steps in a new instance
-std::string moving_chain(int dim)
-{
-  std::string d = chain(dim, 6, "1e9 0.3 1.0 0.1 elastic 5e5 1e12") +
-                  "variable vy atom 0.02*sin(0.9*id)\nvariable vz atom 0.01*cos(1.3*id)\n";
-  if (dim == 2)
-    d += "velocity all set 0 v_vy 0\nset atom 3 omega 0 0 0.4\n"
-         "fix nve all nve/sphere disc\nfix 2d all enforce2d\n";
-  else
-    d += "velocity all set 0 v_vy v_vz\nset atom 3 omega 0.3 -0.2 0.4\nfix nve all nve/sphere\n";
-  return d + "timestep 2e-5\nrun 300\nmass * 1.0\n";
-}
-
-std::string read_chain(int dim, const std::string &data)
-{
-  std::string d = "units si\n";
-  d += (dim == 2) ? "dimension 2\n" : "";
-  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
-       "neighbor 0.2 bin\nspecial_bonds lj 0 1 1\npair_style floe_coulomb\n"
-       "bond_style seaice_beam\nread_data " +
-       data + "\n";
-  d += (dim == 2) ? "fix nve all nve/sphere disc\nfix 2d all enforce2d\n"
-                  : "fix nve all nve/sphere\n";
-  return d + "thermo_style custom step ebond f_SEAICE_BEAM_STATE\ntimestep 2e-5\n";
-}
-
-// the largest difference in position after the continuation from write_data (+ seaice_state
-// write when with_state) to the continuation in the writing instance
-double data_round_trip(int dim, bool with_state)
-{
-  auto lmp = make_lammps(MPI_COMM_WORLD);
-  run_deck(lmp, moving_chain(dim) + "write_data test_state.data\n" +
-                    (with_state ? "seaice_state write test_state.txt\n" : "") + "run 300\n");
-  const auto x1 = gather(lmp, "x", 3);
-  const double e1 = eval(lmp, "ebond");
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  run_deck(lmp, read_chain(dim, "test_state.data") +
-                    (with_state ? "seaice_state read test_state.txt\n" : "") + "run 300\n");
-  const auto x2 = gather(lmp, "x", 3);
-  double diff = 0.0;
-  for (size_t i = 0; i < x1.size(); i++) diff = std::max(diff, std::fabs(x1[i] - x2[i]));
-  if (with_state) {
-    EXPECT_NEAR(eval(lmp, "ebond"), e1, 1e-9 * e1);
-  }
-  delete lmp;
-  remove_shared("test_state.data");
-  remove_shared("test_state.txt");
-  return diff;
-}
-
-TEST(BeamState, DataFileRoundTripContinuesLikeARestart)
-{
-  for (int dim : {2, 3}) {
-    EXPECT_LT(data_round_trip(dim, true), 1e-12) << dim << "d";
-    // without the state file the bonds restart unstressed, the spinning particle unturned
-    EXPECT_GT(data_round_trip(dim, false), 1e-6) << dim << "d";
-  }
-}
-
-TEST_F(Beam, StateFileKeepsTheBrokenCount)
-{
-  deck(chain(2, 4, "1e9 0.3 1.0 0.0 elastic 1e6 1e12"));
-  deck("run 0\nset atom 4 x 3.01\nrun 1\nrun 0\nmass * 1.0\n"
-       "write_data test_broken.data\nseaice_state write test_broken.txt\n");
-  ASSERT_EQ(eval("v_nbroken"), 1.0);
-  delete lmp;
-  lmp = make_lammps(MPI_COMM_WORLD);
-  deck(read_chain(2, "test_broken.data") + "seaice_state read test_broken.txt\nrun 0\n");
-  EXPECT_EQ(eval("f_SEAICE_BEAM_STATE"), 1.0);
-  EXPECT_EQ(lmp->atom->nbonds, 2);
-  remove_shared("test_broken.data");
-  remove_shared("test_broken.txt");
-}
-
-TEST_F(Beam, StateFileErrors)
-{
-  deck(moving_chain(2) + "seaice_state write test_err.txt\n");
-  EXPECT_LMP_ERROR("Illegal seaice_state command", deck("seaice_state print test_err.txt"));
-  EXPECT_LMP_ERROR("cannot open file no_such_file", deck("seaice_state read no_such_file"));
-  EXPECT_LMP_ERROR("write: cannot open file /no/such/dir/x",
-                   deck("seaice_state write /no/such/dir/x"));
-  FILE *out = fopen("test_err_bad.txt", "w");
-  fputs("2 dimension\n1 orientations\n0 references\n0 broken\n0 damped\n0 released\n\n"
-        "Orientations\n\n1 1 0 0\n",
-        out);
-  fclose(out);
-  EXPECT_LMP_ERROR("line 10 of test_err_bad.txt is not 5 numbers",
-                   deck("seaice_state read test_err_bad.txt"));
-  out = fopen("test_err_bad.txt", "w");
-  fputs("2 dimension\n1 orientations\n0 broken\n\nOrientations\n\n1 1 0 0 0\n", out);
-  fclose(out);
-  EXPECT_LMP_ERROR("has no 'references' line", deck("seaice_state read test_err_bad.txt"));
-  // fewer atoms, another dimension, no seaice_beam
-  auto fresh = [&](const std::string &d) {
-    delete lmp;
-    lmp = make_lammps(MPI_COMM_WORLD);
-    deck(d);
-  };
-  fresh(chain(2, 4, "1e9 0.3 1.0 0.0 never"));
-  EXPECT_LMP_ERROR("2 of the 6 atom IDs of the Orientations",
-                   deck("seaice_state read test_err.txt"));
-  fresh(chain(2, 6, "1e9 0.3 1.0 0.0 never"));
-  // before a run the bonds have no reference: none written, a warning when read
-  deck("seaice_state write test_err_norefs.txt\n");
-  EXPECT_THAT(screen_of("seaice_state read test_err_norefs.txt\n"),
-              ::testing::HasSubstr("5 bonds have no reference in test_err_norefs.txt"));
-  deck("delete_bonds all bond 1 remove\n");
-  EXPECT_LMP_ERROR("5 of the 5 References in test_err.txt are not bonds",
-                   deck("seaice_state read test_err.txt"));
-  fresh(chain(3, 6, "1e9 0.3 1.0 0.0 never"));
-  EXPECT_LMP_ERROR("is a 2d state, the simulation is 3d", deck("seaice_state read test_err.txt"));
-  fresh("units si\natom_style hybrid sphere bond\nregion box block 0 1 0 1 0 1\n"
-        "create_box 1 box bond/types 1\n");
-  EXPECT_LMP_ERROR("requires bond_style seaice_beam", deck("seaice_state write test_err.txt"));
-  remove_shared("test_err.txt");
-  remove_shared("test_err_bad.txt");
-  remove_shared("test_err_norefs.txt");
 }
 
 // ---------------------------------------------------------------- bonds and the cutoff
@@ -909,7 +664,7 @@ TEST_F(Beam, RestartKeepsTheSimdSetting)
     if (std::string(simd) == "avx2" && !LAMMPS_NS::Seaice::have_avx2()) continue;
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
-    deck(with_simd(chain(3, 4, "1e9 0.3 1.0 0.1 never"), simd) +
+    deck(with_simd(beam_chain(3, 4, "1e9 0.3 1.0 0.1 never"), simd) +
          "run 0\nwrite_restart test_beam_simd.restart\n");
     delete lmp;
     lmp = make_lammps(MPI_COMM_WORLD);
@@ -923,7 +678,7 @@ TEST_F(Beam, RestartKeepsTheSimdSetting)
 
 TEST_F(Beam, Errors)
 {
-  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never"));
+  deck(beam_chain(2, 2, "1e9 0.3 1.0 0.0 never"));
   EXPECT_LMP_ERROR("keyword 'colour'", deck("bond_style seaice_beam colour 1"));
   // an unknown keyword at the end is unknown, not one that needs a value
   EXPECT_LMP_ERROR("keyword 'colour': must be width, store/local or simd",
@@ -946,30 +701,10 @@ TEST_F(Beam, Errors)
   EXPECT_LMP_ERROR("comm_modify vel yes", deck("comm_modify vel no\nrun 0"));
 }
 
-TEST_F(Beam, ErrorUserFixWithTheStateID)
-{
-  // a user's fix under the internal ID, defined before the bond style, was taken for the state
-  // fix (a segfault in init)
-  std::string d = chain(2, 2, "1e9 0.3 1.0 0.0 never");
-  d.insert(d.find("bond_style seaice_beam"), "fix SEAICE_BEAM_STATE all nve\n");
-  EXPECT_LMP_ERROR("fix ID SEAICE_BEAM_STATE is reserved.*nve.*must be renamed", deck(d));
-}
-
-TEST_F(Beam, ErrorUnfixOfTheStateFix)
-{
-  // the references and orientations go with it (thermo then said "Could not find thermo
-  // custom fix ID")
-  deck(chain(2, 2, "1e9 0.3 1.0 0.0 never") +
-       "thermo_style custom step f_SEAICE_BEAM_STATE\nrun 0\nunfix SEAICE_BEAM_STATE\n");
-  EXPECT_LMP_ERROR(
-      "Bond seaice_beam: its internal fix SEAICE_BEAM_STATE was deleted \\(unfix\\?\\)",
-      deck("run 0"));
-}
-
 TEST_F(Beam, ErrorOnABondedParticleOfRadiusZero)
 {
   // a point particle in a bond (its section, 0, divides): an error naming it, not NaN
-  deck(chain(2, 3, "1e9 0.3 1.0 0.1 never"));
+  deck(beam_chain(2, 3, "1e9 0.3 1.0 0.1 never"));
   deck("set atom 2 diameter 0.0\nset atom 2 mass 1.0\nfix nve all nve\n");
   // (pair floe_coulomb's setup check, before the bond's, names it the same way)
   EXPECT_LMP_ERROR("(Bond seaice_beam|Pair floe_coulomb): atom 2 (of bond [12]-[23] )?has radius "
@@ -980,7 +715,7 @@ TEST_F(Beam, ErrorOnABondedParticleOfRadiusZero)
 TEST_F(Beam, ErrorWithoutNewtonBond)
 {
   EXPECT_LMP_ERROR("requires newton_bond on",
-                   deck("newton on off\n" + chain(2, 2, "1e9 0.3 1.0 0.0 never")));
+                   deck("newton on off\n" + beam_chain(2, 2, "1e9 0.3 1.0 0.0 never")));
 }
 
 // ---------------------------------------------------------------- against BPM
@@ -1054,7 +789,7 @@ TEST(BeamMPI, HandOverAcrossRanks)
   for (const char *special : {"0 1 1", "1 1 1"}) {
     auto lmp = make_lammps(MPI_COMM_WORLD);
     run_deck(lmp, "processors 2 1 1\n" +
-                      chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special) +
+                      beam_chain(2, 2, "1e9 0.3 1.0 0.0 elastic 1e9 1e12 1e6", special) +
                       "run 0\nset atom 1 x 0.01\nrun 1\n");    // 1 on rank 0, 2 on rank 1
     EXPECT_EQ(eval(lmp, "v_nbroken"), 1.0);
     EXPECT_EQ(lmp->atom->nbonds, 0);
@@ -1104,39 +839,6 @@ TEST(BeamMPI, TwoRanksBreakTheSameBonds)
     auto x1 = gather(ref, "x", 3);
     for (size_t i = 0; i < x.size(); i++) EXPECT_NEAR(x[i], x1[i], 1e-9) << i;
     delete ref;
-  }
-}
-
-TEST(BeamMPI, StateWrittenOnTwoRanksReadOnOneAndTwo)
-{
-  int nprocs, me;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  for (int dim : {2, 3}) {
-    auto lmp = make_lammps(MPI_COMM_WORLD);
-    run_deck(lmp, "processors 2 1 1\n" + moving_chain(dim) +
-                      "write_data test_mpi_state.data\nseaice_state write test_mpi_state.txt\n"
-                      "run 300\n");
-    const auto x1 = gather(lmp, "x", 3);
-    delete lmp;
-    // read on 2 ranks, split the other way
-    lmp = make_lammps(MPI_COMM_WORLD);
-    run_deck(lmp, "processors 1 2 1\n" + read_chain(dim, "test_mpi_state.data") +
-                      "seaice_state read test_mpi_state.txt\nrun 300\n");
-    const auto x2 = gather(lmp, "x", 3);
-    for (size_t i = 0; i < x1.size(); i++) EXPECT_NEAR(x1[i], x2[i], 1e-12) << dim << "d " << i;
-    delete lmp;
-    if (me == 0) {
-      auto one = make_lammps(MPI_COMM_SELF);
-      run_deck(one, read_chain(dim, "test_mpi_state.data") +
-                        "seaice_state read test_mpi_state.txt\nrun 300\n");
-      const auto x3 = gather(one, "x", 3);
-      for (size_t i = 0; i < x1.size(); i++) EXPECT_NEAR(x1[i], x3[i], 1e-12) << dim << "d " << i;
-      delete one;
-    }
-    remove_shared("test_mpi_state.data");
-    remove_shared("test_mpi_state.txt");
   }
 }
 

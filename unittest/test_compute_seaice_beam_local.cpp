@@ -21,28 +21,12 @@ namespace {
 const double PI = 3.14159265358979323846;
 const double E = 1e9, NU = 0.3, G = E / (2 * (1 + NU));
 
-// n particles of radius 0.5 in a row along x (1 m apart), bonded neighbour to neighbour, and
-// the compute bl with every value
+// beam_chain with the compute bl of every value
 std::string chain(int dim, int n, const std::string &coeff)
 {
-  std::string d = "units si\n";
-  d += (dim == 2) ? "dimension 2\n" : "";
-  d += "atom_style hybrid sphere bond\natom_modify map array\ncomm_modify vel yes cutoff 3.0\n"
-       "neighbor 0.2 bin\n";
-  d += (dim == 2) ? "boundary f f p\nregion box block -2 " + num(n + 2) + " -10 10 -0.5 0.5\n"
-                  : "boundary f f f\nregion box block -2 " + num(n + 2) + " -10 10 -10 10\n";
-  d += "create_box 1 box bond/types 1 extra/bond/per/atom 4 extra/special/per/atom 8\n";
-  for (int i = 0; i < n; i++) d += "create_atoms 1 single " + num(i) + " 0 0\n";
-  d += "set group all diameter 1.0\n";
-  d += (dim == 2) ? "set group all density/disc 900\n" : "set group all density 900\n";
-  d += "special_bonds lj 0 1 1\npair_style floe_coulomb\npair_coeff * * 1e9 0.3 0.5 0.1\n"
-       "bond_style seaice_beam\nbond_coeff 1 " +
-       coeff +
-       "\ncreate_bonds many all all 1 0.99 1.01\n"
-       "variable nbroken equal f_SEAICE_BEAM_STATE\ntimestep 1e-5\n"
-       "compute bl all seaice/beam/local id1 id2 type l0 length strain axial moment shear "
-       "twist util\n";
-  return d;
+  return beam_chain(dim, n, coeff) +
+         "compute bl all seaice/beam/local id1 id2 type l0 length strain axial moment shear "
+         "twist util\n";
 }
 
 enum { ID1, ID2, TYPE, L0, LENGTH, STRAIN, AXIAL, MOMENT, SHEAR, TWIST, UTIL, NCOL };

@@ -9,7 +9,7 @@
 #include "force.h"
 #include "pair.h"
 #ifndef SEAICE_PLUGIN_PATH
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #endif
 
 #include <cmath>

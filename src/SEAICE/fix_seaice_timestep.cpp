@@ -22,7 +22,7 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_compat.h"
 #include "update.h"
 

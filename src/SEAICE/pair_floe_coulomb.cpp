@@ -23,7 +23,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_compat.h"
 #include "seaice_scan.h"
 #include "update.h"

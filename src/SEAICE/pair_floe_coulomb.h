@@ -12,7 +12,7 @@ PairStyle(floe_coulomb,PairFloeCoulomb);
 #ifndef LMP_PAIR_FLOE_COULOMB_H
 #define LMP_PAIR_FLOE_COULOMB_H
 
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
 
 #include <vector>

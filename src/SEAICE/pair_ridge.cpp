@@ -25,7 +25,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
 #include "seaice_thickness.h"

@@ -12,7 +12,7 @@ PairStyle(ridge,PairRidge);
 #ifndef LMP_PAIR_RIDGE_H
 #define LMP_PAIR_RIDGE_H
 
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
 
 #include <algorithm>

@@ -14,7 +14,7 @@
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
 #include "update.h"
 

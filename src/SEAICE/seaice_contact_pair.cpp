@@ -3,7 +3,7 @@
    This software is distributed under the GNU General Public License v2.
 ------------------------------------------------------------------------- */
 
-#include "pair_seaice_contact.h"
+#include "seaice_contact_pair.h"
 
 #include "atom.h"
 #include "comm.h"

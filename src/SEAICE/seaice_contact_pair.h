@@ -8,8 +8,8 @@
 // coefficients, restart and data files, history fix, heat tally, cutoff and timestep check),
 // and the helpers it is made of.
 
-#ifndef LMP_PAIR_SEAICE_CONTACT_H
-#define LMP_PAIR_SEAICE_CONTACT_H
+#ifndef LMP_SEAICE_CONTACT_PAIR_H
+#define LMP_SEAICE_CONTACT_PAIR_H
 
 #include "pair.h"
 #include "seaice_stability.h"
