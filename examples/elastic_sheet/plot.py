@@ -34,10 +34,9 @@ WAVELENGTH_BAND = (0.9, 1.2)
 
 
 def theory(E, h, rho_w=1025.0):
-    """(sigma_cr in Pa, Lambda in m) of a floating plate of modulus E and thickness h on water
-    of density rho_w"""
-    D = E * h ** 3 / 12.0
-    return 2.0 * math.sqrt(rho_w * G * D) / h, 2.0 * math.pi * (D / (rho_w * G)) ** 0.25
+    """(sigma_cr in Pa, Lambda in m) of a floating sheet of modulus E and thickness h on water
+    of density rho_w (seaice.analysis.floating_plate with D = E h^3 / 12)"""
+    return analysis.floating_plate(E * h ** 3 / 12.0, h, rho_w, G)
 
 
 def figures(run="."):

@@ -28,13 +28,6 @@ STRESS_BAND = (1.0, 1.5)
 WAVELENGTH_BAND = (0.85, 1.2)
 
 
-def plate(D, h, rho_w):
-    """(sigma_cr in Pa, Lambda in m) of a floating plate of flexural stiffness D (N m) and
-    thickness h on water of density rho_w"""
-    k = rho_w * G
-    return 2.0 * math.sqrt(k * D) / h, 2.0 * math.pi * (D / k) ** 0.25
-
-
 def figures(run="."):
     t = lammpsio.read_avetime(os.path.join(run, "stress.txt"))
     scene = build.read_include(os.path.join(run, "floes.in"))
@@ -50,8 +43,9 @@ def figures(run="."):
                strain_peak=x_peak / length, E_plane=slope, E_plane_over_bonds=slope * (1 - nu**2) / E,
                rise_r2=r2, wavelength=float(lam[i]) if up else math.nan,
                wavelength_strip_spread=float(t["c_buckle[5]"][i]) if up else math.nan)
-    fig["sigma_cr"], fig["Lambda"] = plate(E * h**3 / (12 * (1 - nu**2)), h, rho_w)
-    fig["sigma_cr_eff"], fig["Lambda_eff"] = plate(slope * h**3 / 12, h, rho_w)
+    D, D_eff = E * h**3 / (12 * (1 - nu**2)), slope * h**3 / 12
+    fig["sigma_cr"], fig["Lambda"] = analysis.floating_plate(D, h, rho_w, G)
+    fig["sigma_cr_eff"], fig["Lambda_eff"] = analysis.floating_plate(D_eff, h, rho_w, G)
     fig["peak_ratio"] = peak / fig["sigma_cr"]
     fig["peak_ratio_eff"] = peak / fig["sigma_cr_eff"]
     fig["wavelength_ratio"] = fig["wavelength"] / fig["Lambda"]

@@ -40,6 +40,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from seaice import analysis, build, lammpsio, localisation, plot, snapshot, sweep  # noqa: E402
+from seaice.plot import plt  # noqa: E402  (pyplot, Agg)
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging shear stress, at least
 ANGLE_TOL = 30.0        # degrees from the compression axis (-45)
@@ -62,16 +63,11 @@ D2 = 2.326              # the mean range of 5 normal samples over their standard
 def figures(kic, folder, name):
     t = lammpsio.read_avetime(os.path.join(folder, f"stress_{name}.dat"))
     gamma, tau, sigma = t["v_gamma"], t["v_tau"], t["v_sigma"]
-    failed, ncont = t["c_rp[3]"], t["c_rp[4]"]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ffail = np.where(ncont > 0, failed / ncont, np.nan)
+    ncont = t["c_rp[4]"]
+    ffail = analysis.failed_fraction(t["c_rp[3]"], ncont)
     inc = build.read_include(os.path.join(folder, "field.data.in"))
     lx = inc["field_lx"]
-    final = snapshot.read_dump(os.path.join(folder, f"final_{name}.dump"))[-1][1]
-    heat = final["c_q[1]"] + final["c_q[2]"]
-    con = analysis.contact_flags(
-        final, lammpsio.read_local(os.path.join(folder, f"pairs_{name}.dump")),
-        lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (lx, None))
+    final, heat, con = snapshot.final_state(folder, name, (lx, None))
     i, j, dx, dy, flag = con
     steady = gamma >= STEADY * gamma[-1]
     tags = name.split("_")[1:]
@@ -156,11 +152,6 @@ def rate_fits(path, prefix=""):
     error the block range over D2 sqrt(BLOCKS) (where the range is missing, the largest relative
     one of the K_Ic's other speeds), and seaice.analysis.mu_of_i_fit per K_Ic.  Writes
     PREFIXrate_fit.csv (one row per K_Ic) and PREFIXrate.png; returns the rows."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     tab = lammpsio.read_csv(path)
     rows = []
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
@@ -201,19 +192,8 @@ def rate_fits(path, prefix=""):
     return rows
 
 
-def kind(fig):
-    """The kind of a run: its walls and whether it redistributes."""
-    return fig["wall"] + (" redistribute" if fig["redistribute"] else "")
-
-
-def label(fig):
-    return snapshot.kic_label(fig["kic"]) + ("" if kind(fig) == "rows" else f", {kind(fig)}")
-
-
 def check(runs):
-    ok = True
-    for k in sorted({kind(r[0]) for r in runs}):
-        ok &= check_kind([r for r in runs if kind(r[0]) == k])
+    ok = sweep.check_by_kind(runs, check_kind)
     print("check:", "passed" if ok else "FAILED")
     return 0 if ok else 1
 
@@ -223,8 +203,9 @@ def check_kind(runs):
     zero = [r for r in runs if r[0]["kic"] == 0]
     ridged = [r for r in runs if r[0]["kic"] > 0]
     for fig, *_ in runs:
-        print(f"{kind(fig)}: K_Ic {fig['kic']:.4g}: gamma {fig['gamma_end']:.3f}, shear stress (steady) "
-              f"{fig['tau_steady']:.4g} Pa, normal {fig['sigma_steady']:.4g} Pa, failed fraction "
+        print(f"{sweep.run_kind(fig)}: K_Ic {fig['kic']:.4g}: gamma {fig['gamma_end']:.3f}, "
+              f"shear stress (steady) {fig['tau_steady']:.4g} Pa, normal "
+              f"{fig['sigma_steady']:.4g} Pa, failed fraction "
               f"{fig['failed_fraction_steady']:.3f}, failed contacts' axis "
               f"{fig['failed_angle']:.1f} deg (anisotropy {fig['failed_anisotropy']:.3f}), "
               f"intact {fig['intact_angle']:.1f} deg ({fig['intact_anisotropy']:.3f})")
@@ -237,22 +218,19 @@ def check_kind(runs):
     for fig, *_ in runs:
         if "sigma_held" in fig:
             ok &= sweep.say(abs(fig["sigma_held"] - 1) < SERVO_TOL,
-                            f"{label(fig)}: the servo holds the normal stress, "
+                            f"{sweep.run_label(fig)}: the servo holds the normal stress, "
                             f"{fig['sigma_steady']:.4g} Pa against {fig['sigma_target']:.4g} "
                             f"(within {SERVO_TOL:g})")
             if "ratio_ledger" in fig:
                 ok &= sweep.say(abs(fig["ratio_ledger"] / fig["ratio_mean"] - 1) < PARTS_TOL,
-                                f"{label(fig)}: the ledger's parts of tau / sigma sum to "
+                                f"{sweep.run_label(fig)}: the ledger's parts of tau / sigma sum to "
                                 f"{fig['ratio_ledger']:.4g} against the measured "
                                 f"{fig['ratio_mean']:.4g} (within {PARTS_TOL:g})")
             ok &= sweep.say(fig["loc_mean_f10"] >= MIN_INSIDE,
-                            f"{label(fig)}: its rows shear the field through its depth, mean "
-                            f"deformation per floe {fig['loc_mean_f10']:.3g} of the imposed "
-                            f"(>= {MIN_INSIDE:g})")
-    for fig, *_ in zero:
-        ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
-    for fig, *_ in ridged:
-        ok &= sweep.say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+                            f"{sweep.run_label(fig)}: its rows shear the field through its "
+                            f"depth, mean deformation per floe {fig['loc_mean_f10']:.3g} of the "
+                            f"imposed (>= {MIN_INSIDE:g})")
+    ok &= sweep.failure_checks(runs)
     for fig, *_ in zero:
         a, an = fig["intact_angle"], fig["intact_anisotropy"]
         ok &= sweep.say(abs(a + 45) < ANGLE_TOL and an >= MIN_ANISOTROPY,
@@ -265,18 +243,13 @@ def check_kind(runs):
                        f"{STRESS_RATIO:g} x {fr['tau_steady']:.4g} Pa with K_Ic = {fr['kic']:.4g}")
     for fig, *_ in ridged:
         ok &= sweep.say(fig["tau_steady"] > 0,
-                        f"{label(fig)}: the moving wall shears the field "
+                        f"{sweep.run_label(fig)}: the moving wall shears the field "
                         f"({fig['tau_steady']:.4g} Pa)")
     return ok
 
 
 def plots(runs, prefix=""):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    labels = [label(f) for f, *_ in runs]
+    labels = [sweep.run_label(f) for f, *_ in runs]
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(14, 4))
     for (f, r, *_), lab in zip(runs, labels):
         a1.plot(r["gamma"], np.maximum(r["tau"], 1.0), lw=0.8, label=lab)

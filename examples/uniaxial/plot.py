@@ -35,6 +35,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from seaice import analysis, build, lammpsio, localisation, plot, snapshot, sweep  # noqa: E402
+from seaice.plot import plt  # noqa: E402  (pyplot, Agg)
 
 STRESS_RATIO = 5.0      # jammed (K_Ic = 0) over ridging stress at the same strain, at least
 DROP = 0.1              # a stress drop: a fall of at least 10% of the stress where it starts
@@ -52,20 +53,15 @@ def figures(kic, folder, name):
     """The run's records and figures: (figures dict, records dict, final frame, contacts)."""
     t = lammpsio.read_avetime(os.path.join(folder, f"stress_{name}.dat"))
     strain, stress = t["v_strain"], t["v_stress"]
-    failed, ncont = t["c_rp[3]"], t["c_rp[4]"]
-    with np.errstate(invalid="ignore", divide="ignore"):
-        ffail = np.where(ncont > 0, failed / ncont, np.nan)
+    ncont = t["c_rp[4]"]
+    ffail = analysis.failed_fraction(t["c_rp[3]"], ncont)
     ly = build.read_include(os.path.join(folder, "field.data.in"))["field_ly"]
     frames = snapshot.read_dump(os.path.join(folder, f"snap_{name}.dump"))
     steps = np.array([s for s, _ in frames], dtype=float)
     snap_strain = np.interp(steps, t["TimeStep"], strain)
     overlap = np.array([analysis.overlap_fraction(f["x"], f["y"], f["radius"], (None, ly))
                         for _, f in frames])
-    final = snapshot.read_dump(os.path.join(folder, f"final_{name}.dump"))[-1][1]
-    heat = final["c_q[1]"] + final["c_q[2]"]
-    con = analysis.contact_flags(
-        final, lammpsio.read_local(os.path.join(folder, f"pairs_{name}.dump")),
-        lammpsio.read_local(os.path.join(folder, f"flags_{name}.dump")), (None, ly))
+    final, heat, con = snapshot.final_state(folder, name, (None, ly))
     loaded = strain >= JAMMED  # stress drops: counted once the field carries load
     drops = analysis.stress_drops(stress[loaded], DROP)
     tags = name.split("_")[1:]
@@ -115,39 +111,28 @@ def figures(kic, folder, name):
     return fig, rec, final, heat, con
 
 
-def kind(fig):
-    """The kind of a run: its walls and whether it redistributes."""
-    return fig["wall"] + (" redistribute" if fig["redistribute"] else "")
-
-
-def label(fig):
-    return snapshot.kic_label(fig["kic"]) + ("" if kind(fig) == "rows" else f", {kind(fig)}")
-
-
 def check(runs):
-    ok = True
-    for k in sorted({kind(r[0]) for r in runs}):
-        ok &= check_kind([r for r in runs if kind(r[0]) == k])
+    ok = sweep.check_by_kind(runs, check_kind)
     for fig, *_ in runs:
         if "ledger_closure" in fig:
             ok &= sweep.say(fig["ledger_closure"] < LEDGER_TOL,
-                            f"{label(fig)}: the energy ledger closes with the walls' work, "
-                            f"total within {fig['ledger_closure']:.2g} of {fig['wall_work']:.4g} J "
-                            f"(< {LEDGER_TOL:g})")
+                            f"{sweep.run_label(fig)}: the energy ledger closes with the walls' "
+                            f"work, total within {fig['ledger_closure']:.2g} of "
+                            f"{fig['wall_work']:.4g} J (< {LEDGER_TOL:g})")
         if not fig["redistribute"]:
             continue
         ok &= sweep.say(fig["volume_change"] < VOLUME_TOL,
-                        f"{label(fig)}: ice volume kept to {fig['volume_change']:.2g} "
+                        f"{sweep.run_label(fig)}: ice volume kept to {fig['volume_change']:.2g} "
                         f"(< {VOLUME_TOL:g})")
         ok &= sweep.say(fig["mean_h_end"] > 1.0 + 1e-6 and fig["ridged_end"] > 0,
-                        f"{label(fig)}: thicker ice, mean {fig['mean_h_end']:.4f} m, ridged "
-                        f"area fraction {fig['ridged_end']:.3f}")
+                        f"{sweep.run_label(fig)}: thicker ice, mean {fig['mean_h_end']:.4f} m, "
+                        f"ridged area fraction {fig['ridged_end']:.3f}")
         for other, *_ in runs:
             if (other["kic"] == fig["kic"] and other["wall"] == fig["wall"]
                     and not other["redistribute"]):
                 ok &= sweep.say(fig["overlap_end"] < other["overlap_end"],
-                                f"{label(fig)}: overlap {fig['overlap_end']:.4f} below "
-                                f"{other['overlap_end']:.4f} without redistribution")
+                                f"{sweep.run_label(fig)}: overlap {fig['overlap_end']:.4f} "
+                                f"below {other['overlap_end']:.4f} without redistribution")
     print("check:", "passed" if ok else "FAILED")
     return 0 if ok else 1
 
@@ -157,15 +142,12 @@ def check_kind(runs):
     zero = [r for r in runs if r[0]["kic"] == 0]
     ridged = sorted((r for r in runs if r[0]["kic"] > 0), key=lambda r: r[0]["kic"])
     for fig, rec, *_ in runs:
-        print(f"{kind(fig)}: K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, stress "
-              f"{fig['stress_end']:.4g}"
+        print(f"{sweep.run_kind(fig)}: K_Ic {fig['kic']:.4g}: strain {fig['strain_end']:.3f}, "
+              f"stress {fig['stress_end']:.4g}"
               f" Pa (peak {fig['stress_peak']:.4g}), failed fraction "
               f"{fig['failed_fraction_end']:.3f} of {fig['contacts_end']} contacts, failures "
               f"{fig['failures']}, overlap {fig['overlap_end']:.4f}, drops {fig['drops']}")
-    for fig, *_ in zero:
-        ok &= sweep.say(fig["failures"] == 0, "no failure without ridging")
-    for fig, *_ in ridged:
-        ok &= sweep.say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+    ok &= sweep.failure_checks(runs)
     for fz, rz, *_ in zero:
         for fr, rr, *_ in ridged:
             e = min(rz["strain"][-1], rr["strain"][-1])
@@ -182,12 +164,7 @@ def check_kind(runs):
 
 
 def plots(runs, prefix=""):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    labels = [label(f) for f, *_ in runs]
+    labels = [sweep.run_label(f) for f, *_ in runs]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for (f, r, *_), lab in zip(runs, labels):
         ax.plot(r["strain"], np.maximum(r["stress"], 1e-1), lw=0.8, label=lab)

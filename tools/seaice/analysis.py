@@ -262,6 +262,15 @@ def elastic_rise(x, y, lo=0.2, hi=0.6):
     return float(a[0]), float(1.0 - resid.var() / y[:i][sel].var())
 
 
+
+def floating_plate(D, h, rho_w, g=9.81):
+    """(sigma_cr in Pa, Lambda in m): the buckling stress and wavelength of a floating plate of
+    flexural stiffness D (N m; E h^3 / 12 per metre of a beam, E h^3 / (12 (1 - nu^2)) of a
+    plate) and thickness h on a Winkler foundation k = rho_w g: sigma_cr = 2 sqrt(k D) / h,
+    Lambda = 2 pi (D / k)^(1/4)."""
+    k = rho_w * g
+    return 2.0 * math.sqrt(k * D) / h, 2.0 * math.pi * (D / k) ** 0.25
+
 def lens_area(d, ri, rj):
     """Area (m^2) where two disks of radii ri, rj with centres d apart overlap: 0 apart,
     pi min(r)^2 when one lies inside the other, else the circle-circle lens."""
@@ -364,6 +373,13 @@ def orientation_tensor(dx, dy):
     angle = angle - 180 if angle > 90 else angle + 180 if angle <= -90 else angle
     return q, angle, float(w[1] - w[0])
 
+
+
+def failed_fraction(failed, contacts):
+    """failed / contacts sample by sample (pair_style ridge's failed contacts over its
+    contacts), nan where there are no contacts."""
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(contacts > 0, failed / contacts, np.nan)
 
 def contact_flags(final, pairs, flags, period=(None, None)):
     """Contacts of one frame: `final` a dump custom frame (id, x, y), `pairs` the rows

@@ -2,7 +2,11 @@
 their true size, coloured by a per-atom value (e.g. intact bonds per particle), with the sea
 level, on axes in metres."""
 
+import os
+
 import numpy as np
+
+from . import analysis, lammpsio
 
 
 def read_dump(path):
@@ -24,6 +28,18 @@ def read_dump(path):
         raise ValueError(f"{path}: no dump frames")
     return frames
 
+
+
+def final_state(folder, name, period=(None, None)):
+    """The last state of a plan-view run in folder: the last frame of final_NAME.dump, its
+    floes' frictional heat c_q[1] + c_q[2] and its contacts (analysis.contact_flags of
+    pairs_NAME.dump and flags_NAME.dump, period as there): (frame, heat, contacts), as
+    plan_view takes them."""
+    final = read_dump(os.path.join(folder, f"final_{name}.dump"))[-1][1]
+    pairs, flags = (lammpsio.read_local(os.path.join(folder, f"{what}_{name}.dump"))
+                    for what in ("pairs", "flags"))
+    return (final, final["c_q[1]"] + final["c_q[2]"],
+            analysis.contact_flags(final, pairs, flags, period))
 
 def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cmap="viridis",
          exaggeration=1.0):

@@ -463,3 +463,39 @@ def say(cond, what):
     """Print one line of an example's --check ('ok' or 'FAIL', then what); returns cond."""
     print(f"  {'ok  ' if cond else 'FAIL'} {what}")
     return bool(cond)
+
+
+def run_kind(fig):
+    """The kind of a plan-view run (its figures: wall, redistribute): its walls and whether
+    it redistributes, 'rows', 'plane redistribute', ..."""
+    return fig["wall"] + (" redistribute" if fig["redistribute"] else "")
+
+
+def run_label(fig):
+    """Legend text of a plan-view run: its K_Ic (snapshot.kic_label), then its kind unless
+    'rows'."""
+    from .snapshot import kic_label
+    kind = run_kind(fig)
+    return kic_label(fig["kic"]) + ("" if kind == "rows" else f", {kind}")
+
+
+def check_by_kind(runs, check_kind):
+    """check_kind(the runs of one kind) for each run_kind of the runs ((figures, ...) each), in
+    sorted order; True when every kind passed (every kind is checked)."""
+    ok = True
+    for kind in sorted({run_kind(r[0]) for r in runs}):
+        ok &= check_kind([r for r in runs if run_kind(r[0]) == kind])
+    return ok
+
+
+def failure_checks(runs):
+    """The runs' ((figures, ...) each, with kic and failures) checks of failure: none without
+    ridging (K_Ic = 0), some with it; True when they hold."""
+    ok = True
+    for fig, *_ in runs:
+        if fig["kic"] == 0:
+            ok &= say(fig["failures"] == 0, "no failure without ridging")
+    for fig, *_ in runs:
+        if fig["kic"] > 0:
+            ok &= say(fig["failures"] > 0, f"failures with K_Ic = {fig['kic']:.4g}")
+    return ok

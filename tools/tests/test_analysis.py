@@ -180,6 +180,16 @@ class TestFigures(unittest.TestCase):
         self.assertAlmostEqual(float(analysis.inertial_number(1e-5, 100.0, 934.0, 4 * 934.0)),
                                5e-4)
 
+    def test_floating_plate(self):
+        # k = rho_w g = 1e4 Pa/m: D = 1e4 N m, h = 2 m gives 2 sqrt(1e8) / 2 and 2 pi 1^(1/4);
+        # D = 16e4 N m, h = 1 m gives 2 sqrt(16e8) and 2 pi 16^(1/4)
+        for D, h, sigma, lam in ((1e4, 2.0, 1e4, 2 * math.pi), (16e4, 1.0, 8e4, 4 * math.pi)):
+            s, w = analysis.floating_plate(D, h, 1000.0, 10.0)
+            self.assertAlmostEqual(s, sigma)
+            self.assertAlmostEqual(w, lam)
+        # a sheet, D = E h^3 / 12: sigma_cr = sqrt(rho_w g E h / 3) = sqrt(1e4 3e4 / 3) = 1e4
+        self.assertAlmostEqual(analysis.floating_plate(3e4 / 12, 1.0, 1000.0, 10.0)[0], 1e4)
+
     def test_mu_of_i_recovers_a_known_law(self):
         i = np.geomspace(1e-4, 1e-2, 6)
         f = analysis.mu_of_i_fit(i, 0.3 + 2.0 * i**0.5, np.full(6, 1e-4))

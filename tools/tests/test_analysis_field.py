@@ -167,3 +167,76 @@ class ExampleMain(unittest.TestCase):
             self.assertEqual(seen["plots"], (2, "p_"))
             np.testing.assert_array_equal(lammpsio.read_csv(csv_path)["kic"], [0, 2])
             self.assertIn("run in.x first", out.getvalue())
+
+
+class FailedFraction(unittest.TestCase):
+    def test_nan_without_contacts(self):
+        np.testing.assert_array_equal(
+            analysis.failed_fraction(np.array([1.0, 0.0, 3.0]), np.array([2.0, 0.0, 4.0])),
+            [0.5, np.nan, 0.75])
+
+
+class FinalState(unittest.TestCase):
+    def test_last_frame_heat_and_contacts(self):
+        import os
+        import tempfile
+        from seaice import snapshot
+        head = "ITEM: BOX BOUNDS pp pp pp\n0 1\n0 10\n0 1\n"
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "final_k1.dump"), "w") as f:
+                for step, q1 in ((0, (9, 9, 9)), (5, (1, 2, 3))):  # the last frame is taken
+                    f.write(f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n3\n{head}"
+                            "ITEM: ATOMS id x y radius c_q[1] c_q[2]\n")
+                    f.writelines(f"{i} {x} {y} 1 {q} {p}\n" for i, x, y, q, p in
+                                 zip((3, 1, 2), (0.0, 1.0, 5.0), (0.5, 9.5, 5.0), q1, (0.5, 0, 1)))
+            for what, cols, rows in (("pairs", "c_p[1] c_p[2]", ["3 1", "1 2"]),
+                                     ("flags", "c_f[1] c_f[2] c_f[3]", ["1 0.2 1.5", "0 0 6.0"])):
+                with open(os.path.join(d, f"{what}_k1.dump"), "w") as f:
+                    f.write(f"ITEM: TIMESTEP\n5\nITEM: NUMBER OF ENTRIES\n2\n{head}"
+                            f"ITEM: ENTRIES {cols}\n" + "\n".join(rows) + "\n")
+            final, heat, (i, j, dx, dy, failed) = snapshot.final_state(d, "k1", (None, 10.0))
+        np.testing.assert_array_equal(final["id"], [3, 1, 2])
+        np.testing.assert_array_equal(heat, [1.5, 2.0, 4.0])
+        np.testing.assert_array_equal(i, [0, 1])
+        np.testing.assert_array_equal(j, [1, 2])
+        np.testing.assert_allclose(dx, [1.0, 4.0])
+        np.testing.assert_allclose(dy, [-1.0, -4.5])  # 0.5 -> 9.5 across the period
+        np.testing.assert_array_equal(failed, [1, 0])
+
+
+class RunKinds(unittest.TestCase):
+    def test_kind_and_label(self):
+        from seaice import sweep
+        self.assertEqual(sweep.run_kind({"wall": "plane", "redistribute": 1}),
+                         "plane redistribute")
+        self.assertEqual(sweep.run_label({"wall": "rows", "redistribute": 0, "kic": 1.285e6}),
+                         "K_Ic = 1.285e+06 Pa m$^{1/2}$")
+        self.assertEqual(sweep.run_label({"wall": "servo", "redistribute": 0, "kic": 0}),
+                         "K_Ic = 0 (no ridging), servo")
+
+    def test_check_by_kind_checks_every_kind(self):
+        from seaice import sweep
+        runs = [({"wall": "rows", "redistribute": 0, "kic": k},) for k in (0, 2)]
+        runs.insert(1, ({"wall": "plane", "redistribute": 1, "kic": 1},))
+        seen = []
+
+        def check_kind(group):
+            seen.append([r[0]["kic"] for r in group])
+            return group[0][0]["wall"] == "rows"
+        self.assertFalse(sweep.check_by_kind(runs, check_kind))
+        self.assertEqual(seen, [[1], [0, 2]])  # "plane redistribute" < "rows"; both checked
+        self.assertTrue(sweep.check_by_kind(runs, lambda group: True))
+
+    def test_failure_checks(self):
+        import contextlib
+        import io
+        from seaice import sweep
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            self.assertTrue(sweep.failure_checks([({"kic": 1e6, "failures": 3},),
+                                                  ({"kic": 0.0, "failures": 0},)]))
+            self.assertFalse(sweep.failure_checks([({"kic": 0.0, "failures": 2},)]))
+            self.assertFalse(sweep.failure_checks([({"kic": 5.0, "failures": 0},)]))
+        self.assertEqual(out.getvalue().splitlines(),
+                         ["  ok   no failure without ridging", "  ok   failures with K_Ic = 1e+06",
+                          "  FAIL no failure without ridging", "  FAIL failures with K_Ic = 5"])
