@@ -262,7 +262,6 @@ def elastic_rise(x, y, lo=0.2, hi=0.6):
     return float(a[0]), float(1.0 - resid.var() / y[:i][sel].var())
 
 
-
 def floating_plate(D, h, rho_w, g=9.81):
     """(sigma_cr in Pa, Lambda in m): the buckling stress and wavelength of a floating plate of
     flexural stiffness D (N m; E h^3 / 12 per metre of a beam, E h^3 / (12 (1 - nu^2)) of a
@@ -270,6 +269,7 @@ def floating_plate(D, h, rho_w, g=9.81):
     Lambda = 2 pi (D / k)^(1/4)."""
     k = rho_w * g
     return 2.0 * math.sqrt(k * D) / h, 2.0 * math.pi * (D / k) ** 0.25
+
 
 def lens_area(d, ri, rj):
     """Area (m^2) where two disks of radii ri, rj with centres d apart overlap: 0 apart,
@@ -374,12 +374,12 @@ def orientation_tensor(dx, dy):
     return q, angle, float(w[1] - w[0])
 
 
-
 def failed_fraction(failed, contacts):
     """failed / contacts sample by sample (pair_style ridge's failed contacts over its
     contacts), nan where there are no contacts."""
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.where(contacts > 0, failed / contacts, np.nan)
+
 
 def contact_flags(final, pairs, flags, period=(None, None)):
     """Contacts of one frame: `final` a dump custom frame (id, x, y), `pairs` the rows
@@ -639,6 +639,7 @@ def richardson(h, f, safety=1.25):
     err = safety * abs(d21) / ((h[1] / h[0]) ** p - 1.0)
     return dict(f0=float(f[0] - c * h[0] ** p), p=float(p), C=float(c), err=float(err),
                 gci=float(err / abs(f[0])))
+
 
 def record_difference(ref, other, columns, key="TimeStep"):
     """How far two records of one scene (lammpsio.read_avetime tables: another rank count, a

@@ -29,7 +29,6 @@ def read_dump(path):
     return frames
 
 
-
 def final_state(folder, name, period=(None, None)):
     """The last state of a plan-view run in folder: the last frame of final_NAME.dump, its
     floes' frictional heat c_q[1] + c_q[2] and its contacts (analysis.contact_flags of
@@ -40,6 +39,7 @@ def final_state(folder, name, period=(None, None)):
                     for what in ("pairs", "flags"))
     return (final, final["c_q[1]"] + final["c_q[2]"],
             analysis.contact_flags(final, pairs, flags, period))
+
 
 def draw(ax, frame, color="f_SEAICE_BEAM_STATE", clim=(0, 6), sea_level=0.0, cmap="viridis",
          exaggeration=1.0):

@@ -316,7 +316,6 @@ class TestCommands(unittest.TestCase):
             self.assertIn("columns: case, hmin, status, peak", err.getvalue())
 
 
-
 class LedgerBudget(unittest.TestCase):
     def table(self, work, parts, total_drift=0.0):
         """a ledger record of 3 rows: value 16 the work, the parts {k: final change}"""
@@ -463,6 +462,7 @@ class TestFirstFailureByStrip(unittest.TestCase):
         self.assertAlmostEqual(f["t_std"], float(np.std([0.1, 0.3, 0.4])))
         with self.assertRaisesRegex(ValueError, "nstrips >= 1"):
             analysis.first_failure_by_strip(t, x, y, 2.0, 4.0, 0)
+
 
 class TestRecordDifference(unittest.TestCase):
     def test_parts_and_differences(self):
