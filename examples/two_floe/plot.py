@@ -37,7 +37,8 @@ bonds, and snapshots of the elastic stage, the peak, the failure and the ridge.
                                                  the pooled relative spread of one realisation,
                                                  the other CSVs' spreads against the first's (F
                                                  test), W/dPE at v -> 0 where a cell ran at two
-                                                 speeds, and TABLE's W/dPE and keel/sail with
+                                                 or more speeds, each halving's change (Welch's
+                                                 t), and TABLE's W/dPE and keel/sail with
                                                  the pooled spread (ridge_slow.csv)
   python3 plot.py --same REF [RUN_DIR]           exits 1 unless RUN_DIR's record (on another
                                                  rank count, or in parts across a restart,
@@ -636,24 +637,35 @@ def ridge_ensemble(rows, confidence=0.95, speeds=None):
     return cells, spreads
 
 
-def ridge_speed_limit(rows, confidence=0.95):
-    """W/dPE of the second half (incremental) at v -> 0 for every (h_thin, mu) run at two or
-    more speeds v (failed runs left out): the line W/dPE = a + b v fitted over the single
-    realisations (analysis.line_limit: a with its t interval, the slope b with its own), and
-    the mean over all speeds (mean_interval: the limit if W/dPE does not depend on v).
-    Returns {(h_thin, mu): dict(line=line_limit dict, flat=mean_interval dict, speeds)}."""
+def ridge_speed_limit(rows, confidence=0.95, key="incremental"):
+    """W/dPE of the second half (`key`) at v -> 0 for every (h_thin, mu) run at two or more
+    speeds v (failed runs left out): the line W/dPE = a + b v fitted over the single
+    realisations (analysis.line_limit: a with its t interval, the slope b with its own); the
+    mean over all speeds and over the two slowest (mean_interval: the limit if W/dPE does not
+    depend on v, there); and each halving's change, faster to slower (analysis.welch_test on
+    the realisations at the two speeds, where each has 2 or more).  Returns {(h_thin, mu):
+    dict(line=line_limit dict, flat=, slowest=mean_interval dicts, speeds, steps=[(v_fast,
+    v_slow, mean_fast, mean_slow, welch_test tuple or None)])}."""
     groups = {}
     for r in rows:
         if r.get("status") == "ok":
             groups.setdefault((float(r["h_thin"]), float(r["mu"])), []).append(r)
     out = {}
     for cell, g in groups.items():
-        v = [float(r["v"]) for r in g]
-        if len(set(v)) < 2:
+        v = np.array([float(r["v"]) for r in g])
+        w = np.array([float(r[key]) for r in g])
+        speeds = sorted(set(v))
+        if len(speeds) < 2:
             continue
-        w = [float(r["incremental"]) for r in g]
+        steps = []
+        for fast, slow in zip(speeds[:0:-1], speeds[-2::-1]):
+            a, b = w[v == fast], w[v == slow]
+            test = analysis.welch_test(b, a) if len(a) > 1 and len(b) > 1 else None
+            steps.append((fast, slow, float(a.mean()), float(b.mean()), test))
         out[cell] = dict(line=analysis.line_limit(v, w, 0.0, confidence),
-                         flat=analysis.mean_interval(w, confidence), speeds=sorted(set(v)))
+                         flat=analysis.mean_interval(w, confidence),
+                         slowest=analysis.mean_interval(w[v <= speeds[1]], confidence),
+                         speeds=speeds, steps=steps)
     return out
 
 
@@ -666,8 +678,9 @@ def print_ridge_ensemble(csvs, table=None):
     """plot.py --ridge-ensemble CSV [CSV ...] [--table TABLE]: the realisations in the CSVs
     (ridge_seeds.toml, ridge_spread.toml) per cell, their means with 95% intervals and the
     pooled relative spread of one realisation; the spread of the other CSVs' cells against the
-    first's (the F test, analysis.spread_test), at TABLE's speeds if given; W/dPE at v -> 0 where
-    a cell ran at two or more speeds (ridge_speed_limit); with TABLE (a sweep of one
+    first's (the F test, analysis.spread_test), at TABLE's speeds if given; W/dPE, with and
+    without the bursts, at v -> 0 where a cell ran at two or more speeds, and each halving's
+    change (ridge_speed_limit); with TABLE (a sweep of one
     realisation per cell, ridge_slow.csv) its W/dPE and keel/sail with the 95% interval of the
     spread pooled over the cells at TABLE's speeds, value (1 -+ t spread)"""
     parts = [_read_rows(c) for c in csvs]
@@ -703,16 +716,24 @@ def print_ridge_ensemble(csvs, table=None):
             s, dof, _ = ridge_ensemble(p)[1]["incremental"]
             f, pv = analysis.spread_test(s, dof, ref, ref_dof)
             print(f"  {name}'s cells pooled: {s:.1%} ({dof} dof), F = {f:.2f}, p = {pv:.2f}")
-    limits = ridge_speed_limit(rows)
-    if limits:
-        print("\nW/dPE, 2nd half, at v -> 0 (95%): the line a + b v over the realisations; the "
-              "mean over the speeds")
+    for key, what in zip(ENSEMBLE_KEYS[:2], ENSEMBLE_NAMES[:2]):
+        limits = ridge_speed_limit(rows, key=key)
+        if not limits:
+            break
+        print(f"\n{what} at v -> 0 (95%): the line a + b v over the realisations; the mean over "
+              "the speeds, and over the two slowest; each halving of the speed (the slower mean "
+              "against the faster, Welch's t)")
         for (h, mu), e in sorted(limits.items()):
-            ln, fl = e["line"], e["flat"]
+            ln, fl, sl = e["line"], e["flat"], e["slowest"]
             print(f"  h_thin {h:g}, mu {mu:g}, v {e['speeds']}: line {ln['y0']:.3g} "
                   f"({ln['lo']:.3g}-{ln['hi']:.3g}), slope {ln['b']:.3g} ({ln['b_lo']:.3g} to "
                   f"{ln['b_hi']:.3g}) per m/s, n = {ln['n']}; mean {fl['mean']:.3g} "
-                  f"({fl['lo']:.3g}-{fl['hi']:.3g})")
+                  f"({fl['lo']:.3g}-{fl['hi']:.3g}); two slowest {sl['mean']:.3g} "
+                  f"({sl['lo']:.3g}-{sl['hi']:.3g}, n = {sl['n']})")
+            for fast, slow, ma, mb, test in e["steps"]:
+                p = "" if test is None else \
+                    f", t = {test[1]:.2f} on {test[2]:.1f} dof, p = {test[3]:.2f}"
+                print(f"    {fast:g} -> {slow:g} m/s: {ma:.3g} -> {mb:.3g} ({mb / ma - 1:+.0%}){p}")
     if table is None:
         return
     t = lammpsio.read_csv(table)

@@ -131,6 +131,22 @@ def spread_test(s1, dof1, s2, dof2):
     return ratio, min(1.0, 2 * min(lower, 1.0 - lower))
 
 
+def welch_test(a, b):
+    """Whether two samples (NaNs left out, at least 2 values each) can share a mean without
+    assuming equal spreads: Welch's t = (mean a - mean b) / sqrt(s_a^2 / n_a + s_b^2 / n_b) on
+    the Welch-Satterthwaite degrees of freedom.  Returns (difference of the means, t, dof, p),
+    p the two-sided probability of a |t| at least this large."""
+    a, b = (np.asarray(v, float) for v in (a, b))
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]
+    if len(a) < 2 or len(b) < 2:
+        raise ValueError(f"Welch's test needs 2 values in each sample, got {len(a)} and {len(b)}")
+    va, vb = np.var(a, ddof=1) / len(a), np.var(b, ddof=1) / len(b)
+    d = float(np.mean(a) - np.mean(b))
+    t = d / math.sqrt(va + vb)
+    dof = float((va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)))
+    return d, t, dof, 2 * (1 - t_cdf(abs(t), dof))
+
+
 def line_limit(x, y, x0=0.0, confidence=0.95):
     """Fit y = a + b x by ordinary least squares (at least 3 points at 2 or more different x;
     NaNs left out) and give the line's value at x0 with its Student's t interval: y0 -+

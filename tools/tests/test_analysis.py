@@ -133,6 +133,21 @@ class TestFigures(unittest.TestCase):
         self.assertAlmostEqual(p, 0.4, places=10)
         self.assertAlmostEqual(analysis.spread_test(0.1, 2, 0.2, 2)[1], 0.4, places=10)
 
+    def test_welch_test(self):
+        # n = 2 and equal spreads give 2 dof, where the t distribution's cdf is closed:
+        # F(t) = 1/2 + t / (2 sqrt(2 + t^2)); means 1 and 4, s^2 = 2 each, t = -3 / sqrt(2)
+        d, t, dof, p = analysis.welch_test([0.0, 2.0, math.nan], [3.0, 5.0])
+        self.assertEqual(d, -3.0)
+        self.assertAlmostEqual(t, -3.0 / math.sqrt(2.0), places=12)
+        self.assertAlmostEqual(dof, 2.0, places=12)
+        self.assertAlmostEqual(p, 1.0 - 3.0 / math.sqrt(2.0) / math.sqrt(6.5), places=6)
+        # unequal spreads: dof from Welch-Satterthwaite, (1/3 + 4/3)^2 / ((1/3)^2/2 + (4/3)^2/2)
+        d, t, dof, p = analysis.welch_test([1.0, 2.0, 3.0], [2.0, 4.0, 6.0])
+        self.assertAlmostEqual(t, -2.0 / math.sqrt(5.0 / 3.0), places=12)
+        self.assertAlmostEqual(dof, (5.0 / 3.0) ** 2 / ((1.0 / 9.0 + 16.0 / 9.0) / 2.0), places=12)
+        with self.assertRaises(ValueError):
+            analysis.welch_test([1.0], [1.0, 2.0])
+
     def test_line_limit(self):
         # an exact line: its value anywhere, a zero-width interval
         e = analysis.line_limit([0.025, 0.05, 0.1, math.nan], [3.5, 4.0, 5.0, 9.0])
