@@ -81,9 +81,7 @@ def main():
     if "--check" in sys.argv:
         return 0 if ok else 1
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     fig, axes = plt.subplots(len(curves), 1, figsize=(6, 3 * len(curves)))
     for ax, (name, x, y, law) in zip(np.atleast_1d(axes), curves):

@@ -74,9 +74,7 @@ def plot_errors(ladder, seeds):
     """Relative errors against the smallest dt: of the run without the cap (deterministic: the
     peak), and of the ensemble means of the ridging runs (chaotic: peak and residual, with the
     standard error of the difference of two ensemble means as the noise floor)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     t = lammpsio.read_csv(ladder)
     jam = (t["kic"] == 0) & (t["status"] == "ok")
@@ -167,9 +165,7 @@ def main():
         print("check:", "passed" if ok else "FAILED")
         return 0 if ok else 1
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     fig, (ax, ax2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
     for data, label, colour in ((noridge, "no ridging ($K_{Ic}$ = 0)", "tab:red"),

@@ -69,10 +69,7 @@ def check(fig):
 
 
 def plot_sweep(csv):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     t = lammpsio.read_csv(csv)
     ok = t["status"] == "ok"

@@ -68,10 +68,7 @@ def check(fig):
 
 
 def plots(run, fig):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
     from matplotlib.patches import Circle
 
     p = lammpsio.read_params(os.path.join(run, "params.txt"))

@@ -233,10 +233,7 @@ def plot_resolution(fast_csvs, slow_csv, rate_csv):
     (slow_csv), brought to v -> 0 by the rate sweep's ratio (rate_csv, 3 rows: its
     extrapolated quasi-static peak over its 0.05 m/s peak), then to d -> 0 by Richardson over
     the three finest row counts.  resolution.png and a table."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     r, (v, f) = rate_limit(rate_csv)
     q = r["f0"] / float(f[np.argmin(abs(v - 0.05))])
@@ -522,10 +519,7 @@ def plot_ridge(run):
         print(json.dumps(fig))
         return
     print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items()))
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     s = np.asarray(led["v_shortening"])
     col = lambda k: np.asarray(led[f"c_led[{k}]"]) - led[f"c_led[{k}]"][0]
@@ -669,6 +663,55 @@ def ridge_speed_limit(rows, confidence=0.95, key="incremental"):
     return out
 
 
+def plot_ridge_speed(rows, output="ridge_speed_limit.png"):
+    """W/dPE of the second half against the push speed, a panel per friction: each
+    realisation, each speed's mean (with its 95% interval from 3 realisations up), and per
+    thickness the line a + b v (ridge_speed_limit) with its 95% interval at v = 0; the
+    thicknesses drawn a little apart along v."""
+    from seaice.plot import plt
+
+    limits = ridge_speed_limit(rows)
+    cells, _ = ridge_ensemble(rows)
+    mus = sorted({mu for _, mu in limits})
+    if not mus:
+        return
+    fig, axes = plt.subplots(1, len(mus), figsize=(5.2 * len(mus), 4.2), sharey=True,
+                             squeeze=False)
+    top = 0.0
+    for ax, mu in zip(axes[0], mus):
+        for k, h in enumerate(sorted({h for h, m in limits if m == mu})):
+            colour, dv = f"C{k}", 0.0008 * (k - 1)
+            mine = [r for r in rows if r.get("status") == "ok" and float(r["h_thin"]) == h
+                    and float(r["mu"]) == mu]
+            w = [float(r["incremental"]) for r in mine]
+            top = max(top, max(w))
+            ax.plot([float(r["v"]) + dv for r in mine], w, ".", color=colour, alpha=0.5, ms=5)
+            for (hc, mc, v), c in sorted(cells.items()):
+                if hc == h and mc == mu:
+                    m = c["incremental"]
+                    bar = None if m["n"] < 3 else [[m["mean"] - m["lo"]], [m["hi"] - m["mean"]]]
+                    ax.errorbar(v + dv, m["mean"], yerr=bar, fmt="o", color=colour, capsize=3,
+                                ms=6)
+            e = limits[(h, mu)]
+            ln, vmax = e["line"], max(e["speeds"])
+            ax.plot([dv, vmax + dv], [ln["y0"], ln["y0"] + ln["b"] * vmax], "-", color=colour,
+                    lw=1)
+            ax.errorbar(dv, ln["y0"], yerr=[[ln["y0"] - ln["lo"]], [ln["hi"] - ln["y0"]]],
+                        fmt="s", color=colour, capsize=3, mfc="none",
+                        label=f"h = {h:g} m: {ln['y0']:.2g} ({ln['lo']:.2g}-{ln['hi']:.2g}) at "
+                              f"v -> 0, n = {ln['n']}")
+        ax.set_xlabel("push speed v (m/s)")
+        ax.set_title(f"mu = {mu:g}: realisations (dots), means (95% from n = 3), line to v = 0",
+                     fontsize=9)
+        ax.legend(fontsize=7, loc="upper right")
+        ax.set_xlim(-0.004, None)
+    axes[0][0].set_ylim(0.0, 1.3 * top)
+    axes[0][0].set_ylabel("W/dPE, second half of the shortening")
+    fig.tight_layout()
+    fig.savefig(output, dpi=110)
+    print(f"wrote {output}")
+
+
 def _read_rows(csv):
     t = lammpsio.read_csv(csv)
     return [{c: t[c][k] for c in t} for k in range(len(t["status"]))]
@@ -716,6 +759,7 @@ def print_ridge_ensemble(csvs, table=None):
             s, dof, _ = ridge_ensemble(p)[1]["incremental"]
             f, pv = analysis.spread_test(s, dof, ref, ref_dof)
             print(f"  {name}'s cells pooled: {s:.1%} ({dof} dof), F = {f:.2f}, p = {pv:.2f}")
+    plot_ridge_speed(rows)
     for key, what in zip(ENSEMBLE_KEYS[:2], ENSEMBLE_NAMES[:2]):
         limits = ridge_speed_limit(rows, key=key)
         if not limits:
@@ -800,10 +844,7 @@ def check(run=".", plain=None):
 def plot_thickness(csvs, E=1.0e8, rho_w=1025.0, kic=1.285e6):
     """peak force per metre against h_min from sweep tables, fitted per (table, rows), beside
     K_Ic h^1.5 (Hopkins's K_Ic) and the floating-plate buckling force 2 sqrt(rho_w g E h^3/12)"""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     fig, ax = plt.subplots(figsize=(6.4, 4.8))
     hs = np.geomspace(0.2, 2.5, 50)
@@ -893,10 +934,8 @@ def plot_regime(csv, kic=1.285e6):
     """regime.png and a table: the peak and the first failure's stress over the buckling
     stress against s = sigma_t h / F_b (both branches and their crossover from the closed
     forms), and the map over E and sigma_t / E with the first failure's place"""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+    from seaice.plot import plt
 
     rows = regime_rows(csv)
     alpha, alo, ahi, n, m, mlo, mhi = fit_alpha(rows)
@@ -937,7 +976,7 @@ def plot_regime(csv, kic=1.285e6):
         sel = np.array([r.get("first_break_at") == place for r in rows])
         if sel.any():
             sc = a2.scatter(Es[sel], rat[sel], c=pk[sel], marker=mk, s=90, cmap="viridis",
-                            norm=matplotlib.colors.LogNorm(pk.min(), pk.max()),
+                            norm=LogNorm(pk.min(), pk.max()),
                             label=f"first failure {place}", edgecolors="k")
     f.colorbar(sc, ax=a2, label="peak stress (kPa)")
     e_line = np.geomspace(Es.min() / 1.5, Es.max() * 1.5, 100)
@@ -993,10 +1032,7 @@ def plot_branches(csv):
 
 def plot_errors(pairs):
     """relative errors of each sweep's cases against its reference case, against CPU time"""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), sharex=True)
     names = (("peak", "peak stress"), ("level", "post-failure level"),
@@ -1120,10 +1156,7 @@ def main():
         return
     print("  ".join(f"{k} = {v:.4g}" for k, v in fig.items() if isinstance(v, float)))
 
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     sh, stress = t["v_shortening"], t["v_stress"]
     law = ridging_law(sh, fig, build.read_include(os.path.join(run, "floes.in")),

@@ -148,10 +148,7 @@ def check(fig):
 
 
 def plot(run, fig, t, brk):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     f, ax = plt.subplots(1, 3, figsize=(14, 4))
     ax[0].plot(t["v_shortening"], t["v_force"] / 1e3, "k-", lw=1)

@@ -66,10 +66,7 @@ def main():
                   f"{fig['post_error']:.2g} < {TOL}")]
         sys.exit(0 if all([sweep.say(good, f"{name}: {detail}") for name, good, detail in tests])
                  else 1)
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     f, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4))
     for ax in (a1, a2):

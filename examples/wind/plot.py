@@ -87,9 +87,7 @@ def report(fig):
 
 
 def plot_run(run):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     t = lammpsio.read_avetime(os.path.join(run, "wind.txt"))
     fig = figures(run)
@@ -113,9 +111,7 @@ def plot_run(run):
 
 
 def plot_sweep(fetch_csv, speed_csv):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from seaice.plot import plt
 
     f, axes = plt.subplots(1, 2, figsize=(10, 4.2))
     for ax, path, x, label in ((axes[0], fetch_csv, "fetch", "fetch L (m)"),
