@@ -9,8 +9,6 @@
 #include "fix.h"
 #include "modify.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>

@@ -22,8 +22,8 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "seaice_contact_pair.h"
 #include "seaice_compat.h"
+#include "seaice_contact_pair.h"
 #include "update.h"
 
 #include <Eigen/Eigenvalues>

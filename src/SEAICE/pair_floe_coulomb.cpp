@@ -11,10 +11,10 @@
 #include "pair_floe_coulomb.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "bond.h"
 #include "fix.h"
 #include "fix_neigh_history.h"
 #include "force.h"
@@ -23,8 +23,8 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "seaice_contact_pair.h"
 #include "seaice_compat.h"
+#include "seaice_contact_pair.h"
 #include "seaice_scan.h"
 #include "update.h"
 

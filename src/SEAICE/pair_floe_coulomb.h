@@ -12,8 +12,8 @@ PairStyle(floe_coulomb,PairFloeCoulomb);
 #ifndef LMP_PAIR_FLOE_COULOMB_H
 #define LMP_PAIR_FLOE_COULOMB_H
 
-#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
+#include "seaice_contact_pair.h"
 
 #include <vector>
 

@@ -25,9 +25,9 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
-#include "seaice_contact_pair.h"
 #include "seaice_cite.h"
 #include "seaice_compat.h"
+#include "seaice_contact_pair.h"
 #include "seaice_thickness.h"
 #include "update.h"
 

@@ -12,8 +12,8 @@ PairStyle(ridge,PairRidge);
 #ifndef LMP_PAIR_RIDGE_H
 #define LMP_PAIR_RIDGE_H
 
-#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
+#include "seaice_contact_pair.h"
 
 #include <algorithm>
 #include <string>

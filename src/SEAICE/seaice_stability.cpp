@@ -14,8 +14,8 @@
 #include "force.h"
 #include "lammps.h"
 #include "modify.h"
-#include "seaice_contact_pair.h"
 #include "seaice_contact.h"
+#include "seaice_contact_pair.h"
 #include "update.h"
 
 #include <algorithm>
