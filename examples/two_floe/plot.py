@@ -663,15 +663,14 @@ def ridge_speed_limit(rows, confidence=0.95, key="incremental"):
     return out
 
 
-def plot_ridge_speed(rows, output="ridge_speed_limit.png"):
+def plot_ridge_speed(rows, cells, limits, output="ridge_speed_limit.png"):
     """W/dPE of the second half against the push speed, a panel per friction: each
-    realisation, each speed's mean (with its 95% interval from 3 realisations up), and per
-    thickness the line a + b v (ridge_speed_limit) with its 95% interval at v = 0; the
-    thicknesses drawn a little apart along v."""
+    realisation (rows), each speed's mean (cells, ridge_ensemble's; with its 95% interval from 3
+    realisations up), and per thickness the line a + b v (limits, ridge_speed_limit's of the
+    incremental W/dPE) with its 95% interval at v = 0; the thicknesses drawn a little apart
+    along v."""
     from seaice.plot import plt
 
-    limits = ridge_speed_limit(rows)
-    cells, _ = ridge_ensemble(rows)
     mus = sorted({mu for _, mu in limits})
     if not mus:
         return
@@ -693,7 +692,7 @@ def plot_ridge_speed(rows, output="ridge_speed_limit.png"):
                     ax.errorbar(v + dv, m["mean"], yerr=bar, fmt="o", color=colour, capsize=3,
                                 ms=6)
             e = limits[(h, mu)]
-            ln, vmax = e["line"], max(e["speeds"])
+            ln, vmax = e["line"], e["speeds"][-1]
             ax.plot([dv, vmax + dv], [ln["y0"], ln["y0"] + ln["b"] * vmax], "-", color=colour,
                     lw=1)
             ax.errorbar(dv, ln["y0"], yerr=[[ln["y0"] - ln["lo"]], [ln["hi"] - ln["y0"]]],
@@ -759,15 +758,15 @@ def print_ridge_ensemble(csvs, table=None):
             s, dof, _ = ridge_ensemble(p)[1]["incremental"]
             f, pv = analysis.spread_test(s, dof, ref, ref_dof)
             print(f"  {name}'s cells pooled: {s:.1%} ({dof} dof), F = {f:.2f}, p = {pv:.2f}")
-    plot_ridge_speed(rows)
+    limits = {key: ridge_speed_limit(rows, key=key) for key in ENSEMBLE_KEYS[:2]}
+    plot_ridge_speed(rows, cells, limits["incremental"])
     for key, what in zip(ENSEMBLE_KEYS[:2], ENSEMBLE_NAMES[:2]):
-        limits = ridge_speed_limit(rows, key=key)
-        if not limits:
+        if not limits[key]:
             break
         print(f"\n{what} at v -> 0 (95%): the line a + b v over the realisations; the mean over "
               "the speeds, and over the two slowest; each halving of the speed (the slower mean "
               "against the faster, Welch's t)")
-        for (h, mu), e in sorted(limits.items()):
+        for (h, mu), e in sorted(limits[key].items()):
             ln, fl, sl = e["line"], e["flat"], e["slowest"]
             print(f"  h_thin {h:g}, mu {mu:g}, v {e['speeds']}: line {ln['y0']:.3g} "
                   f"({ln['lo']:.3g}-{ln['hi']:.3g}), slope {ln['b']:.3g} ({ln['b_lo']:.3g} to "
